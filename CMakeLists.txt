@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.16)
+project(nasgrasp VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(NASGRASP_BUILD_TESTS "Build the unit and end-to-end tests" ON)
+option(NASGRASP_BUILD_BENCH "Build the benchmarks" ON)
+
+# Where the data folders live, so the binaries find robots/ and objects/ from any working directory.
+set(NASGRASP_SOURCE_ROOT "${CMAKE_CURRENT_SOURCE_DIR}")
+
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(Bullet CONFIG REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(assimp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+
+# Debian's BulletConfig gives paths relative to its root.
+add_library(nasgrasp_bullet INTERFACE)
+target_include_directories(nasgrasp_bullet SYSTEM INTERFACE "${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR}")
+foreach(lib ${BULLET_LIBRARIES})
+  target_link_libraries(nasgrasp_bullet INTERFACE "${BULLET_ROOT_DIR}/${BULLET_LIBRARY_DIRS}/lib${lib}.so")
+endforeach()
+
+include(cmake/nasgrasp_helpers.cmake)
+
+add_subdirectory(sim)
+add_subdirectory(app)
+
+if(NASGRASP_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+
+if(NASGRASP_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

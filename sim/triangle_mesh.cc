@@ -1,0 +1,63 @@
+#include "sim/triangle_mesh.h"
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <assimp/Importer.hpp>
+#include <filesystem>
+#include <functional>
+#include <stdexcept>
+
+namespace nasgrasp {
+
+Eigen::Vector3f TriangleMesh::Min() const {
+  if (vertices.empty()) return Eigen::Vector3f::Zero();
+  Eigen::Vector3f lo = vertices.front();
+  for (const auto& v : vertices) lo = lo.cwiseMin(v);
+  return lo;
+}
+
+Eigen::Vector3f TriangleMesh::Max() const {
+  if (vertices.empty()) return Eigen::Vector3f::Zero();
+  Eigen::Vector3f hi = vertices.front();
+  for (const auto& v : vertices) hi = hi.cwiseMax(v);
+  return hi;
+}
+
+TriangleMesh LoadTriangleMesh(const std::string& path, const Eigen::Vector3f& scale) {
+  if (!std::filesystem::exists(path)) {
+    throw std::runtime_error(path + ": mesh file not found");
+  }
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(
+      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+  if (scene == nullptr || scene->mRootNode == nullptr) {
+    throw std::runtime_error(path + ": cannot read mesh: " + importer.GetErrorString());
+  }
+  TriangleMesh mesh;
+  std::function<void(const aiNode*, const aiMatrix4x4&)> visit = [&](const aiNode* node,
+                                                                      const aiMatrix4x4& parent) {
+    const aiMatrix4x4 transform = parent * node->mTransformation;
+    for (unsigned m = 0; m < node->mNumMeshes; ++m) {
+      const aiMesh* part = scene->mMeshes[node->mMeshes[m]];
+      const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
+      for (unsigned v = 0; v < part->mNumVertices; ++v) {
+        const aiVector3D p = transform * part->mVertices[v];
+        mesh.vertices.emplace_back(p.x * scale.x(), p.y * scale.y(), p.z * scale.z());
+      }
+      for (unsigned f = 0; f < part->mNumFaces; ++f) {
+        const aiFace& face = part->mFaces[f];
+        if (face.mNumIndices != 3) continue;  // points and lines carry no surface
+        for (int k = 0; k < 3; ++k) mesh.indices.push_back(base + face.mIndices[k]);
+      }
+    }
+    for (unsigned c = 0; c < node->mNumChildren; ++c) visit(node->mChildren[c], transform);
+  };
+  visit(scene->mRootNode, aiMatrix4x4());
+  if (mesh.triangle_count() == 0) {
+    throw std::runtime_error(path + ": mesh holds no triangles");
+  }
+  return mesh;
+}
+
+}  // namespace nasgrasp

@@ -1,0 +1,158 @@
+#include "sim/ur5_kinematics.h"
+
+#include <cmath>
+#include <limits>
+
+namespace nasgrasp {
+namespace {
+
+constexpr double kVerifyTolerance = 1e-7;  // [m] and [rad]: a solution must reproduce the pose
+constexpr double kSingularSine = 1e-9;
+
+double WrapToPi(double angle) {
+  angle = std::remainder(angle, 2.0 * M_PI);
+  return angle <= -M_PI ? angle + 2.0 * M_PI : angle;
+}
+
+double PoseError(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  const double position = (a.translation() - b.translation()).norm();
+  const double rotation = Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle();
+  return std::max(position, rotation);
+}
+
+// Clamps a cosine that rounding pushed just outside [-1, 1]; NaN for a real miss.
+double SafeAcos(double c) {
+  if (c > 1.0 && c < 1.0 + 1e-10) c = 1.0;
+  if (c < -1.0 && c > -1.0 - 1e-10) c = -1.0;
+  return std::acos(c);  // NaN outside [-1, 1]
+}
+
+}  // namespace
+
+bool JointLimits::Contains(const JointVector& q, double tolerance) const {
+  for (int i = 0; i < 6; ++i) {
+    if (q[i] < lower[i] - tolerance || q[i] > upper[i] + tolerance) return false;
+  }
+  return true;
+}
+
+Eigen::Isometry3d Ur5Kinematics::DhTransform(int i, double theta) const {
+  // A_i = Rz(theta) Tz(d) Tx(a) Rx(alpha)
+  Eigen::Isometry3d A = Eigen::Isometry3d::Identity();
+  A.rotate(Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()));
+  A.translate(Eigen::Vector3d(dh_.a[i], 0.0, dh_.d[i]));
+  A.rotate(Eigen::AngleAxisd(dh_.alpha[i], Eigen::Vector3d::UnitX()));
+  return A;
+}
+
+Eigen::Isometry3d Ur5Kinematics::Forward(const JointVector& q) const {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < 6; ++i) X = X * DhTransform(i, q[i]);
+  return X;
+}
+
+std::vector<JointVector> Ur5Kinematics::InverseAll(const Eigen::Isometry3d& X_BF) const {
+  std::vector<JointVector> solutions;
+  const Eigen::Vector3d p06 = X_BF.translation();
+  const Eigen::Matrix3d R06 = X_BF.linear();
+  const Eigen::Vector3d z6 = R06.col(2);
+  const double d4 = dh_.d[3];
+  const double d6 = dh_.d[5];
+  const double a2 = dh_.a[1];
+  const double a3 = dh_.a[2];
+
+  // q1: the wrist centre p05 lies at distance d4 from the plane of joints 2-4 through the base.
+  const Eigen::Vector3d p05 = p06 - d6 * z6;
+  const double r = std::hypot(p05.x(), p05.y());
+  if (r < std::abs(d4)) return solutions;  // inside the cylinder the shoulder offset cannot reach
+  const double psi = std::atan2(p05.y(), p05.x());
+  const double phi = SafeAcos(d4 / r);
+  for (double s1 : {1.0, -1.0}) {
+    const double q1 = psi + s1 * phi + M_PI / 2;
+    const Eigen::Vector3d n1(std::sin(q1), -std::cos(q1), 0.0);  // common axis of joints 2-4
+    // q5: the flange axis' component along that common axis.
+    const double c5 = (p06.dot(n1) - d4) / d6;
+    const double q5_abs = SafeAcos(c5);
+    if (std::isnan(q5_abs)) continue;
+    for (double s5 : {1.0, -1.0}) {
+      const double q5 = s5 * q5_abs;
+      const double sin5 = std::sin(q5);
+      // q6: n1 seen from the flange is (s5 c6, -s5 s6, c5).
+      const Eigen::Vector3d w = R06.transpose() * n1;
+      const double q6 = std::abs(sin5) < kSingularSine
+                            ? 0.0
+                            : std::atan2(-w.y() / sin5, w.x() / sin5);
+      // q2..q4: planar 3R chain in frame 1.
+      const Eigen::Isometry3d X14 = DhTransform(0, q1).inverse() * X_BF *
+                                    DhTransform(5, q6).inverse() * DhTransform(4, q5).inverse();
+      const double px = X14.translation().x();
+      const double py = X14.translation().y();
+      const double c3 = (px * px + py * py - a2 * a2 - a3 * a3) / (2.0 * a2 * a3);
+      const double q3_abs = SafeAcos(c3);
+      if (std::isnan(q3_abs)) continue;
+      for (double s3 : {1.0, -1.0}) {
+        const double q3 = s3 * q3_abs;
+        const double q2 =
+            std::atan2(py, px) - std::atan2(a3 * std::sin(q3), a2 + a3 * std::cos(q3));
+        const double q234 = std::atan2(X14.linear()(1, 0), X14.linear()(0, 0));
+        const double q4 = q234 - q2 - q3;
+        JointVector q;
+        q << WrapToPi(q1), WrapToPi(q2), WrapToPi(q3), WrapToPi(q4), WrapToPi(q5), WrapToPi(q6);
+        if (PoseError(Forward(q), X_BF) > kVerifyTolerance) continue;
+        bool duplicate = false;
+        for (const auto& other : solutions) {
+          if ((other - q).cwiseAbs().maxCoeff() < 1e-9) duplicate = true;
+        }
+        if (!duplicate) solutions.push_back(q);
+        if (q3_abs == 0.0) break;  // both elbow signs give the same solution
+      }
+      if (q5_abs == 0.0) break;
+    }
+    if (phi == 0.0) break;
+  }
+  return solutions;
+}
+
+std::optional<JointVector> UnwrapTowards(const JointVector& q, const JointVector& reference,
+                                         const JointLimits& limits) {
+  JointVector out;
+  for (int i = 0; i < 6; ++i) {
+    const double turns = std::round((reference[i] - q[i]) / (2.0 * M_PI));
+    double best = std::numeric_limits<double>::quiet_NaN();
+    for (double k = turns - 1; k <= turns + 1; k += 1.0) {
+      const double candidate = q[i] + 2.0 * M_PI * k;
+      if (candidate < limits.lower[i] - 1e-9 || candidate > limits.upper[i] + 1e-9) continue;
+      if (std::isnan(best) || std::abs(candidate - reference[i]) < std::abs(best - reference[i])) {
+        best = candidate;
+      }
+    }
+    if (std::isnan(best)) return std::nullopt;
+    out[i] = best;
+  }
+  return out;
+}
+
+std::optional<JointVector> Ur5Kinematics::InverseClosest(const Eigen::Isometry3d& X_BF,
+                                                         const JointVector& q_current,
+                                                         const JointLimits& limits) const {
+  std::optional<JointVector> best;
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (JointVector q : InverseAll(X_BF)) {
+    // At the wrist singularity only q4 + q6 (or q4 - q6) matters: keep the current q6.
+    if (std::abs(std::sin(q[4])) < kSingularSine) {
+      const double shift = WrapToPi(q_current[5]) - q[5];
+      q[5] += shift;
+      q[3] += (std::cos(q[4]) > 0 ? -shift : shift);
+    }
+    const auto unwrapped = UnwrapTowards(q, q_current, limits);
+    if (!unwrapped) continue;
+    const double distance = (*unwrapped - q_current).norm();
+    if (distance < best_distance) {
+      best_distance = distance;
+      best = unwrapped;
+    }
+  }
+  return best;
+}
+
+}  // namespace nasgrasp

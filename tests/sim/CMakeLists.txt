@@ -1,0 +1,2 @@
+nasgrasp_add_test(ur5_kinematics_test SOURCES ur5_kinematics_test.cc LIBS nasgrasp_sim)
+nasgrasp_add_test(urdf_parser_test SOURCES urdf_parser_test.cc LIBS nasgrasp_sim)
