@@ -1,1 +1,10 @@
-
+add_executable(nasgrasp
+  main.cc
+  arg_parsing.cc
+  grasp_command.cc
+  info_command.cc
+)
+target_link_libraries(nasgrasp PRIVATE nasgrasp_sim CLI11::CLI11 nlohmann_json::nlohmann_json
+  assimp::assimp)
+target_compile_options(nasgrasp PRIVATE -Wall -Wextra)
+set_target_properties(nasgrasp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

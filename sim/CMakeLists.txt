@@ -1,11 +1,21 @@
 add_library(nasgrasp_sim
+  grasp_executor.cc
+  grasp_outcome.cc
+  primitive_object.cc
+  robot.cc
   robot_description.cc
+  single_trial.cc
+  source_root.cc
+  trajectory.cc
   triangle_mesh.cc
-  urdf_parser.cc
   ur5_kinematics.cc
+  urdf_parser.cc
+  world.cc
+  world_multibody.cc
 )
 target_include_directories(nasgrasp_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nasgrasp_sim
   PUBLIC Eigen3::Eigen nasgrasp_bullet
   PRIVATE urdfdom::urdfdom_model assimp::assimp)
+target_compile_definitions(nasgrasp_sim PRIVATE NASGRASP_SOURCE_ROOT_DEFAULT="${NASGRASP_SOURCE_ROOT}")
 target_compile_options(nasgrasp_sim PRIVATE -Wall -Wextra)

@@ -45,11 +45,13 @@ Eigen::Isometry3d Ur5Kinematics::DhTransform(int i, double theta) const {
   return A;
 }
 
-Eigen::Isometry3d Ur5Kinematics::Forward(const JointVector& q) const {
+Eigen::Isometry3d Ur5Kinematics::FramePose(const JointVector& q, int k) const {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  for (int i = 0; i < 6; ++i) X = X * DhTransform(i, q[i]);
+  for (int i = 0; i < k; ++i) X = X * DhTransform(i, q[i]);
   return X;
 }
+
+Eigen::Isometry3d Ur5Kinematics::Forward(const JointVector& q) const { return FramePose(q, 6); }
 
 std::vector<JointVector> Ur5Kinematics::InverseAll(const Eigen::Isometry3d& X_BF) const {
   std::vector<JointVector> solutions;

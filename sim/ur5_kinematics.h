@@ -32,6 +32,9 @@ class Ur5Kinematics {
   /// Pose of the flange in the base frame, X_BF, for joint angles q [rad].
   Eigen::Isometry3d Forward(const JointVector& q) const;
 
+  /// Pose of DH frame k (0 = base, 6 = flange) in the base frame; frame 2 sits on the elbow axis.
+  Eigen::Isometry3d FramePose(const JointVector& q, int k) const;
+
   /// Every analytic solution (up to 8) for the flange pose X_BF, each angle in (-pi, pi].
   /// Solutions are verified by forward kinematics; an empty list means unreachable.
   std::vector<JointVector> InverseAll(const Eigen::Isometry3d& X_BF) const;

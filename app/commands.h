@@ -1,0 +1,15 @@
+#pragma once
+// The `nasgrasp` subcommands. Each Register* adds one subcommand to the CLI11 app; the callback it
+// installs runs the command and sets the process exit code.
+
+#include <CLI/CLI.hpp>
+
+namespace nasgrasp::app {
+
+/// Exit code of the subcommand that ran (0 = fine, 1 = a check failed, 2 = bad input).
+int& ExitCode();
+
+void RegisterInfoCommand(CLI::App* app);
+void RegisterGraspCommand(CLI::App* app);
+
+}  // namespace nasgrasp::app

@@ -1,0 +1,23 @@
+// nasgrasp: NAS grasp detection and simulated UR5 grasp trials.
+
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "app/commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"nasgrasp: NAS grasp detection and simulated UR5 grasp trials"};
+  app.require_subcommand(1);
+  nasgrasp::app::RegisterInfoCommand(&app);
+  nasgrasp::app::RegisterGraspCommand(&app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "nasgrasp: error: " << e.what() << "\n";
+    return 2;
+  }
+  return nasgrasp::app::ExitCode();
+}

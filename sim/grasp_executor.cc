@@ -1,0 +1,322 @@
+#include "sim/grasp_executor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "sim/trajectory.h"
+
+namespace nasgrasp {
+namespace {
+
+// Ends the sequence early with a recorded failure.
+struct Abort {
+  FailureReason reason;
+  std::string detail;
+};
+
+double WrapHalfTurn(double yaw) {
+  // The gripper is symmetric: yaw and yaw + pi are the same grasp. Map into (-pi/2, pi/2].
+  yaw = std::remainder(yaw, M_PI);
+  return yaw <= -M_PI / 2 ? yaw + M_PI : yaw;
+}
+
+std::string Fmt(double value, int decimals = 3) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.*f", decimals, value);
+  return buffer;
+}
+
+class Sequence {
+ public:
+  Sequence(World* world, Robot* robot, const GraspTarget& target, const GraspCommand& command,
+           const GraspSequenceConfig& config, const StepObserver& observer)
+      : world_(world),
+        robot_(robot),
+        target_(target),
+        command_(command),
+        config_(config),
+        observer_(observer) {}
+
+  GraspResult Run() {
+    GraspResult result;
+    const double t0 = world_->time_s();
+    z_rest_ = target_.p_WO().z();
+    try {
+      RunPhases();
+      result.success = true;
+      result.detail = "lifted " + Fmt(Rise()) + " m and held for " + Fmt(config_.hold_time_s, 2) +
+                      " s";
+    } catch (const Abort& abort) {
+      result.success = false;
+      result.reason = abort.reason;
+      result.detail = abort.detail;
+    }
+    result.lift_height_m = unstable_ ? 0.0 : Rise();
+    result.max_grip_force_n = max_grip_force_n_;
+    result.sim_time_s = world_->time_s() - t0;
+    result.final_opening_m = unstable_ ? 0.0 : robot_->Opening();
+    result.steps = steps_;
+    return result;
+  }
+
+ private:
+  enum class Phase { kApproach, kClose, kCarry };
+
+  double Rise() const { return target_.p_WO().z() - z_rest_; }
+
+  Eigen::Isometry3d FlangeFor(const Eigen::Isometry3d& X_WT) const {
+    return X_WT * robot_->X_FT().inverse();
+  }
+
+  JointVector SolveNear(const Eigen::Isometry3d& X_WT, const JointVector& q_near,
+                        const std::string& what) const {
+    const auto q = robot_->kinematics().InverseClosest(FlangeFor(X_WT), q_near, robot_->limits());
+    if (!q) {
+      const Eigen::Vector3d p = X_WT.translation();
+      throw Abort{FailureReason::kUnreachable, what + " (" + Fmt(p.x()) + ", " + Fmt(p.y()) +
+                                                   ", " + Fmt(p.z()) +
+                                                   ") m has no IK solution within joint limits"};
+    }
+    return *q;
+  }
+
+  // Follows a straight TCP line by IK at `spacing` and checks it never needs a jump.
+  void CheckLine(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to, JointVector q,
+                 const std::string& what) const {
+    const double length = (to.translation() - from.translation()).norm();
+    const int samples = std::max(2, static_cast<int>(std::ceil(length / config_.path_check_step_m)));
+    CartesianLine line(from, to, 1.0, 0.0);
+    for (int k = 0; k <= samples; ++k) {
+      const double t = line.duration_s() * k / samples;
+      const JointVector next = SolveNear(line.X_WT(t), q, what);
+      if ((next - q).cwiseAbs().maxCoeff() > 0.5) {
+        throw Abort{FailureReason::kUnreachable, what + " passes a singularity (joint jump)"};
+      }
+      q = next;
+    }
+  }
+
+  void StepOnce(Phase phase) {
+    robot_->CommandGripper(gripper_speed_, robot_->config().gripper.force_limit_n);
+    if (auto problem = world_->Step()) {
+      unstable_ = true;
+      throw Abort{FailureReason::kUnstable, "simulation unstable: " + *problem};
+    }
+    ++steps_;
+    if (observer_) {
+      observer_(phase == Phase::kApproach ? "approach" : phase == Phase::kClose ? "close" : "carry");
+    }
+    MeasureContacts(phase);
+    if (phase != Phase::kApproach && target_.damage_check) {
+      if (auto damage = target_.damage_check()) throw Abort{FailureReason::kDamaged, *damage};
+    }
+  }
+
+  bool IsTarget(const btCollisionObject* body) const {
+    return std::find(target_.colliders.begin(), target_.colliders.end(), body) !=
+           target_.colliders.end();
+  }
+
+  void MeasureContacts(Phase phase) {
+    const auto& fingers = robot_->fingers();
+    const auto& others = robot_->non_fingers();
+    const btCollisionObject* table = world_->table();
+    double pad_force[2] = {0.0, 0.0};
+    std::string collision;
+    world_->ForEachContact([&](const btCollisionObject* a, const btCollisionObject* b,
+                               double force, double) {
+      for (int side = 0; side < 2; ++side) {
+        const btCollisionObject* robot_part = side == 0 ? a : b;
+        const btCollisionObject* other = side == 0 ? b : a;
+        const auto finger = std::find(fingers.begin(), fingers.end(), robot_part);
+        const bool is_finger = finger != fingers.end();
+        const bool is_body = std::find(others.begin(), others.end(), robot_part) != others.end();
+        if (!is_finger && !is_body) continue;
+        if (is_finger && IsTarget(other)) pad_force[finger - fingers.begin()] += force;
+        if (phase != Phase::kApproach || force <= config_.collision_force_n) continue;
+        const std::string part = is_finger ? "a finger" : "the arm or gripper body";
+        if (other == table) collision = part + " hit the table (" + Fmt(force, 1) + " N)";
+        if (IsTarget(other)) collision = part + " pushed the object (" + Fmt(force, 1) + " N)";
+      }
+    });
+    fingers_on_object_ = pad_force[0] > 0.0 && pad_force[1] > 0.0;
+    if (phase != Phase::kApproach) {
+      max_grip_force_n_ = std::max(max_grip_force_n_, 0.5 * (pad_force[0] + pad_force[1]));
+    }
+    if (!collision.empty()) throw Abort{FailureReason::kCollision, collision};
+  }
+
+  void FollowJointMove(const JointVector& q_goal, Phase phase) {
+    const JointMove move(q_ref_, q_goal, robot_->velocity_limits(), config_.joint_speed_fraction,
+                         0.2);
+    const double dt = world_->time_step_s();
+    const int n = static_cast<int>(std::ceil(move.duration_s() / dt));
+    for (int k = 1; k <= n; ++k) {
+      robot_->CommandArm(move.q(k * dt), move.qd(k * dt));
+      StepOnce(phase);
+    }
+    q_ref_ = q_goal;
+  }
+
+  void FollowLine(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to, double speed,
+                  Phase phase) {
+    const CartesianLine line(from, to, speed, 0.2);
+    const double dt = world_->time_step_s();
+    const int n = static_cast<int>(std::ceil(line.duration_s() / dt));
+    for (int k = 1; k <= n; ++k) {
+      const Eigen::Isometry3d X_ref = line.X_WT(k * dt);
+      const JointVector q = SolveNear(X_ref, q_ref_, "straight-line point");
+      robot_->CommandArm(q, (q - q_ref_) / dt);
+      q_ref_ = q;
+      StepOnce(phase);
+      const double error = (robot_->X_WT().translation() - X_ref.translation()).norm();
+      if (phase == Phase::kApproach && error > config_.tracking_error_m) {
+        throw Abort{FailureReason::kCollision,
+                    "the descent was blocked (TCP " + Fmt(error) + " m off its path)"};
+      }
+    }
+  }
+
+  void Hold(const Eigen::Isometry3d& X_WT, double duration) {
+    const double dt = world_->time_step_s();
+    const int n = static_cast<int>(std::ceil(duration / dt));
+    const double w = 2.0 * M_PI * config_.shake_frequency_hz;
+    for (int k = 1; k <= n; ++k) {
+      Eigen::Isometry3d X_ref = X_WT;
+      X_ref.translation().x() += config_.shake_amplitude_m * std::sin(w * k * dt);
+      const JointVector q = SolveNear(X_ref, q_ref_, "hold pose");
+      robot_->CommandArm(q, (q - q_ref_) / dt);
+      q_ref_ = q;
+      StepOnce(Phase::kCarry);
+      if (Rise() < config_.success_lift_fraction * config_.lift_height_m) {
+        throw Abort{FailureReason::kDropped, "lost the object after " + Fmt(k * dt, 2) +
+                                                 " s of holding (rise " + Fmt(Rise()) + " m)"};
+      }
+    }
+  }
+
+  void Wait(double duration, Phase phase) {
+    const double dt = world_->time_step_s();
+    const int n = static_cast<int>(std::ceil(duration / dt));
+    for (int k = 0; k < n; ++k) {
+      robot_->CommandArm(q_ref_, JointVector::Zero());
+      StepOnce(phase);
+    }
+  }
+
+  void Close() {
+    const auto& g = robot_->config().gripper;
+    gripper_speed_ = -g.close_speed_mps;
+    const double dt = world_->time_step_s();
+    const int n = static_cast<int>(std::ceil(config_.close_timeout_s / dt));
+    int slow = 0;
+    for (int k = 1; k <= n; ++k) {
+      robot_->CommandArm(q_ref_, JointVector::Zero());
+      StepOnce(Phase::kClose);
+      if (robot_->Opening() < 0.0005) break;  // fully closed
+      slow = (k * dt > 0.05 && robot_->OpeningRate() > -g.stall_speed_mps) ? slow + 1 : 0;
+      if (slow >= g.stall_steps) break;
+    }
+    if (robot_->Opening() < config_.missed_opening_m || !fingers_on_object_) {
+      throw Abort{FailureReason::kMissed, "the fingers closed to " + Fmt(robot_->Opening()) +
+                                              " m without holding the object"};
+    }
+  }
+
+  void RunPhases() {
+    const Eigen::Vector3d p = command_.p_WT;
+    const double yaw = WrapHalfTurn(command_.yaw);
+    const Eigen::Vector3d up(0.0, 0.0, config_.approach_height_m);
+    const Eigen::Isometry3d X_above = TopDownPose(p + up, 0.0);
+    const Eigen::Isometry3d X_pre = TopDownPose(p + up, yaw);
+    const Eigen::Isometry3d X_grasp = TopDownPose(p, yaw);
+    const Eigen::Isometry3d X_lift =
+        TopDownPose(p + Eigen::Vector3d(0, 0, config_.lift_height_m), yaw);
+
+    // Plan everything before moving: an unreachable grasp never starts.
+    q_ref_ = robot_->ArmPositions();
+    const JointVector q_above = SolveNear(X_above, q_ref_, "pre-grasp point");
+    const JointVector q_pre = SolveNear(X_pre, q_above, "pre-grasp pose");
+    const JointVector q_grasp = SolveNear(X_grasp, q_pre, "grasp pose");
+    CheckLine(X_pre, X_grasp, q_pre, "descent");
+    CheckLine(X_grasp, X_lift, q_grasp, "lift");
+
+    const auto& g = robot_->config().gripper;
+    gripper_speed_ = g.open_speed_mps;
+    FollowJointMove(q_above, Phase::kApproach);
+    FollowJointMove(q_pre, Phase::kApproach);
+    if (config_.preshape_to_width) {
+      const double target = std::min(0.085, command_.width_m + config_.preshape_margin_m);
+      gripper_speed_ = -g.close_speed_mps;
+      const double dt = world_->time_step_s();
+      for (int k = 0; k < static_cast<int>(1.0 / dt) && robot_->Opening() > target; ++k) {
+        robot_->CommandArm(q_ref_, JointVector::Zero());
+        StepOnce(Phase::kApproach);
+      }
+      gripper_speed_ = 0.0;
+    }
+    FollowLine(X_pre, X_grasp, config_.approach_speed_mps, Phase::kApproach);
+    Wait(config_.settle_time_s, Phase::kApproach);
+    Close();
+    FollowLine(X_grasp, X_lift, config_.lift_speed_mps, Phase::kCarry);
+    if (Rise() < config_.success_lift_fraction * config_.lift_height_m) {
+      throw Abort{FailureReason::kSlipped,
+                  "the object rose only " + Fmt(Rise()) + " m while the gripper lifted " +
+                      Fmt(config_.lift_height_m) + " m"};
+    }
+    Hold(X_lift, config_.hold_time_s);
+    if (!fingers_on_object_) {
+      throw Abort{FailureReason::kDropped, "the object is no longer between the fingers"};
+    }
+  }
+
+  World* world_;
+  Robot* robot_;
+  const GraspTarget& target_;
+  const GraspCommand& command_;
+  const GraspSequenceConfig& config_;
+  const StepObserver& observer_;
+  JointVector q_ref_ = JointVector::Zero();
+  double gripper_speed_ = 0.0;
+  double z_rest_ = 0.0;
+  double max_grip_force_n_ = 0.0;
+  bool fingers_on_object_ = false;
+  bool unstable_ = false;
+  int steps_ = 0;
+};
+
+}  // namespace
+
+GraspResult ExecuteGrasp(World* world, Robot* robot, const GraspTarget& target,
+                         const GraspCommand& command, const GraspSequenceConfig& config,
+                         const StepObserver& observer) {
+  if (!command.p_WT.allFinite() || !std::isfinite(command.yaw) || !std::isfinite(command.width_m)) {
+    throw std::invalid_argument("grasp command has a non-finite value");
+  }
+  if (command.width_m < 0.0) throw std::invalid_argument("grasp width must be >= 0 m");
+  return Sequence(world, robot, target, command, config, observer).Run();
+}
+
+JointVector HomeConfiguration(const GraspSequenceConfig& config, const Ur5Kinematics& kinematics,
+                              const Eigen::Isometry3d& X_FT) {
+  // Elbow up: of all solutions, the one with the highest elbow keeps the arm clear of the table
+  // and the objects; among equally high ones, the one closest to a zero base rotation.
+  const Eigen::Isometry3d X_WF = TopDownPose(config.home_p_WT, 0.0) * X_FT.inverse();
+  const auto solutions = kinematics.InverseAll(X_WF);
+  if (solutions.empty()) throw std::runtime_error("the home TCP position is unreachable");
+  const JointVector* best = nullptr;
+  double best_height = -1e9;
+  for (const auto& q : solutions) {
+    const double height = kinematics.FramePose(q, 2).translation().z();
+    const bool higher = height > best_height + 1e-3;
+    const bool as_high = std::abs(height - best_height) <= 1e-3;
+    if (higher || (as_high && q.norm() < best->norm())) {
+      best = &q;
+      best_height = std::max(best_height, height);
+    }
+  }
+  return *best;
+}
+
+}  // namespace nasgrasp

@@ -1,0 +1,80 @@
+#pragma once
+// The paper's grasp sequence for a top-down grasp: move 25 cm above the grasp point with the
+// gripper fully open, turn to the grasp yaw, descend in a straight line, close at the force
+// limit until the fingers stall, lift, hold. Every motion goes through the arm's joint motors.
+
+#include <Eigen/Geometry>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sim/grasp_outcome.h"
+#include "sim/robot.h"
+#include "sim/world.h"
+
+namespace nasgrasp {
+
+/// A top-down grasp in W: the TCP (midway between the pads) at p_WT, the pads' closing direction
+/// at `yaw` [rad] from X of W, and the opening the detector asked for [m].
+struct GraspCommand {
+  Eigen::Vector3d p_WT = Eigen::Vector3d::Zero();
+  double yaw = 0.0;
+  double width_m = 0.085;
+};
+
+/// Every constant of the sequence [SI units].
+struct GraspSequenceConfig {
+  Eigen::Vector3d home_p_WT{0.40, 0.0, 0.45};  ///< TCP before the trial (pointing down, yaw 0)
+  double approach_height_m = 0.25;   ///< pre-grasp height above the grasp point
+  double joint_speed_fraction = 0.6; ///< of the joint velocity limits for free moves
+  double approach_speed_mps = 0.5;   ///< peak TCP speed of the descent
+  double lift_height_m = 0.20;
+  double lift_speed_mps = 0.4;
+  double hold_time_s = 1.0;
+  double settle_time_s = 0.1;        ///< pause after arriving at the grasp pose
+  double close_timeout_s = 1.5;
+  bool preshape_to_width = false;    ///< open only to width + preshape_margin_m (paper: fully)
+  double preshape_margin_m = 0.02;
+  double collision_force_n = 15.0;   ///< contact force before closing that counts as a collision
+  double tracking_error_m = 0.02;    ///< TCP further than this from its reference: blocked
+  double success_lift_fraction = 0.5;  ///< the object must rise this fraction of lift_height_m
+  double missed_opening_m = 0.002;   ///< an opening below this after closing holds nothing
+  double shake_amplitude_m = 0.0;    ///< optional shake during the hold (0 = none)
+  double shake_frequency_hz = 2.0;
+  double path_check_step_m = 0.01;   ///< spacing of IK checks along straight lines
+};
+
+/// What the grasp is aimed at: its colliders and a reference point (e.g. its centre of mass).
+struct GraspTarget {
+  std::vector<const btCollisionObject*> colliders;
+  std::function<Eigen::Vector3d()> p_WO;
+  /// Optional: a damage check run every step after closing; returns a reason when damaged.
+  std::function<std::optional<std::string>()> damage_check;
+};
+
+struct GraspResult {
+  bool success = false;
+  FailureReason reason = FailureReason::kNone;
+  std::string detail;               ///< a sentence for people: what happened
+  double lift_height_m = 0.0;       ///< object rise at the end, relative to its rest height
+  double max_grip_force_n = 0.0;    ///< peak of the mean pad contact normal force
+  double sim_time_s = 0.0;          ///< simulated time of the whole sequence
+  double final_opening_m = 0.0;
+  int steps = 0;
+};
+
+/// Called after every physics step with the phase name ("approach", "close", "carry").
+using StepObserver = std::function<void(const char* phase)>;
+
+/// Runs the sequence in `world` with `robot`, starting wherever the arm is. Never throws on a
+/// physical failure: those are results. @throws std::invalid_argument for a non-finite command.
+GraspResult ExecuteGrasp(World* world, Robot* robot, const GraspTarget& target,
+                         const GraspCommand& command, const GraspSequenceConfig& config,
+                         const StepObserver& observer = {});
+
+/// The arm configuration with the TCP at config.home_p_WT pointing down.
+/// @throws std::runtime_error when the home pose is unreachable.
+JointVector HomeConfiguration(const GraspSequenceConfig& config, const Ur5Kinematics& kinematics,
+                              const Eigen::Isometry3d& X_FT);
+
+}  // namespace nasgrasp

@@ -1,0 +1,114 @@
+#pragma once
+// The UR5 with the parallel gripper on its flange, as simulated: joint motors for the arm (within
+// the UR5's torque and velocity limits), one actuator for the gripper, and the kinematic model.
+// Frames: W world, B robot base (= W here), F flange (tool0), T tool centre point between the pads.
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/robot_description.h"
+#include "sim/ur5_kinematics.h"
+#include "sim/world.h"
+
+class btMultiBodyJointMotor;
+
+namespace nasgrasp {
+
+/// Gains of the arm's joint motors (Bullet's velocity-level PD motor).
+struct ArmControlConfig {
+  double position_gain = 0.3;  ///< fraction of the position error corrected per step, (0, 1]
+  double velocity_gain = 1.0;  ///< weight of the velocity error, (0, 1]
+};
+
+struct GripperConfig {
+  double force_limit_n = 40.0;       ///< grip force per pad [N], (0, 250]
+  double close_speed_mps = 0.08;     ///< finger speed while closing [m/s], (0, 0.15]
+  double open_speed_mps = 0.1;       ///< finger speed while opening [m/s], (0, 0.15]
+  double pad_friction = 1.0;         ///< Coulomb friction of the finger pads
+  double pad_spinning_friction = 0.01;  ///< keeps round objects from twisting out [m]
+  double stall_speed_mps = 0.002;    ///< a finger slower than this has stalled [m/s]
+  int stall_steps = 12;              ///< consecutive slow steps that count as a stall
+};
+
+struct RobotConfig {
+  std::string ur5_urdf;     ///< empty = robots/ur5/ur5.urdf of the source tree
+  std::string gripper_urdf; ///< empty = robots/gripper/parallel_gripper.urdf
+  std::string tcp_link = "tcp";
+  std::string left_finger_joint = "left_finger_joint";
+  std::string right_finger_joint = "right_finger_joint";
+  double link_friction = 0.5;
+  ArmControlConfig arm;
+  GripperConfig gripper;
+};
+
+/// The UR5 + gripper description: both URDFs parsed (once per process and path) and the gripper
+/// attached to tool0. @throws std::runtime_error from the parser.
+std::shared_ptr<const RobotDescription> LoadUr5WithGripper(const RobotConfig& config);
+
+/// Names of the UR5's six arm joints, base to wrist.
+const std::vector<std::string>& Ur5JointNames();
+
+class Robot {
+ public:
+  /// Adds the robot to `world` with its base at the origin of W and the arm at q_initial.
+  Robot(World* world, const RobotConfig& config, const JointVector& q_initial);
+  ~Robot();
+
+  /// Puts the arm at q at rest and holds it there. For setting up a trial only: it teleports.
+  void ResetArm(const JointVector& q);
+
+  JointVector ArmPositions() const;
+  JointVector ArmVelocities() const;
+  /// Sets the arm motors' targets for the next step: positions [rad] and velocities [rad/s].
+  void CommandArm(const JointVector& q_ref, const JointVector& qd_ref);
+  /// Drives the gripper actuator: positive speed opens [m/s per finger]. The actuator force is
+  /// limited so each pad pushes with at most `force_limit_n`.
+  void CommandGripper(double speed_mps, double force_limit_n);
+
+  /// Distance between the pads [m], 0 .. 0.085.
+  double Opening() const;
+  /// Rate of change of the opening [m/s].
+  double OpeningRate() const;
+  /// Left minus right finger position [m]: 0 when the fingers move symmetrically.
+  double FingerAsymmetry() const;
+
+  Eigen::Isometry3d X_WF() const;  ///< flange pose from the simulation state
+  Eigen::Isometry3d X_WT() const;  ///< TCP pose from the simulation state
+  const Eigen::Isometry3d& X_FT() const { return X_FT_; }
+
+  const Ur5Kinematics& kinematics() const { return kinematics_; }
+  const JointLimits& limits() const { return limits_; }
+  const JointVector& velocity_limits() const { return velocity_limits_; }
+  const JointVector& effort_limits() const { return effort_limits_; }
+  const RobotConfig& config() const { return config_; }
+
+  const std::vector<const btCollisionObject*>& fingers() const { return fingers_; }
+  /// Every collider that is not a finger: arm links and the gripper body.
+  const std::vector<const btCollisionObject*>& non_fingers() const { return non_fingers_; }
+  const MultiBodyHandle& handle() const { return *handle_; }
+
+ private:
+  Eigen::Isometry3d LinkPose(const MultiBodyHandle::LinkFrame& frame) const;
+
+  World* world_;
+  RobotConfig config_;
+  MultiBodyHandle* handle_ = nullptr;
+  Ur5Kinematics kinematics_;
+  JointLimits limits_;
+  JointVector velocity_limits_;
+  JointVector effort_limits_;
+  int arm_links_[6] = {};
+  int left_link_ = -1;
+  int right_link_ = -1;
+  MultiBodyHandle::LinkFrame flange_frame_;
+  MultiBodyHandle::LinkFrame tcp_frame_;
+  Eigen::Isometry3d X_FT_ = Eigen::Isometry3d::Identity();
+  std::vector<std::unique_ptr<btMultiBodyJointMotor>> arm_motors_;
+  std::unique_ptr<btMultiBodyJointMotor> gripper_motor_;
+  std::vector<const btCollisionObject*> fingers_;
+  std::vector<const btCollisionObject*> non_fingers_;
+};
+
+}  // namespace nasgrasp

@@ -1,0 +1,42 @@
+#pragma once
+// One grasp trial from scratch: a fresh world, the robot at home, one primitive object settled on
+// the table, then the grasp sequence. A fresh world per trial keeps trials reproducible.
+
+#include <cstdint>
+
+#include "sim/grasp_executor.h"
+#include "sim/primitive_object.h"
+#include "sim/robot.h"
+#include "sim/world.h"
+
+namespace nasgrasp {
+
+struct TrialConfig {
+  WorldConfig world;
+  RobotConfig robot;
+  GraspSequenceConfig sequence;
+  double settle_time_s = 0.2;  ///< the object rests this long before the robot moves
+};
+
+/// Where the object goes: (x, y) [m] and yaw [rad], plus optional Gaussian placement noise drawn
+/// from `seed` (standard deviations in m and rad; 0 = exactly where asked).
+struct ObjectPlacement {
+  double x = 0.5, y = 0.0, yaw = 0.0;
+  double noise_xy_m = 0.0;
+  double noise_yaw_rad = 0.0;
+  std::uint64_t seed = 0;
+};
+
+struct TrialResult {
+  GraspResult grasp;
+  Eigen::Vector3d p_WO_rest = Eigen::Vector3d::Zero();  ///< object position after settling
+  double object_yaw_rest = 0.0;
+  Eigen::Vector3d p_WO_final = Eigen::Vector3d::Zero();  ///< object position at the end
+  double object_tilt_final_rad = 0.0;  ///< angle between the object's Z and W's Z at the end
+};
+
+/// @throws std::invalid_argument / std::runtime_error for bad settings or robot files.
+TrialResult RunPrimitiveTrial(const TrialConfig& config, const PrimitiveObjectSpec& object,
+                              const ObjectPlacement& placement, const GraspCommand& command);
+
+}  // namespace nasgrasp

@@ -1,0 +1,287 @@
+#include "sim/world.h"
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <BulletSoftBody/btDeformableBodySolver.h>
+#include <BulletSoftBody/btDeformableMultiBodyConstraintSolver.h>
+#include <BulletSoftBody/btDeformableMultiBodyDynamicsWorld.h>
+#include <BulletSoftBody/btSoftBodyRigidBodyCollisionConfiguration.h>
+#include <btBulletDynamicsCommon.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "sim/bullet_conversions.h"
+#include "sim/world_internal.h"
+
+namespace nasgrasp {
+
+using internal::ToBt;
+using internal::ToEigen;
+
+int MultiBodyHandle::LinkIndexOfJoint(const std::string& joint_name) const {
+  for (std::size_t i = 0; i < joint_names.size(); ++i) {
+    if (joint_names[i] == joint_name) return static_cast<int>(i);
+  }
+  return -2;
+}
+
+const MultiBodyHandle::LinkFrame* MultiBodyHandle::FindLinkFrame(
+    const std::string& link_name) const {
+  for (const auto& [name, frame] : link_frames) {
+    if (name == link_name) return &frame;
+  }
+  return nullptr;
+}
+
+World::World(const WorldConfig& config) : config_(config), impl_(std::make_unique<Impl>()) {
+  if (!(config.time_step_s > 0.0 && config.time_step_s <= 0.01)) {
+    throw std::invalid_argument("WorldConfig.time_step_s must be in (0, 0.01] s");
+  }
+  if (config.solver_iterations < 1) {
+    throw std::invalid_argument("WorldConfig.solver_iterations must be >= 1");
+  }
+  impl_->collision_config = std::make_unique<btSoftBodyRigidBodyCollisionConfiguration>();
+  impl_->dispatcher = std::make_unique<btCollisionDispatcher>(impl_->collision_config.get());
+  impl_->broadphase = std::make_unique<btDbvtBroadphase>();
+  impl_->deformable_solver = std::make_unique<btDeformableBodySolver>();
+  impl_->solver = std::make_unique<btDeformableMultiBodyConstraintSolver>();
+  impl_->solver->setDeformableSolver(impl_->deformable_solver.get());
+  world_ = std::make_unique<btDeformableMultiBodyDynamicsWorld>(
+      impl_->dispatcher.get(), impl_->broadphase.get(), impl_->solver.get(),
+      impl_->collision_config.get(), impl_->deformable_solver.get());
+  const btVector3 gravity(0, 0, static_cast<btScalar>(-config.gravity_mps2));
+  world_->setGravity(gravity);
+  // The soft-body world info defaults to Y up.
+  world_->getWorldInfo().m_gravity = gravity;
+  world_->getWorldInfo().m_sparsesdf.Initialize();
+  world_->getSolverInfo().m_numIterations = config.solver_iterations;
+  // Stop iterating once the constraint residual is this small (pybullet's default).
+  world_->getSolverInfo().m_leastSquaresResidualThreshold =
+      static_cast<btScalar>(config.solver_residual_threshold);
+  world_->getSolverInfo().m_timeStep = static_cast<btScalar>(config.time_step_s);
+  // Reproducible runs: contact pairs in a fixed order.
+  world_->getDispatchInfo().m_deterministicOverlappingPairs = true;
+
+  ShapeDesc slab;
+  slab.kind = ShapeDesc::Kind::kBox;
+  slab.box_size = config.table_size_m;
+  slab.rgba = Eigen::Vector4f(0.55f, 0.42f, 0.30f, 1.0f);
+  Eigen::Isometry3d X_WT = Eigen::Isometry3d::Identity();
+  X_WT.translation() = Eigen::Vector3d(config.table_center_xy_m.x(), config.table_center_xy_m.y(),
+                                       -0.5 * config.table_size_m.z());
+  ContactMaterial table_material;
+  table_material.friction = config.table_friction;
+  AddRigidBody("table", {slab}, 0.0, X_WT, table_material);
+}
+
+World::~World() {
+  for (auto& constraint : impl_->multibody_constraints) {
+    world_->removeMultiBodyConstraint(constraint.get());
+  }
+  for (auto& handle : multibodies_) world_->removeMultiBody(handle->multibody);
+  for (auto& collider : impl_->colliders) world_->removeCollisionObject(collider.get());
+  for (auto& body : impl_->rigid_bodies) world_->removeRigidBody(body.get());
+  world_.reset();
+}
+
+btCollisionShape* World::MakeShape(const std::vector<ShapeDesc>& shapes,
+                                   const Eigen::Isometry3d& X_FrameCompound) {
+  auto make_one = [&](const ShapeDesc& shape) -> btCollisionShape* {
+    std::unique_ptr<btCollisionShape> out;
+    switch (shape.kind) {
+      case ShapeDesc::Kind::kBox:
+        out = std::make_unique<btBoxShape>(ToBt(0.5 * shape.box_size));
+        break;
+      case ShapeDesc::Kind::kCylinder:
+        out = std::make_unique<btCylinderShapeZ>(
+            ToBt(Eigen::Vector3d(shape.radius, shape.radius, 0.5 * shape.length)));
+        break;
+      case ShapeDesc::Kind::kSphere:
+        out = std::make_unique<btSphereShape>(static_cast<btScalar>(shape.radius));
+        break;
+      case ShapeDesc::Kind::kMesh: {
+        if (!shape.mesh) throw std::logic_error("ShapeDesc kMesh without a loaded mesh");
+        auto hull = std::make_unique<btConvexHullShape>();
+        for (const auto& v : shape.mesh->vertices) {
+          hull->addPoint(btVector3(v.x(), v.y(), v.z()), false);
+        }
+        hull->recalcLocalAabb();
+        hull->optimizeConvexHull();
+        hull->initializePolyhedralFeatures();
+        out = std::move(hull);
+        break;
+      }
+    }
+    out->setMargin(static_cast<btScalar>(config_.collision_margin_m));
+    btCollisionShape* raw = out.get();
+    impl_->shapes.push_back(std::move(out));
+    return raw;
+  };
+  const Eigen::Isometry3d X_CompoundFrame = X_FrameCompound.inverse();
+  if (shapes.size() == 1 && (X_CompoundFrame * shapes[0].X_LS).isApprox(
+                                Eigen::Isometry3d::Identity(), 1e-12)) {
+    return make_one(shapes[0]);
+  }
+  auto compound = std::make_unique<btCompoundShape>();
+  for (const auto& shape : shapes) {
+    compound->addChildShape(ToBt(X_CompoundFrame * shape.X_LS), make_one(shape));
+  }
+  btCollisionShape* raw = compound.get();
+  impl_->shapes.push_back(std::move(compound));
+  return raw;
+}
+
+int World::AddRigidBody(const std::string& name, const std::vector<ShapeDesc>& shapes,
+                        double mass_kg, const Eigen::Isometry3d& X_WO,
+                        const ContactMaterial& material) {
+  if (shapes.empty()) throw std::invalid_argument("rigid body '" + name + "' has no shapes");
+  btCollisionShape* shape = MakeShape(shapes, Eigen::Isometry3d::Identity());
+  btVector3 inertia(0, 0, 0);
+  if (mass_kg > 0.0) shape->calculateLocalInertia(static_cast<btScalar>(mass_kg), inertia);
+  btRigidBody::btRigidBodyConstructionInfo info(static_cast<btScalar>(mass_kg), nullptr, shape,
+                                                inertia);
+  info.m_startWorldTransform = ToBt(X_WO);
+  info.m_friction = static_cast<btScalar>(material.friction);
+  info.m_rollingFriction = static_cast<btScalar>(material.rolling_friction);
+  info.m_spinningFriction = static_cast<btScalar>(material.spinning_friction);
+  info.m_restitution = static_cast<btScalar>(material.restitution);
+  auto body = std::make_unique<btRigidBody>(info);
+  body->setActivationState(DISABLE_DEACTIVATION);
+  world_->addRigidBody(body.get());
+  const int id = static_cast<int>(bodies_.size()) + 1;
+  body->setUserIndex(id);
+  bodies_.push_back(BodyInfo{id, name, shapes, body.get()});
+  impl_->rigid_body_ids.push_back(id);
+  impl_->rigid_bodies.push_back(std::move(body));
+  return id;
+}
+
+btRigidBody* World::FindRigidBody(int id) const {
+  for (std::size_t i = 0; i < impl_->rigid_body_ids.size(); ++i) {
+    if (impl_->rigid_body_ids[i] == id) return impl_->rigid_bodies[i].get();
+  }
+  throw std::out_of_range("no rigid body with id " + std::to_string(id));
+}
+
+Eigen::Isometry3d World::RigidBodyPose(int id) const {
+  return ToEigen(FindRigidBody(id)->getWorldTransform());
+}
+
+Eigen::Vector3d World::RigidBodyLinearVelocity(int id) const {
+  return ToEigen(FindRigidBody(id)->getLinearVelocity());
+}
+
+void World::SetRigidBodyPose(int id, const Eigen::Isometry3d& X_WO) {
+  btRigidBody* body = FindRigidBody(id);
+  body->setWorldTransform(ToBt(X_WO));
+  body->setLinearVelocity(btVector3(0, 0, 0));
+  body->setAngularVelocity(btVector3(0, 0, 0));
+}
+
+const btCollisionObject* World::RigidBodyCollisionObject(int id) const {
+  return FindRigidBody(id);
+}
+
+const BodyInfo* World::FindBody(int id) const {
+  for (const auto& body : bodies_) {
+    if (body.id == id) return &body;
+  }
+  return nullptr;
+}
+
+const btCollisionObject* World::table() const { return bodies_.front().collision_object; }
+
+std::optional<std::string> World::Step() {
+  world_->stepSimulation(static_cast<btScalar>(config_.time_step_s), 0,
+                         static_cast<btScalar>(config_.time_step_s));
+  time_s_ += config_.time_step_s;
+  const double limit = config_.max_body_speed_mps;
+  for (const auto& handle : multibodies_) {
+    const btMultiBody* mb = handle->multibody;
+    const double base_speed = mb->getBaseVel().length();
+    if (!std::isfinite(base_speed) || base_speed > limit) {
+      return "multibody base speed " + std::to_string(base_speed) + " m/s";
+    }
+    for (int i = 0; i < mb->getNumLinks(); ++i) {
+      if (mb->getLink(i).m_dofCount == 0) continue;
+      const double q = mb->getJointPos(i);
+      const double qd = mb->getJointVel(i);
+      if (!std::isfinite(q) || !std::isfinite(qd) || std::abs(qd) > limit) {
+        return "joint '" + handle->joint_names[i] + "' position " + std::to_string(q) +
+               ", velocity " + std::to_string(qd);
+      }
+    }
+  }
+  for (std::size_t i = 0; i < impl_->rigid_bodies.size(); ++i) {
+    const btRigidBody& body = *impl_->rigid_bodies[i];
+    const double speed = body.getLinearVelocity().length();
+    const double spin = body.getAngularVelocity().length();
+    if (!std::isfinite(speed) || !std::isfinite(spin) || !std::isfinite(body.getWorldTransform().getOrigin().length()) ||
+        speed > limit) {
+      return "body '" + FindBody(impl_->rigid_body_ids[i])->name + "' speed " +
+             std::to_string(speed) + " m/s";
+    }
+  }
+  return std::nullopt;
+}
+
+double World::NormalForceBetween(const btCollisionObject* a, const btCollisionObject* b) const {
+  double impulse = 0.0;
+  btDispatcher* dispatcher = world_->getDispatcher();
+  for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+    const bool match = (manifold->getBody0() == a && manifold->getBody1() == b) ||
+                       (manifold->getBody0() == b && manifold->getBody1() == a);
+    if (!match) continue;
+    for (int p = 0; p < manifold->getNumContacts(); ++p) {
+      impulse += manifold->getContactPoint(p).getAppliedImpulse();
+    }
+  }
+  return impulse / config_.time_step_s;
+}
+
+double World::NormalForceWithAny(const btCollisionObject* a,
+                                 const std::vector<const btCollisionObject*>& others) const {
+  double largest = 0.0;
+  for (const btCollisionObject* other : others) {
+    largest = std::max(largest, NormalForceBetween(a, other));
+  }
+  return largest;
+}
+
+void World::ForEachContact(const std::function<void(const btCollisionObject*,
+                                                    const btCollisionObject*, double, double)>& f)
+    const {
+  btDispatcher* dispatcher = world_->getDispatcher();
+  for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+    if (manifold->getNumContacts() == 0) continue;
+    double impulse = 0.0;
+    double closest = std::numeric_limits<double>::infinity();
+    for (int p = 0; p < manifold->getNumContacts(); ++p) {
+      impulse += manifold->getContactPoint(p).getAppliedImpulse();
+      closest = std::min<double>(closest, manifold->getContactPoint(p).getDistance());
+    }
+    f(manifold->getBody0(), manifold->getBody1(), impulse / config_.time_step_s, closest);
+  }
+}
+
+bool World::Touching(const btCollisionObject* a, const btCollisionObject* b,
+                     double distance_m) const {
+  btDispatcher* dispatcher = world_->getDispatcher();
+  for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+    const bool match = (manifold->getBody0() == a && manifold->getBody1() == b) ||
+                       (manifold->getBody0() == b && manifold->getBody1() == a);
+    if (!match) continue;
+    for (int p = 0; p < manifold->getNumContacts(); ++p) {
+      if (manifold->getContactPoint(p).getDistance() < distance_m) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace nasgrasp

@@ -1,0 +1,137 @@
+#pragma once
+// The physics world: Bullet's deformable multibody world with Z up, a fixed time step and a table
+// whose top is the plane z = 0 of the world frame W. Owns every Bullet object it creates.
+
+#include <Eigen/Geometry>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/robot_description.h"
+
+class btCollisionObject;
+class btCollisionShape;
+class btMultiBody;
+class btMultiBodyConstraint;
+class btRigidBody;
+class btDeformableMultiBodyDynamicsWorld;
+
+namespace nasgrasp {
+
+struct WorldConfig {
+  double time_step_s = 1.0 / 240.0;     ///< fixed physics step [s], (0, 0.01]
+  int solver_iterations = 150;          ///< most constraint solver iterations per step, >= 1
+  double solver_residual_threshold = 1e-4;  ///< the solver stops early below this residual
+  double gravity_mps2 = 9.81;           ///< [m/s^2], along -Z of W
+  double collision_margin_m = 0.001;    ///< margin of every convex shape [m]
+  Eigen::Vector3d table_size_m{1.4, 1.2, 0.05};  ///< table slab extents [m]; its top is z = 0
+  Eigen::Vector2d table_center_xy_m{0.4, 0.0};   ///< table centre in W [m]
+  double table_friction = 0.8;
+  double max_body_speed_mps = 50.0;     ///< a body faster than this means the step blew up
+};
+
+/// Surface properties of a body or link.
+struct ContactMaterial {
+  double friction = 0.5;
+  double spinning_friction = 0.0;
+  double rolling_friction = 0.0;
+  double restitution = 0.0;
+};
+
+/// What each rendered or simulated body is called and which collision objects make it up.
+struct BodyInfo {
+  int id = 0;                 ///< instance id, 1 = table; 0 means "nothing"
+  std::string name;           ///< e.g. "table", "ur5/wrist_3_link", "object"
+  std::vector<ShapeDesc> visuals;  ///< in the frame of the collision object below
+  const btCollisionObject* collision_object = nullptr;
+};
+
+/// A multibody built from a RobotDescription. Fixed joints are merged into their parents.
+struct MultiBodyHandle {
+  btMultiBody* multibody = nullptr;
+  std::vector<std::string> joint_names;       ///< by Bullet link index, "" for merged links
+  std::vector<double> joint_lower, joint_upper;  ///< by Bullet link index
+  std::vector<double> joint_effort, joint_velocity;
+  /// Bullet link index (-1 = base) of a description link, and the link frame L in that body's
+  /// Bullet frame (its principal inertial frame).
+  struct LinkFrame {
+    int bullet_link = -1;
+    Eigen::Isometry3d X_BodyL = Eigen::Isometry3d::Identity();
+  };
+  std::vector<std::pair<std::string, LinkFrame>> link_frames;
+  std::vector<const btCollisionObject*> colliders;  ///< by Bullet link index + 1 (base first)
+
+  int LinkIndexOfJoint(const std::string& joint_name) const;   ///< -2 when unknown
+  const LinkFrame* FindLinkFrame(const std::string& link_name) const;
+};
+
+class World {
+ public:
+  explicit World(const WorldConfig& config = {});
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  /// Builds `robot` as one btMultiBody with its root link at X_WR. Mimic joints become gear
+  /// constraints, limited joints get limit constraints. `materials` maps link names to surface
+  /// properties (others get `default_material`).
+  MultiBodyHandle& AddMultiBody(
+      const RobotDescription& robot, const Eigen::Isometry3d& X_WR, bool fixed_base,
+      const ContactMaterial& default_material,
+      const std::vector<std::pair<std::string, ContactMaterial>>& materials = {});
+
+  /// Adds a rigid body made of `shapes` (collision = visual) with its frame at X_WO.
+  /// `mass_kg` 0 makes it static. Returns the body's instance id.
+  int AddRigidBody(const std::string& name, const std::vector<ShapeDesc>& shapes, double mass_kg,
+                   const Eigen::Isometry3d& X_WO, const ContactMaterial& material);
+
+  /// Advances one fixed step. Returns a reason when the state went numerically wrong
+  /// (NaN, a body faster than max_body_speed_mps); the world should then be discarded.
+  std::optional<std::string> Step();
+
+  double time_s() const { return time_s_; }
+  double time_step_s() const { return config_.time_step_s; }
+  const WorldConfig& config() const { return config_; }
+
+  /// Pose and velocity of a rigid body added with AddRigidBody.
+  Eigen::Isometry3d RigidBodyPose(int id) const;
+  Eigen::Vector3d RigidBodyLinearVelocity(int id) const;
+  void SetRigidBodyPose(int id, const Eigen::Isometry3d& X_WO);
+
+  /// Total normal contact force [N] between two collision objects during the last step.
+  double NormalForceBetween(const btCollisionObject* a, const btCollisionObject* b) const;
+  /// Whether two collision objects have a contact point closer than `distance_m`.
+  bool Touching(const btCollisionObject* a, const btCollisionObject* b,
+                double distance_m = 0.002) const;
+  /// Largest normal force [N] between `a` and any object in `others` during the last step.
+  double NormalForceWithAny(const btCollisionObject* a,
+                            const std::vector<const btCollisionObject*>& others) const;
+
+  /// Calls f(a, b, normal_force_n, closest_distance_m) once per contact manifold of the last step.
+  void ForEachContact(const std::function<void(const btCollisionObject*, const btCollisionObject*,
+                                               double, double)>& f) const;
+
+  const std::vector<BodyInfo>& bodies() const { return bodies_; }
+  const BodyInfo* FindBody(int id) const;
+  const btCollisionObject* table() const;
+  const btCollisionObject* RigidBodyCollisionObject(int id) const;
+
+  btDeformableMultiBodyDynamicsWorld* bullet_world() { return world_.get(); }
+
+ private:
+  struct Impl;
+  btCollisionShape* MakeShape(const std::vector<ShapeDesc>& shapes,
+                              const Eigen::Isometry3d& X_FrameCompound);
+  btRigidBody* FindRigidBody(int id) const;
+
+  WorldConfig config_;
+  std::unique_ptr<Impl> impl_;
+  std::unique_ptr<btDeformableMultiBodyDynamicsWorld> world_;
+  std::vector<BodyInfo> bodies_;
+  std::vector<std::unique_ptr<MultiBodyHandle>> multibodies_;
+  double time_s_ = 0.0;
+};
+
+}  // namespace nasgrasp
