@@ -42,6 +42,5 @@ if(NASGRASP_BUILD_TESTS)
 endif()
 
 if(NASGRASP_BUILD_BENCH)
-  find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()

@@ -108,6 +108,8 @@ Robot::Robot(World* world, const RobotConfig& config, const JointVector& q_initi
     auto motor = std::make_unique<btMultiBodyJointMotor>(
         mb, arm_links_[i], 0, static_cast<btScalar>(effort_limits_[i] * dt));
     motor->setErp(1.0f);
+    // The motor's velocity target never exceeds the joint's velocity limit.
+    motor->setRhsClamp(static_cast<btScalar>(velocity_limits_[i]));
     motor->setPositionTarget(static_cast<btScalar>(q_initial[i]),
                              static_cast<btScalar>(config.arm.position_gain));
     motor->setVelocityTarget(0, static_cast<btScalar>(config.arm.velocity_gain));

@@ -23,7 +23,7 @@ namespace nasgrasp {
 struct WorldConfig {
   double time_step_s = 1.0 / 240.0;     ///< fixed physics step [s], (0, 0.01]
   int solver_iterations = 150;          ///< most constraint solver iterations per step, >= 1
-  double solver_residual_threshold = 1e-4;  ///< the solver stops early below this residual
+  double solver_residual_threshold = 1e-3;  ///< the solver stops early below this residual
   double gravity_mps2 = 9.81;           ///< [m/s^2], along -Z of W
   double collision_margin_m = 0.001;    ///< margin of every convex shape [m]
   Eigen::Vector3d table_size_m{1.4, 1.2, 0.05};  ///< table slab extents [m]; its top is z = 0

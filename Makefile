@@ -1,0 +1,31 @@
+# nasgrasp: the newcomer's entry points. Each target installs missing packages, builds, then acts.
+BUILD ?= build
+JOBS ?= 2
+
+.PHONY: all deps build run test test-all bench clean
+
+all: build
+
+deps:
+	@bash scripts/install-deps.sh
+
+build: deps
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release > /dev/null
+	@cmake --build $(BUILD) -j $(JOBS)
+
+# The main job on the shipped defaults.
+run: build
+	@bash scripts/run-demo.sh $(BUILD)
+
+# Fast tests (the default CI run); `make test-all` adds the slow ones.
+test: build
+	@cd $(BUILD) && ctest -LE slow -j $(JOBS) --output-on-failure --timeout 600
+
+test-all: build
+	@cd $(BUILD) && ctest -j $(JOBS) --output-on-failure --timeout 1200
+
+bench: build
+	@$(BUILD)/bench/sim_bench
+
+clean:
+	rm -rf $(BUILD)

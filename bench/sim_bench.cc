@@ -1,0 +1,96 @@
+// Physics benchmark: simulation steps per second and scripted grasp trials per second, each
+// against a baseline measured in the same run (a bare arm holding still beside a box).
+// Usage: sim_bench [--repeats N]
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sim/single_trial.h"
+
+namespace nasgrasp {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// Runs `work` `repeats` times; returns the median of (units of work) / second.
+double MedianRate(int repeats, const std::function<double()>& work) {
+  std::vector<double> rates;
+  for (int r = 0; r < repeats; ++r) {
+    const auto t0 = Clock::now();
+    const double units = work();
+    const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    rates.push_back(units / seconds);
+  }
+  return Median(rates);
+}
+
+double BareArmSteps() {
+  TrialConfig config;
+  World world(config.world);
+  Robot robot(&world, config.robot, JointVector::Zero());
+  const JointVector q = HomeConfiguration(config.sequence, robot.kinematics(), robot.X_FT());
+  robot.ResetArm(q);
+  SpawnPrimitive(&world, DefaultPrimitive("box"), 0.5, 0.0, 0.0);
+  const int steps = 2400;
+  for (int k = 0; k < steps; ++k) {
+    robot.CommandArm(q, JointVector::Zero());
+    world.Step();
+  }
+  return steps;
+}
+
+struct TrialCase {
+  const char* name;
+  const char* object;
+  Eigen::Vector3d p_WT;
+};
+
+}  // namespace
+}  // namespace nasgrasp
+
+int main(int argc, char** argv) {
+  using namespace nasgrasp;
+  int repeats = 5;
+  for (int i = 1; i + 1 < argc; ++i) {
+    if (std::strcmp(argv[i], "--repeats") == 0) repeats = std::max(1, std::atoi(argv[i + 1]));
+  }
+  LoadUr5WithGripper(RobotConfig{});  // parse the URDFs once, outside the timings
+
+  const double baseline = MedianRate(repeats, BareArmSteps);
+  std::printf("%-34s %12s %12s %10s\n", "case", "steps/s", "trials/s", "vs base");
+  std::printf("%-34s %12.0f %12s %10.2f\n", "baseline: arm holding + box", baseline, "-", 1.0);
+
+  const TrialCase cases[] = {
+      {"grasp trial: box (success)", "box", {0.5, 0.0, 0.025}},
+      {"grasp trial: cylinder (success)", "cylinder", {0.5, 0.0, 0.07}},
+      {"grasp trial: box (missed)", "box", {0.5, 0.12, 0.025}},
+  };
+  for (const auto& c : cases) {
+    int steps = 0;
+    std::string reason;
+    const double trials_per_s = MedianRate(repeats, [&] {
+      GraspCommand command;
+      command.p_WT = c.p_WT;
+      const TrialResult r =
+          RunPrimitiveTrial(TrialConfig{}, DefaultPrimitive(c.object), ObjectPlacement{}, command);
+      steps = r.grasp.steps + static_cast<int>(TrialConfig{}.settle_time_s * 240);
+      reason = ReasonName(r.grasp.reason);
+      return 1.0;
+    });
+    std::printf("%-34s %12.0f %12.2f %10.2f   (%d steps, outcome reason: %s)\n", c.name,
+                trials_per_s * steps, trials_per_s, trials_per_s * steps / baseline, steps,
+                reason.c_str());
+  }
+  std::printf("target: >= 20 rigid-object trials/s per core (physics only)\n");
+  return 0;
+}

@@ -1,0 +1,2 @@
+nasgrasp_add_test(grasp_command_test SOURCES grasp_command_test.cc LIBS nlohmann_json::nlohmann_json)
+add_dependencies(grasp_command_test nasgrasp)
