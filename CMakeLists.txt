@@ -21,6 +21,9 @@ find_package(urdfdom REQUIRED)
 find_package(assimp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+set(OpenGL_GL_PREFERENCE GLVND)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs imgproc)
 
 # Debian's BulletConfig gives paths relative to its root.
 add_library(nasgrasp_bullet INTERFACE)

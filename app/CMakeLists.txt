@@ -3,6 +3,7 @@ add_executable(nasgrasp
   arg_parsing.cc
   grasp_command.cc
   info_command.cc
+  render_command.cc
 )
 target_link_libraries(nasgrasp PRIVATE nasgrasp_sim CLI11::CLI11 nlohmann_json::nlohmann_json
   assimp::assimp)

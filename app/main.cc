@@ -5,12 +5,15 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "sim/memory_tuning.h"
 
 int main(int argc, char** argv) {
+  nasgrasp::KeepFreedMemory();
   CLI::App app{"nasgrasp: NAS grasp detection and simulated UR5 grasp trials"};
   app.require_subcommand(1);
   nasgrasp::app::RegisterInfoCommand(&app);
   nasgrasp::app::RegisterGraspCommand(&app);
+  nasgrasp::app::RegisterRenderCommand(&app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/memory_tuning.h"
 #include "sim/single_trial.h"
 
 namespace nasgrasp {
@@ -60,6 +61,7 @@ struct TrialCase {
 
 int main(int argc, char** argv) {
   using namespace nasgrasp;
+  KeepFreedMemory();
   int repeats = 5;
   for (int i = 1; i + 1 < argc; ++i) {
     if (std::strcmp(argv[i], "--repeats") == 0) repeats = std::max(1, std::atoi(argv[i + 1]));

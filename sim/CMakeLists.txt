@@ -1,6 +1,13 @@
 add_library(nasgrasp_sim
+  camera.cc
+  depth_sensor.cc
+  egl_context.cc
+  render_meshes.cc
+  render_output.cc
+  renderer.cc
   grasp_executor.cc
   grasp_outcome.cc
+  memory_tuning.cc
   primitive_object.cc
   robot.cc
   robot_description.cc
@@ -16,6 +23,8 @@ add_library(nasgrasp_sim
 target_include_directories(nasgrasp_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nasgrasp_sim
   PUBLIC Eigen3::Eigen nasgrasp_bullet
-  PRIVATE urdfdom::urdfdom_model assimp::assimp)
+  PRIVATE urdfdom::urdfdom_model assimp::assimp OpenGL::OpenGL OpenGL::EGL ${OpenCV_LIBS}
+          nlohmann_json::nlohmann_json)
+target_include_directories(nasgrasp_sim SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(nasgrasp_sim PRIVATE NASGRASP_SOURCE_ROOT_DEFAULT="${NASGRASP_SOURCE_ROOT}")
 target_compile_options(nasgrasp_sim PRIVATE -Wall -Wextra)

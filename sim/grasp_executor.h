@@ -24,7 +24,8 @@ struct GraspCommand {
 
 /// Every constant of the sequence [SI units].
 struct GraspSequenceConfig {
-  Eigen::Vector3d home_p_WT{0.40, 0.0, 0.45};  ///< TCP before the trial (pointing down, yaw 0)
+  /// TCP before the trial (pointing down, yaw 0): out of the default camera's view.
+  Eigen::Vector3d home_p_WT{0.25, 0.0, 0.45};
   double approach_height_m = 0.25;   ///< pre-grasp height above the grasp point
   double joint_speed_fraction = 0.6; ///< of the joint velocity limits for free moves
   double approach_speed_mps = 0.5;   ///< peak TCP speed of the descent

@@ -192,6 +192,20 @@ const BodyInfo* World::FindBody(int id) const {
   return nullptr;
 }
 
+void World::SetTransparent(int id, bool transparent) {
+  for (auto& body : bodies_) {
+    if (body.id == id) {
+      body.transparent = transparent;
+      return;
+    }
+  }
+  throw std::out_of_range("no body with id " + std::to_string(id));
+}
+
+Eigen::Isometry3d World::BodyPose(const BodyInfo& body) const {
+  return ToEigen(body.collision_object->getWorldTransform());
+}
+
 const btCollisionObject* World::table() const { return bodies_.front().collision_object; }
 
 std::optional<std::string> World::Step() {

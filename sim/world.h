@@ -46,6 +46,7 @@ struct BodyInfo {
   std::string name;           ///< e.g. "table", "ur5/wrist_3_link", "object"
   std::vector<ShapeDesc> visuals;  ///< in the frame of the collision object below
   const btCollisionObject* collision_object = nullptr;
+  bool transparent = false;   ///< rendered with the renderer's `transparent` material
 };
 
 /// A multibody built from a RobotDescription. Fixed joints are merged into their parents.
@@ -114,6 +115,10 @@ class World {
                                                double, double)>& f) const;
 
   const std::vector<BodyInfo>& bodies() const { return bodies_; }
+  /// Marks a body as transparent for the renderer (glass, clear plastic).
+  void SetTransparent(int id, bool transparent);
+  /// Pose of a body's collision object (the frame its visuals are given in) in W.
+  Eigen::Isometry3d BodyPose(const BodyInfo& body) const;
   const BodyInfo* FindBody(int id) const;
   const btCollisionObject* table() const;
   const btCollisionObject* RigidBodyCollisionObject(int id) const;

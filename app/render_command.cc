@@ -1,0 +1,84 @@
+// `nasgrasp render`: one RGB-D frame of the trial scene (robot at home, one object settled on the
+// table) from the eye-to-hand camera, written as images and JSON.
+
+#include <iostream>
+
+#include "app/arg_parsing.h"
+#include "app/commands.h"
+#include "sim/depth_sensor.h"
+#include "sim/grasp_executor.h"
+#include "sim/primitive_object.h"
+#include "sim/render_output.h"
+#include "sim/renderer.h"
+
+namespace nasgrasp::app {
+namespace {
+
+struct RenderFlags {
+  std::string object = "box";
+  std::string size;
+  std::string object_pose = "0.5,0,0";
+  std::string out;
+  std::string camera_position;  // X,Y,Z looking at the object
+  bool noise = false;
+  bool transparent = false;
+  std::uint64_t seed = 0;
+};
+
+void Run(const RenderFlags& flags) {
+  PrimitiveObjectSpec object = DefaultPrimitive(flags.object);
+  if (!flags.size.empty()) ApplySizeFlag(flags.size, &object);
+  const auto pose = ParseNumberList("--object-pose", flags.object_pose, 3, "X,Y,YAW (m, m, rad)");
+  CameraConfig camera;
+  if (!flags.camera_position.empty()) {
+    const auto p = ParseNumberList("--camera", flags.camera_position, 3, "X,Y,Z (m)");
+    const Eigen::Vector3d p_WC(p[0], p[1], p[2]), p_WTarget(pose[0], pose[1], 0.0);
+    // Image up along +Z of W for an oblique view; along +X when looking (almost) straight down.
+    const bool overhead = std::abs((p_WTarget - p_WC).normalized().z()) > 0.95;
+    camera.X_WC = CameraConfig::LookAt(p_WC, p_WTarget,
+                                       overhead ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitZ());
+  }
+  camera.Validate();
+
+  World world;
+  Robot robot(&world, RobotConfig{}, JointVector::Zero());
+  robot.ResetArm(HomeConfiguration(GraspSequenceConfig{}, robot.kinematics(), robot.X_FT()));
+  const int id = SpawnPrimitive(&world, object, pose[0], pose[1], pose[2]);
+  if (flags.transparent) world.SetTransparent(id, true);
+  for (int k = 0; k < 48; ++k) {
+    robot.CommandArm(robot.ArmPositions(), JointVector::Zero());
+    if (auto problem = world.Step()) throw std::runtime_error("simulation unstable: " + *problem);
+  }
+  Renderer renderer(camera.intrinsics);
+  RgbdFrame frame = renderer.Render(world, camera.X_WC);
+  DepthSensorConfig sensor;
+  sensor.enabled = flags.noise;
+  std::set<int> transparent_ids;
+  if (flags.transparent) transparent_ids.insert(id);
+  ApplyDepthSensor(sensor, flags.seed, transparent_ids, &frame);
+  WriteFrame(flags.out, frame, world, camera);
+  std::cout << "wrote rgb.png, depth.tiff, depth_vis.png, mask.png, labels.json, camera.json to "
+            << flags.out << " (" << renderer.description() << ")\n";
+}
+
+}  // namespace
+
+void RegisterRenderCommand(CLI::App* app) {
+  auto flags = std::make_shared<RenderFlags>();
+  auto* cmd = app->add_subcommand("render", "Render one RGB-D frame of the trial scene");
+  cmd->add_option("--object", flags->object, "Object: box, cylinder or sphere")
+      ->capture_default_str();
+  cmd->add_option("--size", flags->size, "Object size [m] (see `grasp --help`)");
+  cmd->add_option("--object-pose", flags->object_pose, "Object placement X,Y,YAW [m, m, rad]")
+      ->capture_default_str();
+  cmd->add_option("--out", flags->out, "Output folder")->required();
+  cmd->add_option("--camera", flags->camera_position,
+                  "Camera position X,Y,Z [m], looking at the object (default: 0.70 m above "
+                  "(0.5, 0), looking down)");
+  cmd->add_flag("--noise", flags->noise, "Apply the depth-sensor model (noise, edge holes)");
+  cmd->add_flag("--transparent", flags->transparent, "Give the object the transparent material");
+  cmd->add_option("--seed", flags->seed, "Seed of the sensor noise")->capture_default_str();
+  cmd->callback([flags] { Run(*flags); });
+}
+
+}  // namespace nasgrasp::app

@@ -1,0 +1,70 @@
+// Render benchmark: render + read-back frames per second of the trial scene (UR5 + gripper +
+// table + one object) at 640x480 and 224x224, against a baseline measured in the same run
+// (an empty table at the same size: the fixed cost of clearing and reading back a frame).
+// Usage: render_bench [--frames N]
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "sim/grasp_executor.h"
+#include "sim/memory_tuning.h"
+#include "sim/primitive_object.h"
+#include "sim/renderer.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double FramesPerSecond(nasgrasp::Renderer* renderer, const nasgrasp::World& world,
+                       const Eigen::Isometry3d& X_WC, int frames) {
+  nasgrasp::RgbdFrame frame;
+  renderer->RenderInto(world, X_WC, &frame);  // warm-up: uploads meshes, sizes the buffers
+  const auto t0 = Clock::now();
+  for (int i = 0; i < frames; ++i) renderer->RenderInto(world, X_WC, &frame);
+  return frames / std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace nasgrasp;
+  KeepFreedMemory();
+  int frames = 100;
+  for (int i = 1; i + 1 < argc; ++i) {
+    if (std::strcmp(argv[i], "--frames") == 0) frames = std::max(1, std::atoi(argv[i + 1]));
+  }
+  World empty;
+  World scene;
+  Robot robot(&scene, RobotConfig{}, JointVector::Zero());
+  robot.ResetArm(HomeConfiguration(GraspSequenceConfig{}, robot.kinematics(), robot.X_FT()));
+  SpawnPrimitive(&scene, DefaultPrimitive("cylinder"), 0.5, 0.0, 0.0);
+  // The default camera does not see the robot at home; a side view shows all of it.
+  const CameraConfig camera;
+  const Eigen::Isometry3d X_side =
+      CameraConfig::LookAt({0.9, -0.9, 0.8}, {0.3, 0.0, 0.3}, Eigen::Vector3d::UnitZ());
+
+  std::printf("%-44s %10s %10s\n", "case", "frames/s", "vs base");
+  for (auto [w, h] : {std::pair{640, 480}, std::pair{224, 224}}) {
+    CameraIntrinsics k;
+    k.width = w;
+    k.height = h;
+    k.fx = k.fy = 615.0 * w / 640.0;
+    k.cx = (w - 1) / 2.0;
+    k.cy = (h - 1) / 2.0;
+    Renderer renderer(k);
+    const double base = FramesPerSecond(&renderer, empty, camera.X_WC, frames);
+    const double top = FramesPerSecond(&renderer, scene, camera.X_WC, frames);
+    const double side = FramesPerSecond(&renderer, scene, X_side, frames);
+    const std::string size = std::to_string(w) + "x" + std::to_string(h);
+    std::printf("%-44s %10.1f %10.2f\n", (size + " baseline: empty table").c_str(), base, 1.0);
+    std::printf("%-44s %10.1f %10.2f\n", (size + " trial scene, default camera").c_str(), top,
+                top / base);
+    std::printf("%-44s %10.1f %10.2f\n", (size + " trial scene, side view (whole UR5)").c_str(),
+                side, side / base);
+    if (w == 640) std::printf("renderer: %s\n", renderer.description().c_str());
+  }
+  std::printf("target: >= 60 frames/s at 640x480 for the UR5 + table + object scene\n");
+  return 0;
+}

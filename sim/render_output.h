@@ -1,0 +1,22 @@
+#pragma once
+// Writes a rendered frame as files for people and tools: rgb.png, depth.tiff (float32 metres),
+// depth_vis.png (colour-mapped), mask.png (16-bit ids), labels.json, camera.json.
+
+#include <string>
+
+#include "sim/camera.h"
+#include "sim/renderer.h"
+#include "sim/world.h"
+
+namespace nasgrasp {
+
+/// Writes every file into `dir` (created if needed); each file is written to a temporary name
+/// first and renamed, so a crash never leaves a half-written image.
+/// @throws std::runtime_error naming the file that could not be written.
+void WriteFrame(const std::string& dir, const RgbdFrame& frame, const World& world,
+                const CameraConfig& camera);
+
+/// camera.json's content: width, height, fx, fy, cx, cy, near, far, X_WC (4x4 row-major).
+std::string CameraJson(const CameraConfig& camera);
+
+}  // namespace nasgrasp

@@ -1,0 +1,306 @@
+#include "sim/renderer.h"
+
+#define GL_GLEXT_PROTOTYPES
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <map>
+#include <stdexcept>
+
+#include "sim/egl_context.h"
+#include "sim/render_meshes.h"
+
+namespace nasgrasp {
+namespace {
+
+constexpr const char* kVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+uniform mat4 mvp;
+uniform mat3 normal_to_eye;
+out vec3 eye_normal;
+void main() {
+  eye_normal = normal_to_eye * normal;
+  gl_Position = mvp * vec4(position, 1.0);
+}
+)";
+
+constexpr const char* kFragmentShader = R"(#version 330 core
+in vec3 eye_normal;
+uniform vec4 colour;
+uniform uint body_id;
+layout(location = 0) out vec4 out_colour;
+layout(location = 1) out uint out_id;
+void main() {
+  // A head light plus a fixed key light, two-sided: enough shape cues for people and networks.
+  vec3 n = normalize(eye_normal);
+  float head = abs(n.z);
+  float key = abs(dot(n, normalize(vec3(-0.3, 0.6, 0.75))));
+  float light = 0.30 + 0.45 * head + 0.25 * key;
+  out_colour = vec4(colour.rgb * light, colour.a);
+  out_id = body_id;
+}
+)";
+
+GLuint Compile(GLenum type, const char* source) {
+  const GLuint shader = glCreateShader(type);
+  glShaderSource(shader, 1, &source, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048];
+    glGetShaderInfoLog(shader, sizeof(log), nullptr, log);
+    throw std::runtime_error(std::string("renderer shader does not compile: ") + log);
+  }
+  return shader;
+}
+
+struct GpuMesh {
+  GLuint vao = 0;
+  GLuint vbo = 0;
+  GLsizei vertex_count = 0;
+};
+
+GpuMesh Upload(const internal::VertexSoup& soup) {
+  GpuMesh mesh;
+  glGenVertexArrays(1, &mesh.vao);
+  glGenBuffers(1, &mesh.vbo);
+  glBindVertexArray(mesh.vao);
+  glBindBuffer(GL_ARRAY_BUFFER, mesh.vbo);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(soup.size() * sizeof(float)), soup.data(),
+               GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                        reinterpret_cast<void*>(3 * sizeof(float)));
+  glBindVertexArray(0);
+  mesh.vertex_count = static_cast<GLsizei>(soup.size() / 6);
+  CheckGl("uploading a mesh");
+  return mesh;
+}
+
+}  // namespace
+
+struct Renderer::Gl {
+  EglContext context;
+  GLuint program = 0;
+  GLint mvp_location = -1, normal_location = -1, colour_location = -1, id_location = -1;
+  GLuint framebuffer = 0;
+  GLuint colour_buffer = 0, id_buffer = 0, depth_buffer = 0;
+  GpuMesh box, cylinder, sphere;
+  std::map<const TriangleMesh*, GpuMesh> meshes;
+  // Keeps loaded meshes alive while their GPU copies are cached.
+  std::vector<std::shared_ptr<const TriangleMesh>> mesh_owners;
+  // Read-back scratch, reused frame to frame.
+  std::vector<std::uint8_t> rgba;
+  std::vector<float> depth;
+  std::vector<std::uint16_t> ids;
+};
+
+Eigen::Matrix4d GlProjection(const CameraIntrinsics& k) {
+  // C -> GL eye: (x, -y, -z). Pixel (u, v) centres map to window (u + 0.5, H - v - 0.5).
+  const double w = k.width, h = k.height, n = k.near_m, f = k.far_m;
+  Eigen::Matrix4d P = Eigen::Matrix4d::Zero();
+  P(0, 0) = 2.0 * k.fx / w;
+  P(0, 2) = 1.0 - (2.0 * k.cx + 1.0) / w;
+  P(1, 1) = 2.0 * k.fy / h;
+  P(1, 2) = (2.0 * k.cy + 1.0) / h - 1.0;
+  P(2, 2) = -(f + n) / (f - n);
+  P(2, 3) = -2.0 * f * n / (f - n);
+  P(3, 2) = -1.0;
+  return P;
+}
+
+double MetricDepth(double d, double near_m, double far_m) {
+  if (d >= 1.0) return 0.0;
+  return 2.0 * near_m * far_m / (far_m + near_m - (2.0 * d - 1.0) * (far_m - near_m));
+}
+
+Renderer::Renderer(const CameraIntrinsics& intrinsics)
+    : intrinsics_(intrinsics), gl_(std::make_unique<Gl>()) {
+  Gl& g = *gl_;
+  const GLuint vs = Compile(GL_VERTEX_SHADER, kVertexShader);
+  const GLuint fs = Compile(GL_FRAGMENT_SHADER, kFragmentShader);
+  g.program = glCreateProgram();
+  glAttachShader(g.program, vs);
+  glAttachShader(g.program, fs);
+  glLinkProgram(g.program);
+  GLint ok = 0;
+  glGetProgramiv(g.program, GL_LINK_STATUS, &ok);
+  if (!ok) throw std::runtime_error("renderer shader program does not link");
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  g.mvp_location = glGetUniformLocation(g.program, "mvp");
+  g.normal_location = glGetUniformLocation(g.program, "normal_to_eye");
+  g.colour_location = glGetUniformLocation(g.program, "colour");
+  g.id_location = glGetUniformLocation(g.program, "body_id");
+
+  const int w = intrinsics.width, h = intrinsics.height;
+  glGenFramebuffers(1, &g.framebuffer);
+  glBindFramebuffer(GL_FRAMEBUFFER, g.framebuffer);
+  auto make_buffer = [&](GLenum format, GLenum attachment) {
+    GLuint buffer = 0;
+    glGenRenderbuffers(1, &buffer);
+    glBindRenderbuffer(GL_RENDERBUFFER, buffer);
+    glRenderbufferStorage(GL_RENDERBUFFER, format, w, h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, attachment, GL_RENDERBUFFER, buffer);
+    return buffer;
+  };
+  g.colour_buffer = make_buffer(GL_RGBA8, GL_COLOR_ATTACHMENT0);
+  g.id_buffer = make_buffer(GL_R16UI, GL_COLOR_ATTACHMENT1);
+  g.depth_buffer = make_buffer(GL_DEPTH_COMPONENT32F, GL_DEPTH_ATTACHMENT);
+  const GLenum draw_buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+  glDrawBuffers(2, draw_buffers);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    throw std::runtime_error("renderer framebuffer is incomplete");
+  }
+  CheckGl("creating the framebuffer");
+  g.box = Upload(internal::UnitBox());
+  g.cylinder = Upload(internal::UnitCylinder());
+  g.sphere = Upload(internal::UnitSphere());
+}
+
+Renderer::~Renderer() {
+  Gl& g = *gl_;
+  g.context.MakeCurrent();
+  auto free_mesh = [](GpuMesh& m) {
+    glDeleteBuffers(1, &m.vbo);
+    glDeleteVertexArrays(1, &m.vao);
+  };
+  free_mesh(g.box);
+  free_mesh(g.cylinder);
+  free_mesh(g.sphere);
+  for (auto& [key, mesh] : g.meshes) free_mesh(mesh);
+  const GLuint buffers[] = {g.colour_buffer, g.id_buffer, g.depth_buffer};
+  glDeleteRenderbuffers(3, buffers);
+  glDeleteFramebuffers(1, &g.framebuffer);
+  glDeleteProgram(g.program);
+}
+
+std::string Renderer::description() const {
+  return gl_->context.renderer() + ", OpenGL " + gl_->context.gl_version() + ", EGL " +
+         gl_->context.platform();
+}
+
+RgbdFrame Renderer::Render(const World& world, const Eigen::Isometry3d& X_WC) {
+  RgbdFrame frame;
+  RenderInto(world, X_WC, &frame);
+  return frame;
+}
+
+void Renderer::RenderInto(const World& world, const Eigen::Isometry3d& X_WC, RgbdFrame* out) {
+  Gl& g = *gl_;
+  g.context.MakeCurrent();
+  const int w = intrinsics_.width, h = intrinsics_.height;
+  glBindFramebuffer(GL_FRAMEBUFFER, g.framebuffer);
+  glViewport(0, 0, w, h);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_CULL_FACE);
+  const GLfloat background[] = {0.82f, 0.84f, 0.86f, 1.0f};
+  const GLuint no_body[] = {0, 0, 0, 0};
+  const GLfloat far_depth = 1.0f;
+  glClearBufferfv(GL_COLOR, 0, background);
+  glClearBufferuiv(GL_COLOR, 1, no_body);
+  glClearBufferfv(GL_DEPTH, 0, &far_depth);
+  glUseProgram(g.program);
+
+  Eigen::Matrix4d C_to_eye = Eigen::Matrix4d::Identity();
+  C_to_eye(1, 1) = -1.0;
+  C_to_eye(2, 2) = -1.0;
+  const Eigen::Matrix4d view = C_to_eye * X_WC.inverse().matrix();
+  const Eigen::Matrix4d projection = GlProjection(intrinsics_);
+
+  auto draw_shape = [&](const ShapeDesc& shape, const Eigen::Matrix4d& X_WS, int id, float alpha) {
+    const GpuMesh* mesh = nullptr;
+    Eigen::Vector3d scale = Eigen::Vector3d::Ones();
+    switch (shape.kind) {
+      case ShapeDesc::Kind::kBox:
+        mesh = &g.box;
+        scale = shape.box_size;
+        break;
+      case ShapeDesc::Kind::kCylinder:
+        mesh = &g.cylinder;
+        scale = Eigen::Vector3d(shape.radius, shape.radius, shape.length);
+        break;
+      case ShapeDesc::Kind::kSphere:
+        mesh = &g.sphere;
+        scale = Eigen::Vector3d::Constant(shape.radius);
+        break;
+      case ShapeDesc::Kind::kMesh: {
+        auto found = g.meshes.find(shape.mesh.get());
+        if (found == g.meshes.end()) {
+          found = g.meshes.emplace(shape.mesh.get(), Upload(internal::FlatShaded(*shape.mesh))).first;
+          g.mesh_owners.push_back(shape.mesh);
+        }
+        mesh = &found->second;
+        break;
+      }
+    }
+    const Eigen::Matrix4d model = X_WS * Eigen::Vector4d(scale.x(), scale.y(), scale.z(), 1.0).asDiagonal();
+    const Eigen::Matrix4f mvp = (projection * view * model).cast<float>();
+    const Eigen::Matrix3d model_view = (view * model).topLeftCorner<3, 3>();
+    const Eigen::Matrix3f normal_to_eye = model_view.inverse().transpose().cast<float>();
+    glUniformMatrix4fv(g.mvp_location, 1, GL_FALSE, mvp.data());
+    glUniformMatrix3fv(g.normal_location, 1, GL_FALSE, normal_to_eye.data());
+    glUniform4f(g.colour_location, shape.rgba[0], shape.rgba[1], shape.rgba[2], alpha);
+    glUniform1ui(g.id_location, static_cast<GLuint>(id));
+    glBindVertexArray(mesh->vao);
+    glDrawArrays(GL_TRIANGLES, 0, mesh->vertex_count);
+  };
+
+  auto draw_bodies = [&](bool transparent) {
+    for (const BodyInfo& body : world.bodies()) {
+      if (body.transparent != transparent) continue;
+      const Eigen::Matrix4d X_WB = world.BodyPose(body).matrix();
+      for (const ShapeDesc& shape : body.visuals) {
+        draw_shape(shape, X_WB * shape.X_LS.matrix(), body.id, transparent ? 0.35f : 1.0f);
+      }
+    }
+  };
+  draw_bodies(false);
+  // Transparent pass: the colour blends, the mask names the transparent body, the depth buffer
+  // keeps what lies behind it (the sensor model may turn those pixels into holes instead).
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glDepthMask(GL_FALSE);
+  draw_bodies(true);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
+  glBindVertexArray(0);
+  CheckGl("drawing the scene");
+
+  RgbdFrame& frame = *out;
+  frame.width = w;
+  frame.height = h;
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  g.rgba.resize(n * 4);
+  g.depth.resize(n);
+  g.ids.resize(n);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, g.rgba.data());
+  glReadBuffer(GL_COLOR_ATTACHMENT1);
+  glReadPixels(0, 0, w, h, GL_RED_INTEGER, GL_UNSIGNED_SHORT, g.ids.data());
+  glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, g.depth.data());
+  CheckGl("reading the frame back");
+
+  frame.rgb.resize(n * 3);
+  frame.depth.resize(n);
+  frame.mask.resize(n);
+  const double near_m = intrinsics_.near_m, far_m = intrinsics_.far_m;
+  for (int v = 0; v < h; ++v) {
+    const std::size_t gl_row = static_cast<std::size_t>(h - 1 - v) * w;  // GL rows go bottom-up
+    const std::size_t row = static_cast<std::size_t>(v) * w;
+    for (int u = 0; u < w; ++u) {
+      const std::size_t src = gl_row + u, dst = row + u;
+      for (int c = 0; c < 3; ++c) frame.rgb[dst * 3 + c] = g.rgba[src * 4 + c];
+      frame.depth[dst] = static_cast<float>(MetricDepth(g.depth[src], near_m, far_m));
+      frame.mask[dst] = g.ids[src];
+    }
+  }
+}
+
+}  // namespace nasgrasp

@@ -1,0 +1,57 @@
+#pragma once
+// Off-screen RGB-D rendering of a World through EGL + OpenGL (Mesa llvmpipe on these machines):
+// robot, gripper, table and objects drawn from the same shape descriptions the physics uses,
+// simple lit shading, per-body colour; outputs RGB, metric depth and an instance mask.
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "sim/camera.h"
+#include "sim/world.h"
+
+namespace nasgrasp {
+
+/// One rendered frame. Images are row-major with row 0 at the top (see camera.h).
+struct RgbdFrame {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgb;   ///< [H,W,3] uint8: r, g, b
+  std::vector<float> depth;        ///< [H,W] float32: Z in C [m], 0 = no return
+  std::vector<std::uint16_t> mask; ///< [H,W] uint16: BodyInfo::id, 0 = background
+  float depth_at(int u, int v) const { return depth[static_cast<std::size_t>(v) * width + u]; }
+  std::uint16_t id_at(int u, int v) const { return mask[static_cast<std::size_t>(v) * width + u]; }
+};
+
+class Renderer {
+ public:
+  /// Creates its own EGL context (one renderer per thread).
+  /// @throws std::runtime_error when EGL/GL is unusable (see EglContext).
+  explicit Renderer(const CameraIntrinsics& intrinsics);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// Draws every body of `world` as seen from X_WC. Transparent bodies tint the colour and label
+  /// the mask, but the depth is that of what lies behind them.
+  RgbdFrame Render(const World& world, const Eigen::Isometry3d& X_WC);
+  /// The same into an existing frame, reusing its storage (no allocation after the first call).
+  void RenderInto(const World& world, const Eigen::Isometry3d& X_WC, RgbdFrame* frame);
+
+  const CameraIntrinsics& intrinsics() const { return intrinsics_; }
+  std::string description() const;  ///< "llvmpipe, OpenGL 4.5, EGL surfaceless"
+
+ private:
+  struct Gl;
+  CameraIntrinsics intrinsics_;
+  std::unique_ptr<Gl> gl_;
+};
+
+/// The OpenGL projection matrix that reproduces the pinhole model of camera.h exactly (including
+/// the half-pixel offset of pixel centres), for a view matrix that maps C to OpenGL's eye frame.
+Eigen::Matrix4d GlProjection(const CameraIntrinsics& k);
+
+/// Metric depth from an OpenGL depth-buffer value d in [0, 1]; 0 for the far plane (no return).
+double MetricDepth(double d, double near_m, double far_m);
+
+}  // namespace nasgrasp

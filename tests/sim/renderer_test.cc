@@ -1,0 +1,189 @@
+#include "sim/renderer.h"
+
+#include <gtest/gtest.h>
+
+#include "sim/camera.h"
+#include "sim/depth_sensor.h"
+#include "sim/grasp_executor.h"
+#include "sim/robot.h"
+#include "sim/primitive_object.h"
+
+namespace nasgrasp {
+namespace {
+
+CameraConfig TopDownCamera(double height_m) {
+  CameraConfig camera;
+  camera.X_WC = CameraConfig::LookAt({0.5, 0.0, height_m}, {0.5, 0.0, 0.0},
+                                     Eigen::Vector3d::UnitX());
+  return camera;
+}
+
+TEST(RendererTest, EmptyTableSeenFromSeventyCentimetresIsAtSeventyCentimetres) {
+  World world;
+  const CameraConfig camera = TopDownCamera(0.70);
+  Renderer renderer(camera.intrinsics);
+  const RgbdFrame frame = renderer.Render(world, camera.X_WC);
+  ASSERT_EQ(frame.width, 640);
+  int table_pixels = 0;
+  double worst = 0.0;
+  for (int v = 0; v < frame.height; ++v) {
+    for (int u = 0; u < frame.width; ++u) {
+      if (frame.id_at(u, v) != 1) continue;
+      ++table_pixels;
+      worst = std::max(worst, std::abs(frame.depth_at(u, v) - 0.700));
+    }
+  }
+  EXPECT_EQ(table_pixels, 640 * 480);  // the table fills the view
+  EXPECT_LT(worst, 0.001);
+}
+
+TEST(RendererTest, CubeFootprintDepthAndBackProjectionMatchTheIntrinsics) {
+  World world;
+  const double size = 0.05;
+  PrimitiveObjectSpec cube = DefaultPrimitive("box");
+  const int id = SpawnPrimitive(&world, cube, 0.52, 0.03, 0.0);
+  const CameraConfig camera = TopDownCamera(0.70);
+  Renderer renderer(camera.intrinsics);
+  const RgbdFrame frame = renderer.Render(world, camera.X_WC);
+
+  // Predicted footprint of the top face (nearest to the camera): project its corners.
+  const Eigen::Isometry3d X_CW = camera.X_WC.inverse();
+  double u_min = 1e9, u_max = -1e9, v_min = 1e9, v_max = -1e9;
+  for (double dx : {-0.5, 0.5}) {
+    for (double dy : {-0.5, 0.5}) {
+      const Eigen::Vector2d px = Project(
+          camera.intrinsics, X_CW * Eigen::Vector3d(0.52 + dx * size, 0.03 + dy * size, size));
+      u_min = std::min(u_min, px.x());
+      u_max = std::max(u_max, px.x());
+      v_min = std::min(v_min, px.y());
+      v_max = std::max(v_max, px.y());
+    }
+  }
+  int top_pixels = 0;
+  double worst_depth = 0.0, worst_point = 0.0;
+  int found_u_min = 10000, found_u_max = -1, found_v_min = 10000, found_v_max = -1;
+  for (int v = 0; v < frame.height; ++v) {
+    for (int u = 0; u < frame.width; ++u) {
+      if (frame.id_at(u, v) != id) continue;
+      found_u_min = std::min(found_u_min, u);
+      found_u_max = std::max(found_u_max, u);
+      found_v_min = std::min(found_v_min, v);
+      found_v_max = std::max(found_v_max, v);
+      // Pixels well inside the footprint see only the top face.
+      if (u < u_min + 1 || u > u_max - 1 || v < v_min + 1 || v > v_max - 1) continue;
+      ++top_pixels;
+      worst_depth = std::max(worst_depth, std::abs(frame.depth_at(u, v) - (0.70 - size)));
+      const Eigen::Vector3d p_W = BackProjectToWorld(camera, u, v, frame.depth_at(u, v));
+      const double off_face = std::max({std::abs(p_W.z() - size),
+                                        std::max(0.0, std::abs(p_W.x() - 0.52) - size / 2),
+                                        std::max(0.0, std::abs(p_W.y() - 0.03) - size / 2)});
+      worst_point = std::max(worst_point, off_face);
+    }
+  }
+  // A pixel is covered when its centre is inside the projected face.
+  EXPECT_NEAR(found_u_min, std::ceil(u_min), 1.0);
+  EXPECT_NEAR(found_u_max, std::floor(u_max), 1.0);
+  EXPECT_NEAR(found_v_min, std::ceil(v_min), 1.0);
+  EXPECT_NEAR(found_v_max, std::floor(v_max), 1.0);
+  EXPECT_GT(top_pixels, 1500);
+  EXPECT_LT(worst_depth, 0.001);
+  EXPECT_LT(worst_point, 0.002);
+}
+
+TEST(RendererTest, SameSceneTwiceIsIdenticalAndMaskLabelsBodies) {
+  World world;
+  const int id = SpawnPrimitive(&world, DefaultPrimitive("box"), 0.5, 0.0, 0.4);
+  const CameraConfig camera = TopDownCamera(0.70);
+  Renderer renderer(camera.intrinsics);
+  const RgbdFrame a = renderer.Render(world, camera.X_WC);
+  const RgbdFrame b = renderer.Render(world, camera.X_WC);
+  EXPECT_EQ(a.rgb, b.rgb);
+  EXPECT_EQ(a.depth, b.depth);
+  EXPECT_EQ(a.mask, b.mask);
+  // Centre pixel: the cube; a corner: the table.
+  EXPECT_EQ(a.id_at(320, 240), id);
+  EXPECT_EQ(a.id_at(5, 5), 1);
+  EXPECT_EQ(world.FindBody(1)->name, "table");
+}
+
+TEST(RendererTest, RobotAtHomeStaysOutOfTheDefaultView) {
+  World world;
+  Robot robot(&world, RobotConfig{}, JointVector::Zero());
+  robot.ResetArm(HomeConfiguration(GraspSequenceConfig{}, robot.kinematics(), robot.X_FT()));
+  const CameraConfig camera;  // the eye-to-hand default
+  Renderer renderer(camera.intrinsics);
+  const RgbdFrame frame = renderer.Render(world, camera.X_WC);
+  int robot_pixels = 0;
+  for (std::uint16_t id : frame.mask) {
+    if (world.FindBody(id) != nullptr && world.FindBody(id)->name.rfind("ur5/", 0) == 0) {
+      ++robot_pixels;
+    }
+  }
+  EXPECT_EQ(robot_pixels, 0);
+  EXPECT_NEAR(frame.depth_at(320, 240), 0.70, 0.001);
+  EXPECT_NE(renderer.description().find("OpenGL"), std::string::npos);
+  // Seen from the side, the robot does show up: the check above can fail.
+  const Eigen::Isometry3d X_side = CameraConfig::LookAt({0.9, -0.9, 0.8}, {0.3, 0.0, 0.3},
+                                                        Eigen::Vector3d::UnitZ());
+  const RgbdFrame side = renderer.Render(world, X_side);
+  int seen = 0;
+  for (std::uint16_t id : side.mask) seen += id > 1;
+  EXPECT_GT(seen, 1000);
+}
+
+TEST(RendererTest, TransparentObjectGivesHolesOrTheDepthBehind) {
+  World world;
+  const int id = SpawnPrimitive(&world, DefaultPrimitive("box"), 0.5, 0.0, 0.0);
+  world.SetTransparent(id, true);
+  const CameraConfig camera = TopDownCamera(0.70);
+  Renderer renderer(camera.intrinsics);
+  RgbdFrame frame = renderer.Render(world, camera.X_WC);
+  EXPECT_EQ(frame.id_at(320, 240), id);
+  EXPECT_NEAR(frame.depth_at(320, 240), 0.70, 0.001);  // the table behind
+  DepthSensorConfig sensor;  // off, but transparent surfaces still return holes
+  ApplyDepthSensor(sensor, 1, {id}, &frame);
+  EXPECT_EQ(frame.depth_at(320, 240), 0.0f);
+}
+
+TEST(RendererTest, SensorNoiseIsSeededAndDepthDependent) {
+  World world;
+  const CameraConfig camera = TopDownCamera(0.70);
+  Renderer renderer(camera.intrinsics);
+  const RgbdFrame clean = renderer.Render(world, camera.X_WC);
+  DepthSensorConfig sensor;
+  sensor.enabled = true;
+  RgbdFrame a = clean, b = clean, c = clean;
+  ApplyDepthSensor(sensor, 7, {}, &a);
+  ApplyDepthSensor(sensor, 7, {}, &b);
+  ApplyDepthSensor(sensor, 8, {}, &c);
+  EXPECT_EQ(a.depth, b.depth);
+  EXPECT_NE(a.depth, c.depth);
+  double sum = 0, sum2 = 0;
+  int n = 0, holes = 0;
+  for (float z : a.depth) {
+    if (z == 0) {
+      ++holes;
+      continue;
+    }
+    sum += z - 0.70;
+    sum2 += (z - 0.70) * (z - 0.70);
+    ++n;
+  }
+  const double sigma = std::sqrt(sum2 / n - (sum / n) * (sum / n));
+  EXPECT_NEAR(sigma, 0.001 + 0.002 * 0.49, 0.0003);
+  EXPECT_NEAR(static_cast<double>(holes) / a.depth.size(), 0.002, 0.001);
+}
+
+TEST(GlProjectionTest, MetricDepthInvertsTheDepthBuffer) {
+  CameraIntrinsics k;
+  const Eigen::Matrix4d P = GlProjection(k);
+  for (double z : {0.1, 0.7, 2.5}) {
+    const Eigen::Vector4d clip = P * Eigen::Vector4d(0.0, 0.0, -z, 1.0);
+    const double d = 0.5 * (clip.z() / clip.w()) + 0.5;
+    EXPECT_NEAR(MetricDepth(d, k.near_m, k.far_m), z, 1e-9);
+  }
+  EXPECT_EQ(MetricDepth(1.0, k.near_m, k.far_m), 0.0);
+}
+
+}  // namespace
+}  // namespace nasgrasp
