@@ -26,6 +26,7 @@ test-all: build
 
 bench: build
 	@$(BUILD)/bench/sim_bench
+	@$(BUILD)/bench/render_bench
 
 clean:
 	rm -rf $(BUILD)

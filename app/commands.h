@@ -12,5 +12,6 @@ int& ExitCode();
 void RegisterInfoCommand(CLI::App* app);
 void RegisterGraspCommand(CLI::App* app);
 void RegisterRenderCommand(CLI::App* app);
+void RegisterObjectsCommand(CLI::App* app);
 
 }  // namespace nasgrasp::app

@@ -5,6 +5,7 @@
 
 #include "app/arg_parsing.h"
 #include "app/commands.h"
+#include "objects/catalogue.h"
 #include "sim/single_trial.h"
 
 namespace nasgrasp::app {
@@ -14,6 +15,7 @@ struct GraspFlags {
   std::string object = "box";
   std::string size;
   double mass_kg = 0.0;
+  double scale = 0.0;
   std::string object_pose = "0.5,0,0";
   std::string pose_noise = "0,0";
   std::string grasp;
@@ -41,20 +43,23 @@ nlohmann::json ToJson(const TrialResult& trial, const GraspFlags& flags) {
   out["object_rest_yaw_rad"] = trial.object_yaw_rest;
   out["object_final_xyz_m"] = {trial.p_WO_final.x(), trial.p_WO_final.y(), trial.p_WO_final.z()};
   out["object_final_tilt_rad"] = trial.object_tilt_final_rad;
+  out["grasp"] = {trial.command.p_WT.x(), trial.command.p_WT.y(), trial.command.p_WT.z(),
+                  trial.command.yaw, trial.command.width_m};
   out["seed"] = flags.seed;
   return out;
 }
 
 void Run(const GraspFlags& flags) {
-  PrimitiveObjectSpec object = DefaultPrimitive(flags.object);
-  if (!flags.size.empty()) ApplySizeFlag(flags.size, &object);
-  if (flags.mass_kg != 0.0) {
-    if (!(flags.mass_kg > 0.0)) throw std::invalid_argument("--mass must be positive (kg)");
-    object.mass_kg = flags.mass_kg;
+  if (flags.mass_kg < 0.0) throw std::invalid_argument("--mass must be positive (kg)");
+  if (flags.scale < 0.0) throw std::invalid_argument("--scale must be positive");
+  ObjectSpec object = ResolveObject(flags.object, flags.scale, flags.mass_kg);
+  if (!flags.size.empty()) {
+    if (!object.primitive) throw std::invalid_argument("--size applies to box, cylinder, sphere only");
+    ApplySizeFlag(flags.size, &*object.primitive);
+    object.grasp_hint->p_OT.z() = RestHeight(*object.primitive);
   }
   const auto pose = ParseNumberList("--object-pose", flags.object_pose, 3, "X,Y,YAW (m, m, rad)");
   const auto noise = ParseNumberList("--pose-noise", flags.pose_noise, 2, "SIGMA_XY,SIGMA_YAW");
-  const auto grasp = ParseNumberList("--grasp", flags.grasp, 5, "X,Y,Z,YAW,WIDTH (m, rad)");
 
   TrialConfig config;
   config.robot.gripper.force_limit_n = flags.force_n;
@@ -70,12 +75,12 @@ void Run(const GraspFlags& flags) {
   placement.noise_yaw_rad = noise[1];
   placement.seed = flags.seed;
 
-  GraspCommand command;
-  command.p_WT = Eigen::Vector3d(grasp[0], grasp[1], grasp[2]);
-  command.yaw = grasp[3];
-  command.width_m = grasp[4];
-
-  const TrialResult trial = RunPrimitiveTrial(config, object, placement, command);
+  std::optional<GraspCommand> command;
+  if (!flags.grasp.empty()) {
+    const auto grasp = ParseNumberList("--grasp", flags.grasp, 5, "X,Y,Z,YAW,WIDTH (m, rad)");
+    command = GraspCommand{Eigen::Vector3d(grasp[0], grasp[1], grasp[2]), grasp[3], grasp[4]};
+  }
+  const TrialResult trial = RunTrial(config, object, placement, command);
   const nlohmann::json out = ToJson(trial, flags);
   if (flags.json) {
     std::cout << out.dump() << "\n";
@@ -93,11 +98,14 @@ void Run(const GraspFlags& flags) {
 void RegisterGraspCommand(CLI::App* app) {
   auto flags = std::make_shared<GraspFlags>();
   auto* cmd = app->add_subcommand("grasp", "Run one scripted top-down grasp trial");
-  cmd->add_option("--object", flags->object, "Object: box, cylinder or sphere")
+  cmd->add_option("--object", flags->object,
+                  "Object: box, cylinder, sphere, a catalogue name (`nasgrasp objects list`) or "
+                  "an .obj/.stl/.ply file")
       ->capture_default_str();
   cmd->add_option("--size", flags->size,
-                  "Object size [m]: S, or D,H (cylinder), or X,Y,Z (box); default per object");
+                  "Primitive size [m]: S, or D,H (cylinder), or X,Y,Z (box); default per object");
   cmd->add_option("--mass", flags->mass_kg, "Object mass [kg]; default per object");
+  cmd->add_option("--scale", flags->scale, "Mesh scale (uniform); default per object");
   cmd->add_option("--object-pose", flags->object_pose, "Object placement X,Y,YAW [m, m, rad]")
       ->capture_default_str();
   cmd->add_option("--pose-noise", flags->pose_noise,
@@ -105,8 +113,8 @@ void RegisterGraspCommand(CLI::App* app) {
       ->capture_default_str();
   cmd->add_option("--grasp", flags->grasp,
                   "Grasp X,Y,Z,YAW,WIDTH: TCP (centre between the pads) [m], yaw of the closing "
-                  "direction from X of W [rad], opening [m]")
-      ->required();
+                  "direction from X of W [rad], opening [m]; default: the object's hand-picked "
+                  "grasp at its settled pose");
   cmd->add_option("--seed", flags->seed, "Seed of the trial's random draws")->capture_default_str();
   cmd->add_option("--force", flags->force_n, "Grip force limit per pad [N], (0, 250]")
       ->capture_default_str();

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   nasgrasp::app::RegisterInfoCommand(&app);
   nasgrasp::app::RegisterGraspCommand(&app);
   nasgrasp::app::RegisterRenderCommand(&app);
+  nasgrasp::app::RegisterObjectsCommand(&app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -6,6 +6,7 @@
 #include "app/arg_parsing.h"
 #include "app/commands.h"
 #include "sim/depth_sensor.h"
+#include "objects/catalogue.h"
 #include "sim/grasp_executor.h"
 #include "sim/primitive_object.h"
 #include "sim/render_output.h"
@@ -17,6 +18,8 @@ namespace {
 struct RenderFlags {
   std::string object = "box";
   std::string size;
+  double scale = 0.0;
+  double mass_kg = 0.0;
   std::string object_pose = "0.5,0,0";
   std::string out;
   std::string camera_position;  // X,Y,Z looking at the object
@@ -26,8 +29,11 @@ struct RenderFlags {
 };
 
 void Run(const RenderFlags& flags) {
-  PrimitiveObjectSpec object = DefaultPrimitive(flags.object);
-  if (!flags.size.empty()) ApplySizeFlag(flags.size, &object);
+  ObjectSpec object = ResolveObject(flags.object, flags.scale, flags.mass_kg);
+  if (!flags.size.empty()) {
+    if (!object.primitive) throw std::invalid_argument("--size applies to box, cylinder, sphere only");
+    ApplySizeFlag(flags.size, &*object.primitive);
+  }
   const auto pose = ParseNumberList("--object-pose", flags.object_pose, 3, "X,Y,YAW (m, m, rad)");
   CameraConfig camera;
   if (!flags.camera_position.empty()) {
@@ -41,10 +47,12 @@ void Run(const RenderFlags& flags) {
   camera.Validate();
 
   World world;
+  std::set<int> transparent_ids;
   Robot robot(&world, RobotConfig{}, JointVector::Zero());
   robot.ResetArm(HomeConfiguration(GraspSequenceConfig{}, robot.kinematics(), robot.X_FT()));
-  const int id = SpawnPrimitive(&world, object, pose[0], pose[1], pose[2]);
+  const int id = PlaceObject(&world, object, pose[0], pose[1], pose[2]).body_ids.front();
   if (flags.transparent) world.SetTransparent(id, true);
+  if (world.FindBody(id)->transparent) transparent_ids.insert(id);
   for (int k = 0; k < 48; ++k) {
     robot.CommandArm(robot.ArmPositions(), JointVector::Zero());
     if (auto problem = world.Step()) throw std::runtime_error("simulation unstable: " + *problem);
@@ -53,8 +61,6 @@ void Run(const RenderFlags& flags) {
   RgbdFrame frame = renderer.Render(world, camera.X_WC);
   DepthSensorConfig sensor;
   sensor.enabled = flags.noise;
-  std::set<int> transparent_ids;
-  if (flags.transparent) transparent_ids.insert(id);
   ApplyDepthSensor(sensor, flags.seed, transparent_ids, &frame);
   WriteFrame(flags.out, frame, world, camera);
   std::cout << "wrote rgb.png, depth.tiff, depth_vis.png, mask.png, labels.json, camera.json to "
@@ -66,9 +72,12 @@ void Run(const RenderFlags& flags) {
 void RegisterRenderCommand(CLI::App* app) {
   auto flags = std::make_shared<RenderFlags>();
   auto* cmd = app->add_subcommand("render", "Render one RGB-D frame of the trial scene");
-  cmd->add_option("--object", flags->object, "Object: box, cylinder or sphere")
+  cmd->add_option("--object", flags->object,
+                  "Object: box, cylinder, sphere, a catalogue name or an .obj/.stl/.ply file")
       ->capture_default_str();
-  cmd->add_option("--size", flags->size, "Object size [m] (see `grasp --help`)");
+  cmd->add_option("--size", flags->size, "Primitive size [m] (see `grasp --help`)");
+  cmd->add_option("--scale", flags->scale, "Mesh scale (uniform)");
+  cmd->add_option("--mass", flags->mass_kg, "Object mass [kg]");
   cmd->add_option("--object-pose", flags->object_pose, "Object placement X,Y,YAW [m, m, rad]")
       ->capture_default_str();
   cmd->add_option("--out", flags->out, "Output folder")->required();

@@ -1,5 +1,8 @@
 add_library(nasgrasp_sim
   camera.cc
+  convex_parts.cc
+  mass_properties.cc
+  rigid_object.cc
   depth_sensor.cc
   egl_context.cc
   render_meshes.cc
@@ -11,6 +14,8 @@ add_library(nasgrasp_sim
   primitive_object.cc
   robot.cc
   robot_description.cc
+  scene_object.cc
+  settle_check.cc
   single_trial.cc
   source_root.cc
   trajectory.cc

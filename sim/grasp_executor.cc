@@ -36,7 +36,12 @@ class Sequence {
         target_(target),
         command_(command),
         config_(config),
-        observer_(observer) {}
+        observer_(observer) {
+    if (config.elbow_up_only) {
+      const Ur5Kinematics* kinematics = &robot->kinematics();
+      accept_ = [kinematics](const JointVector& q) { return kinematics->IsElbowUp(q); };
+    }
+  }
 
   GraspResult Run() {
     GraspResult result;
@@ -71,7 +76,8 @@ class Sequence {
 
   JointVector SolveNear(const Eigen::Isometry3d& X_WT, const JointVector& q_near,
                         const std::string& what) const {
-    const auto q = robot_->kinematics().InverseClosest(FlangeFor(X_WT), q_near, robot_->limits());
+    const auto q =
+        robot_->kinematics().InverseClosest(FlangeFor(X_WT), q_near, robot_->limits(), accept_);
     if (!q) {
       const Eigen::Vector3d p = X_WT.translation();
       throw Abort{FailureReason::kUnreachable, what + " (" + Fmt(p.x()) + ", " + Fmt(p.y()) +
@@ -135,7 +141,8 @@ class Sequence {
         if (!is_finger && !is_body) continue;
         if (is_finger && IsTarget(other)) pad_force[finger - fingers.begin()] += force;
         if (phase != Phase::kApproach || force <= config_.collision_force_n) continue;
-        const std::string part = is_finger ? "a finger" : "the arm or gripper body";
+        const std::string part = (is_finger ? "a finger (" : "the arm or gripper body (") +
+                                 world_->BodyName(robot_part) + ")";
         if (other == table) collision = part + " hit the table (" + Fmt(force, 1) + " N)";
         if (IsTarget(other)) collision = part + " pushed the object (" + Fmt(force, 1) + " N)";
       }
@@ -277,6 +284,7 @@ class Sequence {
   const GraspCommand& command_;
   const GraspSequenceConfig& config_;
   const StepObserver& observer_;
+  std::function<bool(const JointVector&)> accept_;  // IK branch filter (elbow up)
   JointVector q_ref_ = JointVector::Zero();
   double gripper_speed_ = 0.0;
   double z_rest_ = 0.0;

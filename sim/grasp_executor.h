@@ -43,6 +43,9 @@ struct GraspSequenceConfig {
   double shake_amplitude_m = 0.0;    ///< optional shake during the hold (0 = none)
   double shake_frequency_hz = 2.0;
   double path_check_step_m = 0.01;   ///< spacing of IK checks along straight lines
+  /// Plan with the elbow above the shoulder-wrist line only: near full extension the elbow-down
+  /// branch is close in joint space, and a flip would sweep the forearm through the table.
+  bool elbow_up_only = true;
 };
 
 /// What the grasp is aimed at: its colliders and a reference point (e.g. its centre of mass).

@@ -6,6 +6,7 @@
 
 #include "sim/grasp_executor.h"
 #include "sim/primitive_object.h"
+#include "sim/scene_object.h"
 #include "sim/robot.h"
 #include "sim/world.h"
 
@@ -31,11 +32,18 @@ struct TrialResult {
   GraspResult grasp;
   Eigen::Vector3d p_WO_rest = Eigen::Vector3d::Zero();  ///< object position after settling
   double object_yaw_rest = 0.0;
+  Eigen::Isometry3d X_WO_rest = Eigen::Isometry3d::Identity();  ///< object frame after settling
   Eigen::Vector3d p_WO_final = Eigen::Vector3d::Zero();  ///< object position at the end
   double object_tilt_final_rad = 0.0;  ///< angle between the object's Z and W's Z at the end
+  GraspCommand command;                ///< the grasp that was executed
 };
 
 /// @throws std::invalid_argument / std::runtime_error for bad settings or robot files.
+/// Without a command, the object's hand-picked grasp (ObjectSpec::grasp_hint) at its settled pose.
+TrialResult RunTrial(const TrialConfig& config, const ObjectSpec& object,
+                     const ObjectPlacement& placement, std::optional<GraspCommand> command);
+
+/// RunTrial for a primitive object.
 TrialResult RunPrimitiveTrial(const TrialConfig& config, const PrimitiveObjectSpec& object,
                               const ObjectPlacement& placement, const GraspCommand& command);
 

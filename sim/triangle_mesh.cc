@@ -24,23 +24,25 @@ Eigen::Vector3f TriangleMesh::Max() const {
   return hi;
 }
 
-TriangleMesh LoadTriangleMesh(const std::string& path, const Eigen::Vector3f& scale) {
+std::vector<TriangleMesh> LoadTriangleMeshParts(const std::string& path,
+                                                const Eigen::Vector3f& scale) {
   if (!std::filesystem::exists(path)) {
     throw std::runtime_error(path + ": mesh file not found");
   }
+  if (std::filesystem::is_directory(path)) throw std::runtime_error(path + ": is a folder");
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(
       path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
   if (scene == nullptr || scene->mRootNode == nullptr) {
     throw std::runtime_error(path + ": cannot read mesh: " + importer.GetErrorString());
   }
-  TriangleMesh mesh;
+  std::vector<TriangleMesh> parts;
   std::function<void(const aiNode*, const aiMatrix4x4&)> visit = [&](const aiNode* node,
                                                                       const aiMatrix4x4& parent) {
     const aiMatrix4x4 transform = parent * node->mTransformation;
     for (unsigned m = 0; m < node->mNumMeshes; ++m) {
       const aiMesh* part = scene->mMeshes[node->mMeshes[m]];
-      const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
+      TriangleMesh mesh;
       for (unsigned v = 0; v < part->mNumVertices; ++v) {
         const aiVector3D p = transform * part->mVertices[v];
         mesh.vertices.emplace_back(p.x * scale.x(), p.y * scale.y(), p.z * scale.z());
@@ -48,16 +50,25 @@ TriangleMesh LoadTriangleMesh(const std::string& path, const Eigen::Vector3f& sc
       for (unsigned f = 0; f < part->mNumFaces; ++f) {
         const aiFace& face = part->mFaces[f];
         if (face.mNumIndices != 3) continue;  // points and lines carry no surface
-        for (int k = 0; k < 3; ++k) mesh.indices.push_back(base + face.mIndices[k]);
+        for (int k = 0; k < 3; ++k) mesh.indices.push_back(face.mIndices[k]);
       }
+      if (mesh.triangle_count() > 0) parts.push_back(std::move(mesh));
     }
     for (unsigned c = 0; c < node->mNumChildren; ++c) visit(node->mChildren[c], transform);
   };
   visit(scene->mRootNode, aiMatrix4x4());
-  if (mesh.triangle_count() == 0) {
-    throw std::runtime_error(path + ": mesh holds no triangles");
+  if (parts.empty()) throw std::runtime_error(path + ": mesh holds no triangles");
+  return parts;
+}
+
+TriangleMesh LoadTriangleMesh(const std::string& path, const Eigen::Vector3f& scale) {
+  TriangleMesh merged;
+  for (const TriangleMesh& part : LoadTriangleMeshParts(path, scale)) {
+    const auto base = static_cast<std::uint32_t>(merged.vertices.size());
+    merged.vertices.insert(merged.vertices.end(), part.vertices.begin(), part.vertices.end());
+    for (std::uint32_t i : part.indices) merged.indices.push_back(base + i);
   }
-  return mesh;
+  return merged;
 }
 
 }  // namespace nasgrasp

@@ -25,4 +25,9 @@ struct TriangleMesh {
 TriangleMesh LoadTriangleMesh(const std::string& path,
                               const Eigen::Vector3f& scale = Eigen::Vector3f::Ones());
 
+/// The meshes of `path` one by one (an OBJ object group, an STL solid, ...), scaled.
+/// @throws std::runtime_error as LoadTriangleMesh.
+std::vector<TriangleMesh> LoadTriangleMeshParts(const std::string& path,
+                                                const Eigen::Vector3f& scale = Eigen::Vector3f::Ones());
+
 }  // namespace nasgrasp

@@ -134,12 +134,23 @@ std::optional<JointVector> UnwrapTowards(const JointVector& q, const JointVector
   return out;
 }
 
-std::optional<JointVector> Ur5Kinematics::InverseClosest(const Eigen::Isometry3d& X_BF,
-                                                         const JointVector& q_current,
-                                                         const JointLimits& limits) const {
+bool Ur5Kinematics::IsElbowUp(const JointVector& q) const {
+  const Eigen::Isometry3d X_B1 = FramePose(q, 1);
+  const Eigen::Vector3d shoulder = X_B1.translation();
+  const Eigen::Vector3d elbow = FramePose(q, 2).translation();
+  const Eigen::Vector3d wrist = FramePose(q, 3).translation();
+  Eigen::Vector3d up = X_B1.linear().col(2).cross(wrist - shoulder);  // in the arm's plane
+  if (up.z() < 0) up = -up;
+  return (elbow - shoulder).dot(up) > 0.0;
+}
+
+std::optional<JointVector> Ur5Kinematics::InverseClosest(
+    const Eigen::Isometry3d& X_BF, const JointVector& q_current, const JointLimits& limits,
+    const std::function<bool(const JointVector&)>& accept) const {
   std::optional<JointVector> best;
   double best_distance = std::numeric_limits<double>::infinity();
   for (JointVector q : InverseAll(X_BF)) {
+    if (accept && !accept(q)) continue;
     // At the wrist singularity only q4 + q6 (or q4 - q6) matters: keep the current q6.
     if (std::abs(std::sin(q[4])) < kSingularSine) {
       const double shift = WrapToPi(q_current[5]) - q[5];

@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <array>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -42,9 +43,14 @@ class Ur5Kinematics {
   /// The solution closest to q_current (each joint moved by whole turns towards q_current where
   /// the limits allow) that lies within `limits`; nullopt when the pose is unreachable within them.
   /// `q6_if_singular` is used for the wrist angle when the wrist is singular (sin q5 = 0).
-  std::optional<JointVector> InverseClosest(const Eigen::Isometry3d& X_BF,
-                                            const JointVector& q_current,
-                                            const JointLimits& limits) const;
+  /// `accept`, when given, filters the solutions (e.g. IsElbowUp).
+  std::optional<JointVector> InverseClosest(
+      const Eigen::Isometry3d& X_BF, const JointVector& q_current, const JointLimits& limits,
+      const std::function<bool(const JointVector&)>& accept = {}) const;
+
+  /// Whether the elbow lies above the line from the shoulder to the wrist (in the arm's plane),
+  /// whichever way the base is turned.
+  bool IsElbowUp(const JointVector& q) const;
 
   const Ur5DhParameters& dh() const { return dh_; }
 

@@ -136,11 +136,18 @@ btCollisionShape* World::MakeShape(const std::vector<ShapeDesc>& shapes,
 
 int World::AddRigidBody(const std::string& name, const std::vector<ShapeDesc>& shapes,
                         double mass_kg, const Eigen::Isometry3d& X_WO,
-                        const ContactMaterial& material) {
+                        const ContactMaterial& material,
+                        const Eigen::Vector3d* principal_inertia) {
   if (shapes.empty()) throw std::invalid_argument("rigid body '" + name + "' has no shapes");
   btCollisionShape* shape = MakeShape(shapes, Eigen::Isometry3d::Identity());
   btVector3 inertia(0, 0, 0);
-  if (mass_kg > 0.0) shape->calculateLocalInertia(static_cast<btScalar>(mass_kg), inertia);
+  if (mass_kg > 0.0) {
+    if (principal_inertia != nullptr) {
+      inertia = ToBt(*principal_inertia);
+    } else {
+      shape->calculateLocalInertia(static_cast<btScalar>(mass_kg), inertia);
+    }
+  }
   btRigidBody::btRigidBodyConstructionInfo info(static_cast<btScalar>(mass_kg), nullptr, shape,
                                                 inertia);
   info.m_startWorldTransform = ToBt(X_WO);
@@ -204,6 +211,13 @@ void World::SetTransparent(int id, bool transparent) {
 
 Eigen::Isometry3d World::BodyPose(const BodyInfo& body) const {
   return ToEigen(body.collision_object->getWorldTransform());
+}
+
+std::string World::BodyName(const btCollisionObject* object) const {
+  for (const auto& body : bodies_) {
+    if (body.collision_object == object) return body.name;
+  }
+  return "?";
 }
 
 const btCollisionObject* World::table() const { return bodies_.front().collision_object; }

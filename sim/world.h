@@ -84,9 +84,12 @@ class World {
       const std::vector<std::pair<std::string, ContactMaterial>>& materials = {});
 
   /// Adds a rigid body made of `shapes` (collision = visual) with its frame at X_WO.
-  /// `mass_kg` 0 makes it static. Returns the body's instance id.
+  /// `mass_kg` 0 makes it static. `principal_inertia` [kg m^2] (the body frame must then be the
+  /// principal frame at the centre of mass); without it Bullet estimates it from the shapes.
+  /// Returns the body's instance id.
   int AddRigidBody(const std::string& name, const std::vector<ShapeDesc>& shapes, double mass_kg,
-                   const Eigen::Isometry3d& X_WO, const ContactMaterial& material);
+                   const Eigen::Isometry3d& X_WO, const ContactMaterial& material,
+                   const Eigen::Vector3d* principal_inertia = nullptr);
 
   /// Advances one fixed step. Returns a reason when the state went numerically wrong
   /// (NaN, a body faster than max_body_speed_mps); the world should then be discarded.
@@ -120,6 +123,8 @@ class World {
   /// Pose of a body's collision object (the frame its visuals are given in) in W.
   Eigen::Isometry3d BodyPose(const BodyInfo& body) const;
   const BodyInfo* FindBody(int id) const;
+  /// The name of the body a collision object belongs to ("?" when unknown).
+  std::string BodyName(const btCollisionObject* object) const;
   const btCollisionObject* table() const;
   const btCollisionObject* RigidBodyCollisionObject(int id) const;
 

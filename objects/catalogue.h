@@ -1,0 +1,54 @@
+#pragma once
+// Reads objects/catalogue.yaml and resolves what the `--object` flags name: a primitive
+// (box, cylinder, sphere), a catalogue object, or a path to an OBJ/STL/PLY file.
+
+#include <string>
+#include <vector>
+
+#include "sim/scene_object.h"
+
+namespace nasgrasp {
+
+struct CatalogueEntry {
+  std::string name;
+  std::string category;   ///< target, distractor, deformable, unseen
+  std::string mesh_path;  ///< resolved against the catalogue's folder
+  double scale = 1.0;
+  double mass_kg = 0.1;
+  double friction = 0.7;
+  double spinning_friction = 0.001;  ///< [m]
+  double rolling_friction = 0.0005;  ///< [m]
+  double restitution = 0.0;
+  Eigen::Vector4f rgba{0.7f, 0.7f, 0.7f, 1.0f};
+  bool transparent = false;
+  ObjectGraspHint grasp;
+};
+
+class Catalogue {
+ public:
+  /// @throws std::runtime_error naming the file, the entry and the field, listing valid values;
+  ///   every problem found is reported in one message.
+  static Catalogue Load(const std::string& path);
+  /// objects/catalogue.yaml of the source tree.
+  static const Catalogue& Default();
+
+  const std::vector<CatalogueEntry>& entries() const { return entries_; }
+  const CatalogueEntry* Find(const std::string& name) const;
+  std::vector<std::string> Names() const;
+  const std::string& path() const { return path_; }
+
+  /// The object spec of an entry, its mesh loaded and validated.
+  ObjectSpec Spec(const CatalogueEntry& entry) const;
+
+ private:
+  std::string path_;
+  std::vector<CatalogueEntry> entries_;
+};
+
+/// What an `--object` value names: "box" / "cylinder" / "sphere", a catalogue name, or a path
+/// ending in .obj/.stl/.ply (with `scale` and `mass_kg`, 0 = catalogue/primitive default).
+/// @throws std::invalid_argument listing the valid names, or std::runtime_error naming the file.
+ObjectSpec ResolveObject(const std::string& name_or_path, double scale, double mass_kg,
+                         const Catalogue& catalogue = Catalogue::Default());
+
+}  // namespace nasgrasp

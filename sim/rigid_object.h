@@ -1,0 +1,51 @@
+#pragma once
+// Rigid objects made of triangle-mesh parts (each part convex, or made convex by its hull): the
+// catalogue's household objects and user meshes.
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/triangle_mesh.h"
+#include "sim/world.h"
+
+namespace nasgrasp {
+
+struct RigidObjectSpec {
+  std::string name = "object";
+  std::string source;  ///< the mesh file, for messages
+  /// Parts in the object frame O [m]: Z up, the object standing on z = min z.
+  std::vector<std::shared_ptr<const TriangleMesh>> parts;
+  double mass_kg = 0.1;
+  ContactMaterial material;
+  Eigen::Vector4f rgba{0.8f, 0.5f, 0.2f, 1.0f};
+  bool transparent = false;
+};
+
+/// Reads `path` (OBJ/STL/PLY through assimp), scales it (uniform), and validates it with
+/// ValidateRigidObject. @throws std::runtime_error naming the file and the problem.
+RigidObjectSpec LoadRigidObject(const std::string& path, double scale, double mass_kg);
+
+/// Rejects empty meshes, meshes with no volume, non-positive mass, and objects of which no part
+/// fits between the open fingers: every part's narrowest horizontal width exceeds
+/// `max_opening_m` (for a one-part mesh: its footprint), so no top-down grasp can hold them.
+/// @throws std::runtime_error naming spec.source and what is wrong.
+void ValidateRigidObject(const RigidObjectSpec& spec, double max_opening_m = 0.085);
+
+/// The narrowest width [m] of the object's footprint on the table over all horizontal directions.
+double NarrowestHorizontalWidth(const RigidObjectSpec& spec);
+/// The same for its narrowest part (a hammer's handle).
+double NarrowestPartWidth(const RigidObjectSpec& spec);
+
+/// Rigid body placed resting on the table at (x, y) turned by yaw.
+struct PlacedRigidObject {
+  int body_id = 0;
+  Eigen::Isometry3d X_BO = Eigen::Isometry3d::Identity();  ///< object frame in the body frame
+};
+
+/// Adds the object with its true centre of mass and inertia (from the mesh volume).
+PlacedRigidObject SpawnRigidObject(World* world, const RigidObjectSpec& spec, double x, double y,
+                                   double yaw);
+
+}  // namespace nasgrasp

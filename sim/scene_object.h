@@ -1,0 +1,44 @@
+#pragma once
+// Whatever a trial puts on the table: a primitive, a rigid mesh object or (later) a soft body,
+// behind one interface for placing it, grasping it and rendering it.
+
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "sim/grasp_executor.h"
+#include "sim/primitive_object.h"
+#include "sim/rigid_object.h"
+#include "sim/world.h"
+
+namespace nasgrasp {
+
+/// A good top-down grasp in the object frame O (hand-picked, from the catalogue).
+struct ObjectGraspHint {
+  Eigen::Vector3d p_OT = Eigen::Vector3d::Zero();  ///< TCP in O [m]
+  double yaw = 0.0;                                ///< closing direction from X of O [rad]
+};
+
+struct ObjectSpec {
+  std::string name;
+  std::string category;  ///< primitive, target, distractor, deformable, unseen, user
+  std::optional<PrimitiveObjectSpec> primitive;
+  std::optional<RigidObjectSpec> rigid;
+  std::optional<ObjectGraspHint> grasp_hint;
+};
+
+/// An object placed in a world.
+struct PlacedObject {
+  std::vector<int> body_ids;
+  GraspTarget target;                       ///< colliders and reference point for the executor
+  std::function<Eigen::Isometry3d()> X_WO;  ///< the object frame now
+};
+
+/// Adds `spec` resting on the table at (x, y) turned by yaw [m, m, rad].
+/// @throws std::invalid_argument when the spec holds no object.
+PlacedObject PlaceObject(World* world, const ObjectSpec& spec, double x, double y, double yaw);
+
+/// The catalogue's hand-picked grasp for an object standing at X_WO, as a command in W.
+GraspCommand HintedGrasp(const ObjectGraspHint& hint, const Eigen::Isometry3d& X_WO);
+
+}  // namespace nasgrasp

@@ -1,0 +1,1 @@
+nasgrasp_add_test(catalogue_test SOURCES catalogue_test.cc LIBS nasgrasp_objects)
