@@ -37,7 +37,7 @@ TEST(RenderCommandTest, WritesEveryFileWithConsistentContent) {
   const auto labels = nlohmann::json::parse(labels_file);
   EXPECT_EQ(labels["1"], "table");
   const int centre_id = mask.at<std::uint16_t>(240, 320);
-  EXPECT_EQ(labels[std::to_string(centre_id)], "object");
+  EXPECT_EQ(labels[std::to_string(centre_id)], "box");  // bodies carry the object's name
   // The cube's top face: 0.70 m camera height minus 5 cm.
   EXPECT_NEAR(depth.at<float>(240, 320), 0.65, 0.001);
 
