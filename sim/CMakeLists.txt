@@ -24,6 +24,7 @@ add_library(nasgrasp_sim
   urdf_parser.cc
   world.cc
   world_multibody.cc
+  world_soft.cc
 )
 target_include_directories(nasgrasp_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nasgrasp_sim

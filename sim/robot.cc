@@ -4,6 +4,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletSoftBody/btDeformableMultiBodyDynamicsWorld.h>
 
+#include <cmath>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -103,7 +104,7 @@ Robot::Robot(World* world, const RobotConfig& config, const JointVector& q_initi
   mb->forwardKinematics(scratch_q, scratch_m);
   mb->updateCollisionObjectWorldTransforms(scratch_q, scratch_m);
 
-  const double dt = world->time_step_s();
+  const double dt = world->internal_step_s();  // motor impulses act per internal step
   for (int i = 0; i < 6; ++i) {
     auto motor = std::make_unique<btMultiBodyJointMotor>(
         mb, arm_links_[i], 0, static_cast<btScalar>(effort_limits_[i] * dt));
@@ -176,7 +177,7 @@ void Robot::CommandGripper(double speed_mps, double force_limit_n) {
   // must push twice the per-pad force: it balances both pads' reactions.
   gripper_motor_->setVelocityTarget(static_cast<btScalar>(speed_mps), 1.0f);
   gripper_motor_->setMaxAppliedImpulse(
-      static_cast<btScalar>(2.0 * force_limit_n * world_->time_step_s()));
+      static_cast<btScalar>(2.0 * force_limit_n * world_->internal_step_s()));
 }
 
 double Robot::Opening() const {

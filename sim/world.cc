@@ -43,10 +43,14 @@ World::World(const WorldConfig& config) : config_(config), impl_(std::make_uniqu
   if (config.solver_iterations < 1) {
     throw std::invalid_argument("WorldConfig.solver_iterations must be >= 1");
   }
+  if (config.substeps < 1 || config.substeps > 64) {
+    throw std::invalid_argument("WorldConfig.substeps must be in 1..64");
+  }
   impl_->collision_config = std::make_unique<btSoftBodyRigidBodyCollisionConfiguration>();
   impl_->dispatcher = std::make_unique<btCollisionDispatcher>(impl_->collision_config.get());
   impl_->broadphase = std::make_unique<btDbvtBroadphase>();
-  impl_->deformable_solver = std::make_unique<btDeformableBodySolver>();
+  impl_->deformable_solver =
+      std::make_unique<internal::TolerantDeformableSolver>(config.deformable_tolerance);
   impl_->solver = std::make_unique<btDeformableMultiBodyConstraintSolver>();
   impl_->solver->setDeformableSolver(impl_->deformable_solver.get());
   world_ = std::make_unique<btDeformableMultiBodyDynamicsWorld>(
@@ -61,7 +65,10 @@ World::World(const WorldConfig& config) : config_(config), impl_(std::make_uniqu
   // Stop iterating once the constraint residual is this small (pybullet's default).
   world_->getSolverInfo().m_leastSquaresResidualThreshold =
       static_cast<btScalar>(config.solver_residual_threshold);
-  world_->getSolverInfo().m_timeStep = static_cast<btScalar>(config.time_step_s);
+  world_->getSolverInfo().m_timeStep = static_cast<btScalar>(internal_step_s());
+  // Explicit integration: Bullet 3.24's implicit deformable solve is broken (NaN on contact).
+  world_->setImplicit(false);
+  world_->setLineSearch(false);
   // Reproducible runs: contact pairs in a fixed order.
   world_->getDispatchInfo().m_deterministicOverlappingPairs = true;
 
@@ -78,6 +85,7 @@ World::World(const WorldConfig& config) : config_(config), impl_(std::make_uniqu
 }
 
 World::~World() {
+  for (auto& body : impl_->soft_bodies) world_->removeSoftBody(body.get());
   for (auto& constraint : impl_->multibody_constraints) {
     world_->removeMultiBodyConstraint(constraint.get());
   }
@@ -223,8 +231,8 @@ std::string World::BodyName(const btCollisionObject* object) const {
 const btCollisionObject* World::table() const { return bodies_.front().collision_object; }
 
 std::optional<std::string> World::Step() {
-  world_->stepSimulation(static_cast<btScalar>(config_.time_step_s), 0,
-                         static_cast<btScalar>(config_.time_step_s));
+  const auto internal_dt = static_cast<btScalar>(internal_step_s());
+  for (int k = 0; k < config_.substeps; ++k) world_->stepSimulation(internal_dt, 0, internal_dt);
   time_s_ += config_.time_step_s;
   const double limit = config_.max_body_speed_mps;
   for (const auto& handle : multibodies_) {
@@ -240,6 +248,18 @@ std::optional<std::string> World::Step() {
       if (!std::isfinite(q) || !std::isfinite(qd) || std::abs(qd) > limit) {
         return "joint '" + handle->joint_names[i] + "' position " + std::to_string(q) +
                ", velocity " + std::to_string(qd);
+      }
+    }
+  }
+  for (std::size_t i = 0; i < impl_->soft_bodies.size(); ++i) {
+    const btSoftBody& body = *impl_->soft_bodies[i];
+    for (int n = 0; n < body.m_nodes.size(); ++n) {
+      const double speed = body.m_nodes[n].m_v.length();
+      const double distance = body.m_nodes[n].m_x.length();
+      // A slow blow-up spreads the nodes apart without any one of them moving fast.
+      if (!std::isfinite(speed) || !std::isfinite(distance) || speed > limit || distance > 100.0) {
+        return "soft body '" + FindBody(impl_->soft_body_ids[i])->name + "' node speed " +
+               std::to_string(speed) + " m/s";
       }
     }
   }
@@ -268,7 +288,7 @@ double World::NormalForceBetween(const btCollisionObject* a, const btCollisionOb
       impulse += manifold->getContactPoint(p).getAppliedImpulse();
     }
   }
-  return impulse / config_.time_step_s;
+  return impulse / internal_step_s();
 }
 
 double World::NormalForceWithAny(const btCollisionObject* a,
@@ -293,7 +313,7 @@ void World::ForEachContact(const std::function<void(const btCollisionObject*,
       impulse += manifold->getContactPoint(p).getAppliedImpulse();
       closest = std::min<double>(closest, manifold->getContactPoint(p).getDistance());
     }
-    f(manifold->getBody0(), manifold->getBody1(), impulse / config_.time_step_s, closest);
+    f(manifold->getBody0(), manifold->getBody1(), impulse / internal_step_s(), closest);
   }
 }
 

@@ -10,12 +10,14 @@
 #include <vector>
 
 #include "sim/robot_description.h"
+#include "sim/soft_object_spec.h"
 
 class btCollisionObject;
 class btCollisionShape;
 class btMultiBody;
 class btMultiBodyConstraint;
 class btRigidBody;
+class btSoftBody;
 class btDeformableMultiBodyDynamicsWorld;
 
 namespace nasgrasp {
@@ -30,6 +32,12 @@ struct WorldConfig {
   Eigen::Vector2d table_center_xy_m{0.4, 0.0};   ///< table centre in W [m]
   double table_friction = 0.8;
   double max_body_speed_mps = 50.0;     ///< a body faster than this means the step blew up
+  /// Internal physics steps per time step, >= 1. Soft bodies need small steps to stay stable
+  /// (dt <~ 0.5 element size sqrt(density / E)); controllers still act once per time step.
+  int substeps = 1;
+  /// Relative tolerance of the deformable solver's linear solves (Bullet: 1e-8; 1e-3 was 4x
+  /// faster with the same squeeze results in a probe on these machines).
+  double deformable_tolerance = 1e-3;
 };
 
 /// Surface properties of a body or link.
@@ -47,6 +55,7 @@ struct BodyInfo {
   std::vector<ShapeDesc> visuals;  ///< in the frame of the collision object below
   const btCollisionObject* collision_object = nullptr;
   bool transparent = false;   ///< rendered with the renderer's `transparent` material
+  bool soft = false;          ///< a soft body: drawn from World::SoftBodySurface, in W
 };
 
 /// A multibody built from a RobotDescription. Fixed joints are merged into their parents.
@@ -91,12 +100,34 @@ class World {
                    const Eigen::Isometry3d& X_WO, const ContactMaterial& material,
                    const Eigen::Vector3d* principal_inertia = nullptr);
 
+  /// Adds a soft body made from `spec` with its object frame at X_WO (standing on the table when
+  /// X_WO is on it). Returns the body's instance id.
+  /// @throws std::invalid_argument for a spec out of range, naming the field.
+  int AddSoftObject(const std::string& name, const SoftObjectSpec& spec,
+                    const Eigen::Isometry3d& X_WO);
+  /// Mean node position [m] in W.
+  Eigen::Vector3d SoftBodyCentroid(int id) const;
+  /// Axis-aligned bounds of the nodes in W.
+  void SoftBodyBounds(int id, Eigen::Vector3d* lo, Eigen::Vector3d* hi) const;
+  /// Whether the soft body has a contact with `other` (a rigid body or multibody link).
+  bool SoftBodyTouches(int id, const btCollisionObject* other) const;
+  /// The largest principal Green strain over its tetrahedra; `inverted` set when any tetrahedron
+  /// turned inside out. 0 for bodies without tetrahedra.
+  double SoftBodyMaxStrain(int id, bool* inverted) const;
+  /// The current surface triangles in W.
+  void SoftBodySurface(int id, TriangleMesh* out) const;
+  /// Moves every node by `offset_m` (setting up a drop).
+  void TranslateSoftBody(int id, const Eigen::Vector3d& offset_m);
+  const btCollisionObject* SoftBodyCollisionObject(int id) const;
+
   /// Advances one fixed step. Returns a reason when the state went numerically wrong
   /// (NaN, a body faster than max_body_speed_mps); the world should then be discarded.
   std::optional<std::string> Step();
 
   double time_s() const { return time_s_; }
   double time_step_s() const { return config_.time_step_s; }
+  /// The step Bullet integrates with: time_step_s / substeps.
+  double internal_step_s() const { return config_.time_step_s / config_.substeps; }
   const WorldConfig& config() const { return config_; }
 
   /// Pose and velocity of a rigid body added with AddRigidBody.
@@ -135,6 +166,7 @@ class World {
   btCollisionShape* MakeShape(const std::vector<ShapeDesc>& shapes,
                               const Eigen::Isometry3d& X_FrameCompound);
   btRigidBody* FindRigidBody(int id) const;
+  btSoftBody* FindSoftBody(int id) const;
 
   WorldConfig config_;
   std::unique_ptr<Impl> impl_;

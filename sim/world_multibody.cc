@@ -246,7 +246,7 @@ MultiBodyHandle& World::AddMultiBody(
           btMatrix3x3::getIdentity(), btMatrix3x3::getIdentity());
       gear->setGearRatio(static_cast<btScalar>(-1.0 / joint.mimic->multiplier));
       gear->setErp(1.0f);
-      gear->setMaxAppliedImpulse(static_cast<btScalar>(1e4 * config_.time_step_s));
+      gear->setMaxAppliedImpulse(static_cast<btScalar>(1e4 * internal_step_s()));
       world_->addMultiBodyConstraint(gear.get());
       impl_->multibody_constraints.push_back(std::move(gear));
     }

@@ -1,0 +1,55 @@
+// Soft bodies in the World on their own: what works in Bullet 3.24 on these machines. Contact
+// with moving rigid bodies or the gripper still blows up (see docs/objects.md), so no test here
+// claims it.
+
+#include <gtest/gtest.h>
+
+#include "sim/world.h"
+
+namespace nasgrasp {
+namespace {
+
+struct Sponge {
+  WorldConfig config;
+  SoftObjectSpec spec;  // 5 x 8 x 4 cm, 3 x 5 x 2 cells, Neo-Hookean E = 30 kPa
+  Sponge() { config.substeps = 16; }
+};
+
+TEST(WorldSoftTest, SpongeSettlesOnTheTableUnstrained) {
+  Sponge s;
+  World world(s.config);
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  X_WO.translation() = Eigen::Vector3d(0.5, 0.0, s.spec.margin_m);
+  const int id = world.AddSoftObject("sponge", s.spec, X_WO);
+  bool inverted = true;
+  EXPECT_LT(world.SoftBodyMaxStrain(id, &inverted), 1e-4);  // the grid is built at rest
+  EXPECT_FALSE(inverted);
+  for (int k = 0; k < 240; ++k) ASSERT_FALSE(world.Step().has_value()) << "step " << k;
+  Eigen::Vector3d lo, hi;
+  world.SoftBodyBounds(id, &lo, &hi);
+  EXPECT_GT(lo.z(), -0.002);  // does not sink into the table
+  EXPECT_NEAR(hi.z() - lo.z(), 0.04, 0.004);
+  EXPECT_LT(world.SoftBodyMaxStrain(id, &inverted), 0.05);
+  EXPECT_FALSE(inverted);
+  TriangleMesh surface;
+  world.SoftBodySurface(id, &surface);
+  EXPECT_GT(surface.triangle_count(), 50u);  // boundary faces for rendering and face contacts
+  EXPECT_TRUE(world.FindBody(id)->soft);
+}
+
+TEST(WorldSoftTest, BadSoftSpecNamesTheField) {
+  World world;
+  SoftObjectSpec spec;
+  spec.poisson_ratio = 0.5;
+  spec.mass_kg = -1;
+  try {
+    world.AddSoftObject("bad", spec, Eigen::Isometry3d::Identity());
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("soft.poisson_ratio"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("soft.mass_kg"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace nasgrasp
