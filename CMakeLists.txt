@@ -24,6 +24,7 @@ find_package(CLI11 CONFIG REQUIRED)
 set(OpenGL_GL_PREFERENCE GLVND)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs imgproc)
+find_package(Torch REQUIRED)
 
 # Debian's BulletConfig gives paths relative to its root.
 add_library(nasgrasp_bullet INTERFACE)
@@ -36,6 +37,7 @@ include(cmake/nasgrasp_helpers.cmake)
 
 add_subdirectory(sim)
 add_subdirectory(objects)
+add_subdirectory(model)
 add_subdirectory(app)
 
 if(NASGRASP_BUILD_TESTS)

@@ -13,5 +13,6 @@ void RegisterInfoCommand(CLI::App* app);
 void RegisterGraspCommand(CLI::App* app);
 void RegisterRenderCommand(CLI::App* app);
 void RegisterObjectsCommand(CLI::App* app);
+void RegisterModelCommand(CLI::App* app);
 
 }  // namespace nasgrasp::app

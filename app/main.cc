@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   nasgrasp::app::RegisterGraspCommand(&app);
   nasgrasp::app::RegisterRenderCommand(&app);
   nasgrasp::app::RegisterObjectsCommand(&app);
+  nasgrasp::app::RegisterModelCommand(&app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

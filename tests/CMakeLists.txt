@@ -1,3 +1,4 @@
 add_subdirectory(sim)
 add_subdirectory(objects)
 add_subdirectory(app)
+add_subdirectory(model)

@@ -1,0 +1,11 @@
+# The detector library: LibTorch only (never Bullet or EGL).
+add_library(nasgrasp_model
+  attention.cc
+  cells.cc
+  grasp_network.cc
+  model_file.cc
+  rsc_block.cc
+)
+target_include_directories(nasgrasp_model PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(nasgrasp_model PUBLIC ${TORCH_LIBRARIES})
+target_compile_options(nasgrasp_model PRIVATE -Wall -Wextra -Wno-unused-parameter)

@@ -1,0 +1,1 @@
+nasgrasp_add_test(grasp_network_test SOURCES grasp_network_test.cc LIBS nasgrasp_model TIMEOUT 300)

@@ -1,0 +1,158 @@
+#include "model/grasp_network.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "model/attention.h"
+#include "model/cells.h"
+#include "model/model_file.h"
+
+namespace nasgrasp {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string ErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Every cell runs forward and backward and keeps (normal, attention) or halves (reduction) the
+// spatial size with the documented channel counts.
+TEST(CellsTest, EveryCellKeepsOrHalvesTheSizeAndBackpropagates) {
+  torch::manual_seed(0);
+  const int c = 16;
+  auto check = [&](std::shared_ptr<CellImpl> cell, const std::string& name, bool reduction) {
+    auto x = torch::randn({2, c, 28, 28}, torch::requires_grad());
+    const auto y = cell->forward(x);
+    const std::vector<int64_t> expected =
+        reduction ? std::vector<int64_t>{2, 2 * c, 14, 14} : std::vector<int64_t>{2, c, 28, 28};
+    EXPECT_EQ(y.sizes().vec(), expected) << name;
+    y.pow(2).sum().backward();
+    ASSERT_TRUE(x.grad().defined()) << name;
+    EXPECT_GT(x.grad().abs().sum().item<double>(), 0.0) << name;
+    for (const auto& p : cell->parameters()) {
+      ASSERT_TRUE(p.grad().defined()) << name << " has a parameter without gradient";
+    }
+  };
+  for (char letter = 'A'; letter <= 'H'; ++letter) check(MakeNormalCell(letter, c), std::string(1, letter), false);
+  for (char letter = 'I'; letter <= 'P'; ++letter) check(MakeReductionCell(letter, c), std::string(1, letter), true);
+  for (const auto& name : AttentionCellNames()) check(MakeAttentionCell(name, c), name, false);
+}
+
+TEST(RscBlockTest, EveryVariantKeepsTheShape) {
+  for (const char* variant : {"full", "conv", "swin", "none"}) {
+    RscBlock block(32, ParseRscVariant(variant));
+    const auto x = torch::randn({1, 32, 14, 21});  // not a multiple of the window: padded
+    EXPECT_EQ(block->forward(x).sizes().vec(), x.sizes().vec()) << variant;
+  }
+}
+
+TEST(GraspNetworkTest, ModelTwoHasAboutPointFourOneMillionParameters) {
+  ArchSpec spec;
+  auto net = BuildNetwork(spec);
+  const int64_t params = CountParameters(*net);
+  RecordProperty("model_two_parameters", std::to_string(params));
+  EXPECT_NEAR(params, 410000, 0.15 * 410000) << params;
+  net->eval();
+  torch::NoGradGuard no_grad;
+  const auto maps = net->forward(torch::rand({1, 4, 224, 224}));
+  for (const auto& m : {maps.quality, maps.cos2, maps.sin2, maps.width}) {
+    EXPECT_EQ(m.sizes().vec(), (std::vector<int64_t>{1, 1, 224, 224}));
+  }
+  EXPECT_GE(maps.quality.min().item<float>(), 0.0f);
+  EXPECT_LE(maps.quality.max().item<float>(), 1.0f);
+}
+
+TEST(GraspNetworkTest, BaselinesMatchTheirPublishedParameterCounts) {
+  ArchSpec gg;
+  gg.arch = "ggcnn";
+  gg.input = "depth";
+  const int64_t gg_params = CountParameters(*BuildNetwork(gg));
+  EXPECT_NEAR(gg_params, 62420, 0.02 * 62420) << gg_params;
+  ArchSpec gr;
+  gr.arch = "grconvnet";
+  const int64_t gr_params = CountParameters(*BuildNetwork(gr));
+  EXPECT_NEAR(gr_params, 1900900, 0.02 * 1900900) << gr_params;
+  torch::NoGradGuard no_grad;
+  for (const auto& spec : {gg, gr}) {
+    auto net = BuildNetwork(spec);
+    net->eval();
+    const auto maps = net->forward(torch::rand({1, spec.input_channels(), 224, 224}));
+    EXPECT_EQ(maps.width.sizes().vec(), (std::vector<int64_t>{1, 1, 224, 224})) << spec.arch;
+  }
+}
+
+TEST(GraspNetworkTest, InputModesAndRscVariantsBuild) {
+  for (const char* input : {"rgbd", "depth", "rgb"}) {
+    ArchSpec spec;
+    spec.input = input;
+    spec.rsc = RscVariant::kNone;
+    auto net = BuildNetwork(spec);
+    torch::NoGradGuard no_grad;
+    net->eval();
+    EXPECT_EQ(net->forward(torch::rand({1, spec.input_channels(), 64, 64})).quality.size(2), 64);
+  }
+}
+
+TEST(GraspNetworkTest, BadGenomesNameThePosition) {
+  EXPECT_THAT(ErrorOf([] { ParseGenome("B,H,SE,L"); }), HasSubstr("must have 8 cells"));
+  EXPECT_THAT(ErrorOf([] { ParseGenome("B,H,XX,L,A,H,SE,K"); }),
+              HasSubstr("genome position 3 is 'XX', expected an attention cell"));
+  EXPECT_THAT(ErrorOf([] { ParseGenome("B,H,SE,A,A,H,SE,K"); }),
+              HasSubstr("genome position 4 is 'A', expected a reduction cell (I-P)"));
+}
+
+TEST(GraspNetworkTest, WrongInputChannelsGiveAClearError) {
+  auto net = BuildNetwork(ArchSpec{});
+  net->eval();
+  torch::NoGradGuard no_grad;
+  const std::string message = ErrorOf([&] { net->Predict(torch::rand({1, 3, 64, 64})); });
+  EXPECT_THAT(message, HasSubstr("expects [N,4,H,W] (rgbd input"));
+  EXPECT_THAT(message, HasSubstr("got [1, 3, 64, 64]"));
+}
+
+TEST(ModelFileTest, SaveThenLoadGivesBitIdenticalOutputs) {
+  const auto path = (std::filesystem::temp_directory_path() / "nasgrasp_model_test.pt").string();
+  torch::manual_seed(1);
+  auto net = BuildNetwork(ArchSpec{});
+  net->eval();
+  SaveModel(path, *net);
+  auto loaded = LoadModel(path);
+  EXPECT_EQ(loaded->spec.Serialize(), net->spec.Serialize());
+  torch::NoGradGuard no_grad;
+  const auto x = torch::rand({1, 4, 112, 112});
+  const auto a = net->forward(x), b = loaded->forward(x);
+  EXPECT_TRUE(torch::equal(a.quality, b.quality));
+  EXPECT_TRUE(torch::equal(a.width, b.width));
+}
+
+TEST(ModelFileTest, WrongArchitectureTruncatedAndForeignFilesAreRejected) {
+  const auto dir = std::filesystem::temp_directory_path() / "nasgrasp_model_errors";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "m.pt").string();
+  ArchSpec gg;
+  gg.arch = "ggcnn";
+  gg.input = "depth";
+  SaveModel(path, *BuildNetwork(gg));
+  EXPECT_THAT(ErrorOf([&] { LoadModel(path, ArchSpec{}); }), HasSubstr("holds architecture 'arch=ggcnn"));
+  // Truncate the file to half.
+  const auto size = std::filesystem::file_size(path);
+  std::filesystem::resize_file(path, size / 2);
+  EXPECT_THAT(ErrorOf([&] { LoadModel(path); }), HasSubstr("truncated or corrupt"));
+  const std::string text = (dir / "text.pt").string();
+  std::ofstream(text) << "not a model";
+  EXPECT_THAT(ErrorOf([&] { LoadModel(text); }), HasSubstr(text));
+  EXPECT_THAT(ErrorOf([&] { LoadModel((dir / "missing.pt").string()); }), HasSubstr("not found"));
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace nasgrasp
