@@ -3,6 +3,7 @@ add_library(nasgrasp_model
   attention.cc
   cells.cc
   grasp_network.cc
+  grasp_postprocess.cc
   model_file.cc
   rsc_block.cc
 )

@@ -1,1 +1,2 @@
 nasgrasp_add_test(grasp_network_test SOURCES grasp_network_test.cc LIBS nasgrasp_model TIMEOUT 300)
+nasgrasp_add_test(grasp_postprocess_test SOURCES grasp_postprocess_test.cc LIBS nasgrasp_model)
