@@ -1,6 +1,7 @@
 add_executable(nasgrasp
   main.cc
   arg_parsing.cc
+  detect_command.cc
   grasp_command.cc
   info_command.cc
   model_command.cc

@@ -14,5 +14,6 @@ void RegisterGraspCommand(CLI::App* app);
 void RegisterRenderCommand(CLI::App* app);
 void RegisterObjectsCommand(CLI::App* app);
 void RegisterModelCommand(CLI::App* app);
+void RegisterDetectCommand(CLI::App* app);
 
 }  // namespace nasgrasp::app

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   nasgrasp::app::RegisterRenderCommand(&app);
   nasgrasp::app::RegisterObjectsCommand(&app);
   nasgrasp::app::RegisterModelCommand(&app);
+  nasgrasp::app::RegisterDetectCommand(&app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

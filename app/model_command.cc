@@ -98,6 +98,16 @@ void Bench(const std::vector<std::string>& archs, int threads, int repeats, bool
   std::printf("(%d threads, one 224x224 image, median of %d forward passes)\n", threads, repeats);
 }
 
+void Init(const std::string& arch, const std::string& input, const std::string& rsc,
+          const std::string& out, std::uint64_t seed) {
+  torch::manual_seed(seed);
+  auto net = BuildNetwork(SpecFor(arch, input, rsc));
+  net->eval();
+  SaveModel(out, *net);
+  std::cout << "wrote an untrained " << net->spec.Serialize() << " (" << CountParameters(*net)
+            << " parameters, seed " << seed << ") to " << out << "\n";
+}
+
 }  // namespace
 
 void RegisterModelCommand(CLI::App* app) {
@@ -129,6 +139,19 @@ void RegisterModelCommand(CLI::App* app) {
   bench_cmd->add_option("--repeats", bench->repeats, "Timed forward passes per architecture")->capture_default_str();
   bench_cmd->add_flag("--json", bench->json, "Print JSON");
   bench_cmd->callback([bench] { Bench(bench->archs, bench->threads, bench->repeats, bench->json); });
+
+  struct InitFlags {
+    std::string arch = kModelTwo, input, rsc = "full", out;
+    std::uint64_t seed = 0;
+  };
+  auto init = std::make_shared<InitFlags>();
+  auto* init_cmd = cmd->add_subcommand("init", "Write a model file with freshly initialised weights");
+  init_cmd->add_option("--arch", init->arch, "Architecture")->capture_default_str();
+  init_cmd->add_option("--input", init->input, "rgbd, depth or rgb");
+  init_cmd->add_option("--rsc", init->rsc, "RSC variant")->capture_default_str();
+  init_cmd->add_option("--seed", init->seed, "Initialisation seed")->capture_default_str();
+  init_cmd->add_option("--out", init->out, "Model file to write")->required();
+  init_cmd->callback([init] { Init(init->arch, init->input, init->rsc, init->out, init->seed); });
 }
 
 }  // namespace nasgrasp::app

@@ -1,12 +1,15 @@
 # The detector library: LibTorch only (never Bullet or EGL).
 add_library(nasgrasp_model
   attention.cc
+  cam.cc
   cells.cc
   grasp_network.cc
   grasp_postprocess.cc
   model_file.cc
+  preprocess.cc
   rsc_block.cc
 )
 target_include_directories(nasgrasp_model PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(nasgrasp_model PUBLIC ${TORCH_LIBRARIES})
+target_link_libraries(nasgrasp_model PUBLIC ${TORCH_LIBRARIES} ${OpenCV_LIBS})
+target_include_directories(nasgrasp_model SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_compile_options(nasgrasp_model PRIVATE -Wall -Wextra -Wno-unused-parameter)

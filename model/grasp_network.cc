@@ -44,20 +44,41 @@ struct SearchedNet : GraspNetworkImpl {
       } else {
         module = MakeNormalCell(cell[0], c);
       }
-      cells.push_back(register_module("cell" + std::to_string(i) + "_" + cell, module));
+      layer_names.push_back("cell" + std::to_string(i) + "_" + cell);
+      cells.push_back(register_module(layer_names.back(), module));
     }
     for (int i = 0; i < 3; ++i) {
-      rsc.push_back(register_module("rsc" + std::to_string(i), RscBlock(c, s.rsc)));
+      layer_names.push_back("rsc" + std::to_string(i));
+      rsc.push_back(register_module(layer_names.back(), RscBlock(c, s.rsc)));
     }
     quality_head = register_module("quality", nn::Conv2d(nn::Conv2dOptions(c, 1, 1)));
     angle_head = register_module("angle", nn::Conv2d(nn::Conv2dOptions(c, 2, 1)));
     width_head = register_module("width", nn::Conv2d(nn::Conv2dOptions(c, 1, 1)));
   }
-  GraspMaps forward(torch::Tensor x) override {
+  GraspMaps forward(torch::Tensor x) override { return ForwardCapturing(x, "", nullptr); }
+  std::vector<std::string> LayerNames() const override { return layer_names; }
+  GraspMaps ForwardCapturing(torch::Tensor x, const std::string& layer,
+                             torch::Tensor* activation) override {
+    if (!layer.empty() && std::find(layer_names.begin(), layer_names.end(), layer) == layer_names.end()) {
+      std::string valid;
+      for (const auto& name : layer_names) valid += (valid.empty() ? "" : ", ") + name;
+      throw std::invalid_argument("unknown layer '" + layer + "' (valid: " + valid + ")");
+    }
     const auto h = x.size(2), w = x.size(3);
     x = torch::relu(stem_bn(stem_conv(x)));
-    for (auto& cell : cells) x = cell->forward(x);
-    for (auto& block : rsc) x = block->forward(x);
+    std::size_t index = 0;
+    auto capture = [&](const torch::Tensor& t) {
+      if (activation != nullptr && layer_names[index] == layer) *activation = t;
+      ++index;
+    };
+    for (auto& cell : cells) {
+      x = cell->forward(x);
+      capture(x);
+    }
+    for (auto& block : rsc) {
+      x = block->forward(x);
+      capture(x);
+    }
     // The 1x1 heads run before the bilinear up-sampling: both are linear and bilinear weights sum
     // to one, so this equals up-sampling the features first, at a fraction of the cost.
     const auto maps = Upsample(torch::cat({quality_head(x), angle_head(x), width_head(x)}, 1), h, w);
@@ -69,6 +90,7 @@ struct SearchedNet : GraspNetworkImpl {
   std::vector<std::shared_ptr<CellImpl>> cells;
   std::vector<RscBlock> rsc;
   nn::Conv2d quality_head{nullptr}, angle_head{nullptr}, width_head{nullptr};
+  std::vector<std::string> layer_names;
 };
 
 // Up-sampling by `factor` then a convolution with the kernel and channels of the transposed
@@ -276,6 +298,10 @@ GraspMaps GraspNetworkImpl::Predict(const torch::Tensor& x) {
                                 ",H,W] (" + spec.input + " input, H and W >= 16), got " + shape.str());
   }
   return forward(x);
+}
+
+GraspMaps GraspNetworkImpl::ForwardCapturing(torch::Tensor, const std::string&, torch::Tensor*) {
+  throw std::invalid_argument("model '" + spec.arch + "' has no named layers for CAM (only searched networks do)");
 }
 
 int64_t CountParameters(torch::nn::Module& module) {

@@ -49,6 +49,12 @@ struct GraspNetworkImpl : torch::nn::Module {
   /// forward() after checking the input's shape.
   /// @throws std::invalid_argument naming the expected and the actual shape.
   GraspMaps Predict(const torch::Tensor& x);
+  /// Layers whose output can be captured (the searched network's cells and RSC blocks).
+  virtual std::vector<std::string> LayerNames() const { return {}; }
+  /// forward() that also returns the output of `layer` (still attached to the graph).
+  /// @throws std::invalid_argument for an unknown layer.
+  virtual GraspMaps ForwardCapturing(torch::Tensor x, const std::string& layer,
+                                     torch::Tensor* activation);
   ArchSpec spec;
 };
 TORCH_MODULE(GraspNetwork);

@@ -42,4 +42,18 @@ Eigen::Vector3d BackProject(const CameraIntrinsics& k, double u, double v, doubl
 /// The same point in W.
 Eigen::Vector3d BackProjectToWorld(const CameraConfig& camera, double u, double v, double depth_m);
 
+/// A grasp the detector found in the image, turned into a top-down grasp in W.
+struct TopDownGrasp {
+  Eigen::Vector3d p_WT = Eigen::Vector3d::Zero();  ///< TCP [m]
+  double yaw = 0.0;                                 ///< closing direction from X of W [rad]
+  double width_m = 0.0;                             ///< opening between the jaws [m]
+};
+
+/// An image grasp at pixel (u, v) with closing-line angle `angle_rad` (from +u towards -v, see
+/// model/grasp_postprocess.h) and `opening_px`, on a surface at `depth_m`, as a top-down grasp:
+/// the TCP `descend_m` below the back-projected surface point but not below `min_tcp_z_m`.
+TopDownGrasp ImageGraspToTopDown(const CameraConfig& camera, double u, double v, double angle_rad,
+                                 double opening_px, double depth_m, double descend_m,
+                                 double min_tcp_z_m);
+
 }  // namespace nasgrasp

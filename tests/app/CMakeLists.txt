@@ -4,3 +4,5 @@ nasgrasp_add_test(render_command_test SOURCES render_command_test.cc
   LIBS nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 target_include_directories(render_command_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 add_dependencies(render_command_test nasgrasp)
+nasgrasp_add_test(detect_command_test SOURCES detect_command_test.cc LIBS nlohmann_json::nlohmann_json)
+add_dependencies(detect_command_test nasgrasp)

@@ -1,0 +1,182 @@
+// `nasgrasp detect`: run a model on an RGB-D image pair and write the grasps, an overlay with
+// the top grasps drawn as rectangles, and a CAM overlay.
+
+#include <torch/torch.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "app/arg_parsing.h"
+#include "app/commands.h"
+#include "model/cam.h"
+#include "model/model_file.h"
+#include "model/preprocess.h"
+#include "sim/camera.h"
+
+namespace nasgrasp::app {
+namespace {
+
+struct DetectFlags {
+  std::string model, rgb, depth, camera, out, center, cam_layer;
+  int crop = 224;
+  int top_k = 5;
+  bool json = false;
+};
+
+CameraConfig ReadCamera(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw std::runtime_error(path + ": cannot open camera file");
+  nlohmann::json j;
+  try {
+    file >> j;
+    CameraConfig camera;
+    auto& k = camera.intrinsics;
+    k.width = j.at("width");
+    k.height = j.at("height");
+    k.fx = j.at("fx");
+    k.fy = j.at("fy");
+    k.cx = j.at("cx");
+    k.cy = j.at("cy");
+    k.near_m = j.at("near");
+    k.far_m = j.at("far");
+    Eigen::Matrix4d X;
+    for (int r = 0; r < 4; ++r) {
+      for (int c = 0; c < 4; ++c) X(r, c) = j.at("X_WC").at(r).at(c);
+    }
+    camera.X_WC.matrix() = X;
+    camera.Validate();
+    return camera;
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": bad camera file (needs width, height, fx, fy, cx, cy, near, far, "
+                             "X_WC 4x4): " + e.what());
+  }
+}
+
+// Corners of the grasp rectangle: `opening` along the closing line, `jaw` across it.
+std::vector<cv::Point2f> Rectangle(const PixelGrasp& g) {
+  const double c = std::cos(g.angle_rad), s = -std::sin(g.angle_rad);  // v points down
+  const cv::Point2f along(static_cast<float>(c * g.opening_px / 2), static_cast<float>(s * g.opening_px / 2));
+  const cv::Point2f across(static_cast<float>(-s * g.jaw_px / 2), static_cast<float>(c * g.jaw_px / 2));
+  const cv::Point2f centre(static_cast<float>(g.u), static_cast<float>(g.v));
+  return {centre - along - across, centre + along - across, centre + along + across, centre - along + across};
+}
+
+void Run(const DetectFlags& flags) {
+  auto network = LoadModel(flags.model);
+  const ArchSpec& spec = network->spec;
+  cv::Mat rgb, depth;
+  if (!flags.rgb.empty()) {
+    const cv::Mat bgr = cv::imread(flags.rgb, cv::IMREAD_COLOR);
+    if (bgr.empty()) throw std::runtime_error(flags.rgb + ": cannot read the RGB image");
+    cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+  }
+  if (!flags.depth.empty()) {
+    depth = cv::imread(flags.depth, cv::IMREAD_UNCHANGED);
+    if (depth.empty() || depth.type() != CV_32FC1) {
+      throw std::runtime_error(flags.depth + ": cannot read a float32 depth image (metres)");
+    }
+  }
+  const cv::Mat& any = rgb.empty() ? depth : rgb;
+  if (any.empty()) throw std::invalid_argument("give --rgb and/or --depth");
+  if (!rgb.empty() && !depth.empty() && rgb.size() != depth.size()) {
+    throw std::invalid_argument("--rgb and --depth differ in size");
+  }
+  double cu = (any.cols - 1) / 2.0, cv_ = (any.rows - 1) / 2.0;
+  if (!flags.center.empty()) {
+    const auto c = ParseNumberList("--center", flags.center, 2, "U,V (pixels)");
+    cu = c[0];
+    cv_ = c[1];
+  }
+  const CropBox crop = CropAround(any.cols, any.rows, cu, cv_, flags.crop);
+  PreprocessConfig pre;
+  const torch::Tensor input = PrepareInput(rgb, depth, spec, crop, pre);
+  GraspMaps maps;
+  {
+    torch::NoGradGuard no_grad;
+    maps = network->Predict(input);
+  }
+  PostprocessConfig post;
+  post.top_k = flags.top_k;
+  auto grasps = ExtractGrasps(ToFloatImage(maps.quality), ToFloatImage(maps.cos2),
+                              ToFloatImage(maps.sin2), ToFloatImage(maps.width), post);
+  std::optional<CameraConfig> camera;
+  if (!flags.camera.empty()) camera = ReadCamera(flags.camera);
+
+  std::filesystem::create_directories(flags.out);
+  nlohmann::json out;
+  out["model"] = flags.model;
+  out["arch"] = spec.Serialize();
+  out["crop"] = {{"u0", crop.u0}, {"v0", crop.v0}, {"size", crop.size}};
+  out["grasps"] = nlohmann::json::array();
+  cv::Mat overlay;
+  cv::cvtColor(rgb.empty() ? cv::Mat() : rgb, overlay, cv::COLOR_RGB2BGR);
+  if (overlay.empty()) {
+    cv::Mat d8;
+    cv::normalize(depth, d8, 0, 255, cv::NORM_MINMAX, CV_8U);
+    cv::cvtColor(d8, overlay, cv::COLOR_GRAY2BGR);
+  }
+  cv::rectangle(overlay, cv::Rect(crop.u0, crop.v0, crop.size, crop.size), cv::Scalar(200, 200, 200), 1);
+  for (std::size_t i = 0; i < grasps.size(); ++i) {
+    const PixelGrasp g = CropToImage(grasps[i], crop, pre.network_size);
+    nlohmann::json j{{"u", g.u}, {"v", g.v}, {"angle_rad", g.angle_rad}, {"opening_px", g.opening_px},
+                     {"jaw_px", g.jaw_px}, {"quality", g.quality}};
+    if (camera && !depth.empty()) {
+      const float z = depth.at<float>(static_cast<int>(std::lround(g.v)), static_cast<int>(std::lround(g.u)));
+      if (z > 0) {
+        const TopDownGrasp w = ImageGraspToTopDown(*camera, g.u, g.v, g.angle_rad, g.opening_px, z, 0.015, 0.015);
+        j["world"] = {{"x", w.p_WT.x()}, {"y", w.p_WT.y()}, {"z", w.p_WT.z()}, {"yaw", w.yaw}, {"width_m", w.width_m}};
+      }
+    }
+    out["grasps"].push_back(j);
+    const auto corners = Rectangle(g);
+    const cv::Scalar colour = i == 0 ? cv::Scalar(0, 0, 255) : cv::Scalar(0, 200, 255);
+    for (int k = 0; k < 4; ++k) {
+      // Jaw sides thick, opening sides thin, as grasp rectangles are usually drawn.
+      cv::line(overlay, corners[k], corners[(k + 1) % 4], colour, k % 2 == 1 ? 2 : 1, cv::LINE_AA);
+    }
+  }
+  cv::imwrite(flags.out + "/overlay.png", overlay);
+  if (!network->LayerNames().empty()) {
+    const std::string layer = flags.cam_layer.empty() ? network->LayerNames().back() : flags.cam_layer;
+    const FloatImage cam = GradCam(*network, input, layer);
+    cv::Mat heat(cam.height, cam.width, CV_32FC1, const_cast<float*>(cam.data.data()));
+    cv::Mat heat8, colour, base, crop_view = overlay(cv::Rect(crop.u0, crop.v0, crop.size, crop.size));
+    heat.convertTo(heat8, CV_8U, 255.0);
+    cv::applyColorMap(heat8, colour, cv::COLORMAP_JET);
+    cv::resize(colour, colour, crop_view.size());
+    cv::addWeighted(crop_view, 0.5, colour, 0.5, 0.0, base);
+    cv::imwrite(flags.out + "/cam.png", base);
+    out["cam_layer"] = layer;
+  }
+  std::ofstream(flags.out + "/grasps.json") << out.dump(2) << "\n";
+  if (flags.json) {
+    std::cout << out.dump(2) << "\n";
+  } else {
+    std::cout << grasps.size() << " grasps; wrote grasps.json, overlay.png"
+              << (out.contains("cam_layer") ? ", cam.png" : "") << " to " << flags.out << "\n";
+  }
+}
+
+}  // namespace
+
+void RegisterDetectCommand(CLI::App* app) {
+  auto flags = std::make_shared<DetectFlags>();
+  auto* cmd = app->add_subcommand("detect", "Detect grasps in an RGB-D image with a model file");
+  cmd->add_option("--model", flags->model, "Model file")->required();
+  cmd->add_option("--rgb", flags->rgb, "RGB image (PNG)");
+  cmd->add_option("--depth", flags->depth, "Depth image (float32 TIFF, metres)");
+  cmd->add_option("--camera", flags->camera, "camera.json (as written by `nasgrasp render`): adds grasps in W");
+  cmd->add_option("--out", flags->out, "Output folder")->required();
+  cmd->add_option("--center", flags->center, "Crop centre U,V [px] (default: the image centre)");
+  cmd->add_option("--crop", flags->crop, "Crop side in the image [px], resized to 224")->capture_default_str();
+  cmd->add_option("--top", flags->top_k, "Grasps to keep")->capture_default_str();
+  cmd->add_option("--cam-layer", flags->cam_layer, "Layer for the CAM (default: the last RSC block)");
+  cmd->add_flag("--json", flags->json, "Print grasps.json");
+  cmd->callback([flags] { Run(*flags); });
+}
+
+}  // namespace nasgrasp::app

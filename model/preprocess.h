@@ -1,0 +1,40 @@
+#pragma once
+// From camera images to the network's input and back: a square crop (resized to the network
+// size), depth holes filled by inpainting, depth scaled to [0, 1] over the crop, RGB to [0, 1]
+// minus 0.5. Channel order of RGB-D input: depth, r, g, b.
+
+#include <opencv2/core.hpp>
+#include <torch/torch.h>
+
+#include "model/grasp_network.h"
+#include "model/grasp_postprocess.h"
+
+namespace nasgrasp {
+
+struct CropBox {
+  int u0 = 0, v0 = 0;  ///< top-left corner in the image [px]
+  int size = 224;      ///< side of the square in the image [px]
+};
+
+struct PreprocessConfig {
+  int network_size = 224;  ///< side of the network input [px]
+  bool inpaint_depth = true;
+};
+
+/// A crop of side `size` centred on (u, v), moved inside the image when it would leave it.
+CropBox CropAround(int image_width, int image_height, double u, double v, int size);
+
+/// The network input for the crop. rgb: CV_8UC3 in RGB order; depth: CV_32FC1 metres (0, NaN or
+/// negative = hole). Either may be empty when the architecture does not use it.
+/// @throws std::invalid_argument when an image the architecture needs is missing or of the
+///   wrong type or size.
+torch::Tensor PrepareInput(const cv::Mat& rgb, const cv::Mat& depth, const ArchSpec& spec,
+                           const CropBox& crop, const PreprocessConfig& config = {});
+
+/// Copies channel `c` of a [1,C,H,W] tensor into a FloatImage.
+FloatImage ToFloatImage(const torch::Tensor& maps, int channel = 0);
+
+/// Maps a grasp found in the network's crop back to image pixels.
+PixelGrasp CropToImage(const PixelGrasp& grasp, const CropBox& crop, int network_size);
+
+}  // namespace nasgrasp

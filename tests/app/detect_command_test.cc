@@ -1,0 +1,75 @@
+// End-to-end test of `nasgrasp model init`, `model info`, `detect` on a rendered scene.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+using ::testing::HasSubstr;
+
+struct Output {
+  int exit_code = -1;
+  std::string text;
+};
+
+Output RunNasgrasp(const std::string& args) {
+  const std::string command = std::string(NASGRASP_BINARY_DIR) + "/nasgrasp " + args + " 2>&1";
+  Output out;
+  FILE* pipe = popen(command.c_str(), "r");
+  std::array<char, 4096> buffer;
+  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) out.text += buffer.data();
+  out.exit_code = WEXITSTATUS(pclose(pipe));
+  return out;
+}
+
+TEST(DetectCommandTest, RendersDetectsAndWritesGraspsOverlayAndCam) {
+  const auto dir = std::filesystem::temp_directory_path() / "nasgrasp_detect_test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string model = (dir / "m.pt").string();
+  ASSERT_EQ(RunNasgrasp("model init --seed 3 --out " + model).exit_code, 0);
+  const Output info = RunNasgrasp("model info --json --model " + model);
+  ASSERT_EQ(info.exit_code, 0) << info.text;
+  const auto j = nlohmann::json::parse(info.text);
+  EXPECT_EQ(j["arch"], "B,H,SE,L,A,H,SE,K");
+  EXPECT_EQ(j["params"], 418593);
+  const std::string scene = (dir / "scene").string();
+  ASSERT_EQ(RunNasgrasp("render --object can --object-pose 0.5,0,0 --out " + scene).exit_code, 0);
+  const std::string out = (dir / "detect").string();
+  const Output detect = RunNasgrasp("detect --model " + model + " --rgb " + scene + "/rgb.png --depth " +
+                                    scene + "/depth.tiff --camera " + scene + "/camera.json --out " + out);
+  ASSERT_EQ(detect.exit_code, 0) << detect.text;
+  for (const char* name : {"grasps.json", "overlay.png", "cam.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(out + "/" + name)) << name;
+  }
+  std::ifstream file(out + "/grasps.json");
+  const auto grasps = nlohmann::json::parse(file);
+  ASSERT_FALSE(grasps["grasps"].empty());
+  const auto& g = grasps["grasps"][0];
+  EXPECT_GE(g["u"].get<double>(), 0.0);
+  EXPECT_LT(g["u"].get<double>(), 640.0);
+  EXPECT_GT(g["angle_rad"].get<double>(), -M_PI / 2 - 1e-6);
+  ASSERT_TRUE(g.contains("world"));  // the camera turns pixels into a top-down grasp in W
+  EXPECT_NEAR(g["world"]["x"].get<double>(), 0.5, 0.2);  // inside the default camera's view
+  std::filesystem::remove_all(dir);
+}
+
+TEST(DetectCommandTest, MissingAndCorruptModelFilesAreReported) {
+  const Output missing = RunNasgrasp("detect --model /nonexistent/m.pt --rgb x.png --out /tmp/x");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_THAT(missing.text, HasSubstr("/nonexistent/m.pt: model file not found"));
+  const auto bad = std::filesystem::temp_directory_path() / "nasgrasp_bad_model.pt";
+  std::ofstream(bad) << "garbage";
+  const Output corrupt = RunNasgrasp("model info --model " + bad.string());
+  EXPECT_EQ(corrupt.exit_code, 2);
+  EXPECT_THAT(corrupt.text, HasSubstr("truncated or corrupt"));
+  std::filesystem::remove(bad);
+}
+
+}  // namespace
