@@ -12,6 +12,7 @@
 
 #include "app/arg_parsing.h"
 #include "app/commands.h"
+#include "model/antipodal_detector.h"
 #include "model/cam.h"
 #include "model/model_file.h"
 #include "model/preprocess.h"
@@ -66,8 +67,16 @@ std::vector<cv::Point2f> Rectangle(const PixelGrasp& g) {
 }
 
 void Run(const DetectFlags& flags) {
-  auto network = LoadModel(flags.model);
-  const ArchSpec& spec = network->spec;
+  const bool antipodal = flags.model == "antipodal";
+  std::shared_ptr<GraspNetworkImpl> network;
+  ArchSpec spec;
+  if (antipodal) {
+    spec.arch = "antipodal";
+    spec.input = "depth";
+  } else {
+    network = LoadModel(flags.model);
+    spec = network->spec;
+  }
   cv::Mat rgb, depth;
   if (!flags.rgb.empty()) {
     const cv::Mat bgr = cv::imread(flags.rgb, cv::IMREAD_COLOR);
@@ -93,18 +102,36 @@ void Run(const DetectFlags& flags) {
   }
   const CropBox crop = CropAround(any.cols, any.rows, cu, cv_, flags.crop);
   PreprocessConfig pre;
-  const torch::Tensor input = PrepareInput(rgb, depth, spec, crop, pre);
-  GraspMaps maps;
-  {
-    torch::NoGradGuard no_grad;
-    maps = network->Predict(input);
-  }
-  PostprocessConfig post;
-  post.top_k = flags.top_k;
-  auto grasps = ExtractGrasps(ToFloatImage(maps.quality), ToFloatImage(maps.cos2),
-                              ToFloatImage(maps.sin2), ToFloatImage(maps.width), post);
   std::optional<CameraConfig> camera;
   if (!flags.camera.empty()) camera = ReadCamera(flags.camera);
+  std::vector<PixelGrasp> grasps;  // in image pixels
+  torch::Tensor input;
+  if (antipodal) {
+    if (depth.empty()) throw std::invalid_argument("the antipodal detector needs --depth");
+    FloatImage d{depth.cols, depth.rows, std::vector<float>(depth.begin<float>(), depth.end<float>())};
+    AntipodalConfig config;
+    config.top_k = flags.top_k;
+    if (camera) {
+      // The 85 mm stroke in pixels at the median scene depth.
+      std::vector<float> z(d.data);
+      std::nth_element(z.begin(), z.begin() + z.size() / 2, z.end());
+      if (z[z.size() / 2] > 0) config.max_opening_px = 0.085 * camera->intrinsics.fx / z[z.size() / 2];
+    }
+    grasps = DetectAntipodalGrasps(d, config);
+  } else {
+    input = PrepareInput(rgb, depth, spec, crop, pre);
+    GraspMaps maps;
+    {
+      torch::NoGradGuard no_grad;
+      maps = network->Predict(input);
+    }
+    PostprocessConfig post;
+    post.top_k = flags.top_k;
+    for (const auto& g : ExtractGrasps(ToFloatImage(maps.quality), ToFloatImage(maps.cos2),
+                                       ToFloatImage(maps.sin2), ToFloatImage(maps.width), post)) {
+      grasps.push_back(CropToImage(g, crop, pre.network_size));
+    }
+  }
 
   std::filesystem::create_directories(flags.out);
   nlohmann::json out;
@@ -113,15 +140,16 @@ void Run(const DetectFlags& flags) {
   out["crop"] = {{"u0", crop.u0}, {"v0", crop.v0}, {"size", crop.size}};
   out["grasps"] = nlohmann::json::array();
   cv::Mat overlay;
-  cv::cvtColor(rgb.empty() ? cv::Mat() : rgb, overlay, cv::COLOR_RGB2BGR);
-  if (overlay.empty()) {
+  if (!rgb.empty()) {
+    cv::cvtColor(rgb, overlay, cv::COLOR_RGB2BGR);
+  } else {
     cv::Mat d8;
     cv::normalize(depth, d8, 0, 255, cv::NORM_MINMAX, CV_8U);
     cv::cvtColor(d8, overlay, cv::COLOR_GRAY2BGR);
   }
-  cv::rectangle(overlay, cv::Rect(crop.u0, crop.v0, crop.size, crop.size), cv::Scalar(200, 200, 200), 1);
+  if (!antipodal) cv::rectangle(overlay, cv::Rect(crop.u0, crop.v0, crop.size, crop.size), cv::Scalar(200, 200, 200), 1);
   for (std::size_t i = 0; i < grasps.size(); ++i) {
-    const PixelGrasp g = CropToImage(grasps[i], crop, pre.network_size);
+    const PixelGrasp& g = grasps[i];
     nlohmann::json j{{"u", g.u}, {"v", g.v}, {"angle_rad", g.angle_rad}, {"opening_px", g.opening_px},
                      {"jaw_px", g.jaw_px}, {"quality", g.quality}};
     if (camera && !depth.empty()) {
@@ -140,7 +168,7 @@ void Run(const DetectFlags& flags) {
     }
   }
   cv::imwrite(flags.out + "/overlay.png", overlay);
-  if (!network->LayerNames().empty()) {
+  if (network && !network->LayerNames().empty()) {
     const std::string layer = flags.cam_layer.empty() ? network->LayerNames().back() : flags.cam_layer;
     const FloatImage cam = GradCam(*network, input, layer);
     cv::Mat heat(cam.height, cam.width, CV_32FC1, const_cast<float*>(cam.data.data()));
@@ -166,7 +194,8 @@ void Run(const DetectFlags& flags) {
 void RegisterDetectCommand(CLI::App* app) {
   auto flags = std::make_shared<DetectFlags>();
   auto* cmd = app->add_subcommand("detect", "Detect grasps in an RGB-D image with a model file");
-  cmd->add_option("--model", flags->model, "Model file")->required();
+  cmd->add_option("--model", flags->model, "Model file, or `antipodal` for the non-learned detector")
+      ->required();
   cmd->add_option("--rgb", flags->rgb, "RGB image (PNG)");
   cmd->add_option("--depth", flags->depth, "Depth image (float32 TIFF, metres)");
   cmd->add_option("--camera", flags->camera, "camera.json (as written by `nasgrasp render`): adds grasps in W");

@@ -9,6 +9,7 @@
 
 #include "app/commands.h"
 #include "model/cells.h"
+#include "model/flops.h"
 #include "model/grasp_network.h"
 #include "model/model_file.h"
 
@@ -34,6 +35,8 @@ void Info(const std::string& arch, const std::string& model, const std::string& 
   j["input"] = net->spec.input;
   j["rsc"] = RscVariantName(net->spec.rsc);
   j["params"] = CountParameters(*net);
+  j["flops"] = CountFlops(*net, 224, 224);
+  j["flops_input"] = "1x" + std::to_string(net->spec.input_channels()) + "x224x224";
   nlohmann::json layers = nlohmann::json::array();
   for (const auto& child : net->named_children()) {
     std::string name = child.key();
@@ -50,7 +53,7 @@ void Info(const std::string& arch, const std::string& model, const std::string& 
   }
   std::cout << "arch " << j["arch"].get<std::string>() << " (input " << j["input"].get<std::string>()
             << ", RSC " << j["rsc"].get<std::string>() << "): " << j["params"].get<int64_t>()
-            << " parameters\n";
+            << " parameters, " << j["flops"].get<double>() / 1e9 << " GFLOPs per 224x224 image\n";
   for (const auto& layer : layers) {
     std::printf("  %-14s %9lld  %s\n", layer["name"].get<std::string>().c_str(),
                 static_cast<long long>(layer["params"].get<int64_t>()),

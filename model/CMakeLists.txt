@@ -1,8 +1,10 @@
 # The detector library: LibTorch only (never Bullet or EGL).
 add_library(nasgrasp_model
+  antipodal_detector.cc
   attention.cc
   cam.cc
   cells.cc
+  flops.cc
   grasp_network.cc
   grasp_postprocess.cc
   model_file.cc

@@ -57,6 +57,17 @@ TEST(DetectCommandTest, RendersDetectsAndWritesGraspsOverlayAndCam) {
   EXPECT_GT(g["angle_rad"].get<double>(), -M_PI / 2 - 1e-6);
   ASSERT_TRUE(g.contains("world"));  // the camera turns pixels into a top-down grasp in W
   EXPECT_NEAR(g["world"]["x"].get<double>(), 0.5, 0.2);  // inside the default camera's view
+  // The non-learned baseline, through the same command: its best grasp is on the can.
+  const std::string anti = (dir / "antipodal").string();
+  ASSERT_EQ(RunNasgrasp("detect --model antipodal --depth " + scene + "/depth.tiff --camera " + scene +
+                        "/camera.json --out " + anti).exit_code, 0);
+  std::ifstream anti_file(anti + "/grasps.json");
+  const auto anti_grasps = nlohmann::json::parse(anti_file);
+  ASSERT_FALSE(anti_grasps["grasps"].empty());
+  const auto& w = anti_grasps["grasps"][0]["world"];
+  EXPECT_NEAR(w["x"].get<double>(), 0.5, 0.02);
+  EXPECT_NEAR(w["y"].get<double>(), 0.0, 0.02);
+  EXPECT_NEAR(w["width_m"].get<double>(), 0.066 + 0.01, 0.015);  // can diameter + jaw margins
   std::filesystem::remove_all(dir);
 }
 

@@ -8,6 +8,7 @@
 
 #include "model/attention.h"
 #include "model/cells.h"
+#include "model/flops.h"
 #include "model/model_file.h"
 
 namespace nasgrasp {
@@ -88,6 +89,29 @@ TEST(GraspNetworkTest, BaselinesMatchTheirPublishedParameterCounts) {
     const auto maps = net->forward(torch::rand({1, spec.input_channels(), 224, 224}));
     EXPECT_EQ(maps.width.sizes().vec(), (std::vector<int64_t>{1, 1, 224, 224})) << spec.arch;
   }
+}
+
+TEST(GraspNetworkTest, FlopsMatchAHandCountOfGgCnn) {
+  // Convolutions only (2 x MACs): 9x9/3 to 74^2, 5x5/2 to 37^2, 3x3/2 to 19^2, the up-sampling
+  // convs at 37^2, 74^2, 224^2 (3x3 8>8, 5x5 8>16, 9x9 16>32), four 2x2 heads at 224^2.
+  auto conv = [](double out_side, double in_c, double out_c, double k) {
+    return 2.0 * out_side * out_side * in_c * out_c * k * k;
+  };
+  const double expected = conv(74, 1, 32, 9) + conv(37, 32, 16, 5) + conv(19, 16, 8, 3) +
+                          conv(37, 8, 8, 3) + conv(74, 8, 16, 5) + conv(224, 16, 32, 9) +
+                          4 * conv(224, 32, 1, 2);
+  ArchSpec gg;
+  gg.arch = "ggcnn";
+  gg.input = "depth";
+  auto net = BuildNetwork(gg);
+  EXPECT_NEAR(CountFlops(*net), expected, 0.01 * expected);
+  auto model_two = BuildNetwork(ArchSpec{});
+  RecordProperty("model_two_gflops", std::to_string(CountFlops(*model_two) / 1e9));
+  EXPECT_LT(CountFlops(*model_two), CountFlops(*BuildNetwork([] {
+    ArchSpec gr;
+    gr.arch = "grconvnet";
+    return gr;
+  }())));
 }
 
 TEST(GraspNetworkTest, InputModesAndRscVariantsBuild) {
