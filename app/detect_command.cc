@@ -22,7 +22,8 @@ namespace nasgrasp::app {
 namespace {
 
 struct DetectFlags {
-  std::string model, rgb, depth, camera, out, center, cam_layer;
+  std::string model, rgb, depth, camera, out, center, cam_layer, mask;
+  int object_id = -1;
   int crop = 224;
   int top_k = 5;
   bool json = false;
@@ -179,6 +180,20 @@ void Run(const DetectFlags& flags) {
     cv::addWeighted(crop_view, 0.5, colour, 0.5, 0.0, base);
     cv::imwrite(flags.out + "/cam.png", base);
     out["cam_layer"] = layer;
+    if (!flags.mask.empty()) {
+      // How much of the CAM falls on the object: the mask cropped and resized like the input.
+      const cv::Mat mask = cv::imread(flags.mask, cv::IMREAD_UNCHANGED);
+      if (mask.empty() || mask.size() != any.size()) {
+        throw std::runtime_error(flags.mask + ": cannot read a mask of the image's size");
+      }
+      cv::Mat crop_mask, resized, ids;
+      mask(cv::Rect(crop.u0, crop.v0, crop.size, crop.size)).convertTo(ids, CV_32S);
+      crop_mask = flags.object_id >= 0 ? (ids == flags.object_id) : (ids > 1);
+      cv::resize(crop_mask, resized, cv::Size(cam.width, cam.height), 0, 0, cv::INTER_NEAREST);
+      std::vector<bool> on(resized.total());
+      for (std::size_t i = 0; i < on.size(); ++i) on[i] = resized.data[i] != 0;
+      out["cam_object_fraction"] = CamObjectFraction(cam, on);
+    }
   }
   std::ofstream(flags.out + "/grasps.json") << out.dump(2) << "\n";
   if (flags.json) {
@@ -204,6 +219,9 @@ void RegisterDetectCommand(CLI::App* app) {
   cmd->add_option("--crop", flags->crop, "Crop side in the image [px], resized to 224")->capture_default_str();
   cmd->add_option("--top", flags->top_k, "Grasps to keep")->capture_default_str();
   cmd->add_option("--cam-layer", flags->cam_layer, "Layer for the CAM (default: the last RSC block)");
+  cmd->add_option("--mask", flags->mask,
+                  "Instance mask (mask.png of `nasgrasp render`): reports the CAM's share on the object");
+  cmd->add_option("--object-id", flags->object_id, "Mask id of the object (default: every id > 1)");
   cmd->add_flag("--json", flags->json, "Print grasps.json");
   cmd->callback([flags] { Run(*flags); });
 }

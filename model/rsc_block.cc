@@ -87,7 +87,13 @@ struct SwinLayerImpl : nn::Module {
     const auto bias = bias_table.index({bias_index.flatten()}).reshape({t, t, heads_}).permute({2, 0, 1});
     attn = attn + bias.unsqueeze(0);  // [B',heads,T,T]
     if (shift_) {
-      const auto mask = ShiftMask(hp, wp, x.device());  // [nW,T,T]
+      // The mask depends only on the padded map size: build it once per size.
+      if (!mask_cache_.defined() || mask_h_ != hp || mask_w_ != wp) {
+        mask_cache_ = ShiftMask(hp, wp, x.device());
+        mask_h_ = hp;
+        mask_w_ = wp;
+      }
+      const auto& mask = mask_cache_;  // [nW,T,T]
       const auto nw = mask.size(0);
       attn = (attn.reshape({-1, nw, heads_, t, t}) + mask.unsqueeze(1).unsqueeze(0)).reshape({-1, heads_, t, t});
     }
@@ -100,6 +106,8 @@ struct SwinLayerImpl : nn::Module {
   }
 
   int64_t c_, window_, heads_, shift_;
+  torch::Tensor mask_cache_;
+  int64_t mask_h_ = 0, mask_w_ = 0;
   nn::LayerNorm norm1;
   nn::Linear qkv, proj;
   nn::LayerNorm norm2;

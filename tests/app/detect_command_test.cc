@@ -43,7 +43,8 @@ TEST(DetectCommandTest, RendersDetectsAndWritesGraspsOverlayAndCam) {
   ASSERT_EQ(RunNasgrasp("render --object can --object-pose 0.5,0,0 --out " + scene).exit_code, 0);
   const std::string out = (dir / "detect").string();
   const Output detect = RunNasgrasp("detect --model " + model + " --rgb " + scene + "/rgb.png --depth " +
-                                    scene + "/depth.tiff --camera " + scene + "/camera.json --out " + out);
+                                    scene + "/depth.tiff --camera " + scene + "/camera.json --mask " +
+                                    scene + "/mask.png --out " + out);
   ASSERT_EQ(detect.exit_code, 0) << detect.text;
   for (const char* name : {"grasps.json", "overlay.png", "cam.png"}) {
     EXPECT_TRUE(std::filesystem::exists(out + "/" + name)) << name;
@@ -51,6 +52,9 @@ TEST(DetectCommandTest, RendersDetectsAndWritesGraspsOverlayAndCam) {
   std::ifstream file(out + "/grasps.json");
   const auto grasps = nlohmann::json::parse(file);
   ASSERT_FALSE(grasps["grasps"].empty());
+  ASSERT_TRUE(grasps.contains("cam_object_fraction"));
+  EXPECT_GE(grasps["cam_object_fraction"].get<double>(), 0.0);
+  EXPECT_LE(grasps["cam_object_fraction"].get<double>(), 1.0);
   const auto& g = grasps["grasps"][0];
   EXPECT_GE(g["u"].get<double>(), 0.0);
   EXPECT_LT(g["u"].get<double>(), 640.0);

@@ -180,3 +180,41 @@ TEST(ModelFileTest, WrongArchitectureTruncatedAndForeignFilesAreRejected) {
 
 }  // namespace
 }  // namespace nasgrasp
+
+#include "model/cam.h"
+
+namespace nasgrasp {
+namespace {
+
+TEST(CamTest, GradCamIsANormalisedMapAtTheInputSizeForEveryLayer) {
+  torch::manual_seed(2);
+  auto net = BuildNetwork(ArchSpec{});
+  const auto input = torch::rand({1, 4, 96, 96});
+  const auto layers = CamLayers(*net);
+  ASSERT_EQ(layers.size(), 11u);  // 8 cells + 3 RSC blocks
+  EXPECT_EQ(layers.front(), "cell0_B");
+  EXPECT_EQ(layers.back(), "rsc2");
+  for (const auto& layer : {layers[1], layers[6], layers.back()}) {
+    const FloatImage cam = GradCam(*net, input, layer);
+    ASSERT_EQ(cam.width, 96);
+    ASSERT_EQ(cam.height, 96);
+    const auto [lo, hi] = std::minmax_element(cam.data.begin(), cam.data.end());
+    EXPECT_GE(*lo, 0.0f) << layer;
+    EXPECT_LE(*hi, 1.0f + 1e-6f) << layer;
+  }
+  EXPECT_THROW(GradCam(*net, input, "cell9_Z"), std::invalid_argument);
+  ArchSpec gg;
+  gg.arch = "ggcnn";
+  gg.input = "depth";
+  EXPECT_THROW(GradCam(*BuildNetwork(gg), torch::rand({1, 1, 64, 64}), "x"), std::invalid_argument);
+}
+
+TEST(CamTest, ObjectFractionIsTheShareOfActivationInsideTheMask) {
+  FloatImage cam{4, 1, {1.0f, 1.0f, 2.0f, 0.0f}};
+  EXPECT_DOUBLE_EQ(CamObjectFraction(cam, {false, false, true, true}), 0.5);
+  EXPECT_DOUBLE_EQ(CamObjectFraction(cam, {true, true, true, true}), 1.0);
+  EXPECT_THROW(CamObjectFraction(cam, {true}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace nasgrasp
