@@ -277,18 +277,11 @@ std::optional<std::string> World::Step() {
 }
 
 double World::NormalForceBetween(const btCollisionObject* a, const btCollisionObject* b) const {
-  double impulse = 0.0;
-  btDispatcher* dispatcher = world_->getDispatcher();
-  for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
-    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
-    const bool match = (manifold->getBody0() == a && manifold->getBody1() == b) ||
-                       (manifold->getBody0() == b && manifold->getBody1() == a);
-    if (!match) continue;
-    for (int p = 0; p < manifold->getNumContacts(); ++p) {
-      impulse += manifold->getContactPoint(p).getAppliedImpulse();
-    }
-  }
-  return impulse / internal_step_s();
+  double force = 0.0;
+  ForEachContact([&](const btCollisionObject* x, const btCollisionObject* y, double f, double) {
+    if ((x == a && y == b) || (x == b && y == a)) force += f;
+  });
+  return force;
 }
 
 double World::NormalForceWithAny(const btCollisionObject* a,
@@ -319,17 +312,11 @@ void World::ForEachContact(const std::function<void(const btCollisionObject*,
 
 bool World::Touching(const btCollisionObject* a, const btCollisionObject* b,
                      double distance_m) const {
-  btDispatcher* dispatcher = world_->getDispatcher();
-  for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
-    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
-    const bool match = (manifold->getBody0() == a && manifold->getBody1() == b) ||
-                       (manifold->getBody0() == b && manifold->getBody1() == a);
-    if (!match) continue;
-    for (int p = 0; p < manifold->getNumContacts(); ++p) {
-      if (manifold->getContactPoint(p).getDistance() < distance_m) return true;
-    }
-  }
-  return false;
+  bool touching = false;
+  ForEachContact([&](const btCollisionObject* x, const btCollisionObject* y, double, double closest) {
+    if (((x == a && y == b) || (x == b && y == a)) && closest < distance_m) touching = true;
+  });
+  return touching;
 }
 
 }  // namespace nasgrasp

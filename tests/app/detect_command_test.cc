@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "tests/support/test_support.h"
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -13,20 +15,8 @@ namespace {
 
 using ::testing::HasSubstr;
 
-struct Output {
-  int exit_code = -1;
-  std::string text;
-};
-
-Output RunNasgrasp(const std::string& args) {
-  const std::string command = std::string(NASGRASP_BINARY_DIR) + "/nasgrasp " + args + " 2>&1";
-  Output out;
-  FILE* pipe = popen(command.c_str(), "r");
-  std::array<char, 4096> buffer;
-  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) out.text += buffer.data();
-  out.exit_code = WEXITSTATUS(pclose(pipe));
-  return out;
-}
+using Output = nasgrasp::testing::CommandOutput;
+using nasgrasp::testing::RunNasgrasp;
 
 TEST(DetectCommandTest, RendersDetectsAndWritesGraspsOverlayAndCam) {
   const auto dir = std::filesystem::temp_directory_path() / "nasgrasp_detect_test";

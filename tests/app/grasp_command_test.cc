@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "tests/support/test_support.h"
+
 #include <array>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -12,22 +14,8 @@ namespace {
 
 using ::testing::HasSubstr;
 
-struct Output {
-  int exit_code = -1;
-  std::string text;  // stdout and stderr together
-};
-
-Output RunNasgrasp(const std::string& args) {
-  const std::string command = std::string(NASGRASP_BINARY_DIR) + "/nasgrasp " + args + " 2>&1";
-  Output out;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return out;
-  std::array<char, 4096> buffer;
-  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) out.text += buffer.data();
-  const int status = pclose(pipe);
-  out.exit_code = WEXITSTATUS(status);
-  return out;
-}
+using Output = nasgrasp::testing::CommandOutput;
+using nasgrasp::testing::RunNasgrasp;
 
 nlohmann::json RunJson(const std::string& args) {
   const Output out = RunNasgrasp(args);

@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "tests/support/test_support.h"
+
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -27,14 +29,7 @@ std::string Write(const std::filesystem::path& path, const std::string& text) {
   return path.string();
 }
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
-}
+using nasgrasp::testing::ErrorOf;
 
 TEST(CatalogueTest, ShippedCatalogueHasThePapersObjectSets) {
   const Catalogue& catalogue = Catalogue::Default();

@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "tests/support/test_support.h"
+
 #include <filesystem>
 #include <fstream>
 
@@ -13,14 +15,7 @@ using ::testing::HasSubstr;
 
 const std::string kRoot = NASGRASP_SOURCE_ROOT;
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
-}
+using nasgrasp::testing::ErrorOf;
 
 TEST(UrdfParserTest, Ur5HasSixRevoluteJointsWithPublishedLimits) {
   const RobotDescription ur5 = ParseUrdfFile(kRoot + "/robots/ur5/ur5.urdf");
