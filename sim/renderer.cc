@@ -93,6 +93,9 @@ struct Renderer::Gl {
   std::map<const TriangleMesh*, GpuMesh> meshes;
   // Keeps loaded meshes alive while their GPU copies are cached.
   std::vector<std::shared_ptr<const TriangleMesh>> mesh_owners;
+  // Soft-body surfaces change every frame: one streaming buffer, refilled per body.
+  GpuMesh dynamic;
+  TriangleMesh surface;
   // Read-back scratch, reused frame to frame.
   std::vector<std::uint8_t> rgba;
   std::vector<float> depth;
@@ -172,6 +175,7 @@ Renderer::~Renderer() {
   free_mesh(g.box);
   free_mesh(g.cylinder);
   free_mesh(g.sphere);
+  if (g.dynamic.vao != 0) free_mesh(g.dynamic);
   for (auto& [key, mesh] : g.meshes) free_mesh(mesh);
   const GLuint buffers[] = {g.colour_buffer, g.id_buffer, g.depth_buffer};
   glDeleteRenderbuffers(3, buffers);
@@ -251,9 +255,41 @@ void Renderer::RenderInto(const World& world, const Eigen::Isometry3d& X_WC, Rgb
     glDrawArrays(GL_TRIANGLES, 0, mesh->vertex_count);
   };
 
+  auto draw_soft = [&](const BodyInfo& body, float alpha) {
+    world.SoftBodySurface(body.id, &g.surface);  // in W
+    const internal::VertexSoup soup = internal::FlatShaded(g.surface);
+    if (g.dynamic.vao == 0) {
+      glGenVertexArrays(1, &g.dynamic.vao);
+      glGenBuffers(1, &g.dynamic.vbo);
+      glBindVertexArray(g.dynamic.vao);
+      glBindBuffer(GL_ARRAY_BUFFER, g.dynamic.vbo);
+      glEnableVertexAttribArray(0);
+      glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+      glEnableVertexAttribArray(1);
+      glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                            reinterpret_cast<void*>(3 * sizeof(float)));
+    }
+    glBindVertexArray(g.dynamic.vao);
+    glBindBuffer(GL_ARRAY_BUFFER, g.dynamic.vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(soup.size() * sizeof(float)), soup.data(),
+                 GL_STREAM_DRAW);
+    const Eigen::Matrix4f mvp = (projection * view).cast<float>();
+    const Eigen::Matrix3f normal_to_eye = view.topLeftCorner<3, 3>().cast<float>();
+    glUniformMatrix4fv(g.mvp_location, 1, GL_FALSE, mvp.data());
+    glUniformMatrix3fv(g.normal_location, 1, GL_FALSE, normal_to_eye.data());
+    const Eigen::Vector4f rgba = body.visuals.empty() ? Eigen::Vector4f(0.9f, 0.8f, 0.3f, 1.0f) : body.visuals[0].rgba;
+    glUniform4f(g.colour_location, rgba[0], rgba[1], rgba[2], alpha);
+    glUniform1ui(g.id_location, static_cast<GLuint>(body.id));
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(soup.size() / 6));
+  };
+
   auto draw_bodies = [&](bool transparent) {
     for (const BodyInfo& body : world.bodies()) {
       if (body.transparent != transparent) continue;
+      if (body.soft) {
+        draw_soft(body, transparent ? 0.35f : 1.0f);
+        continue;
+      }
       const Eigen::Matrix4d X_WB = world.BodyPose(body).matrix();
       for (const ShapeDesc& shape : body.visuals) {
         draw_shape(shape, X_WB * shape.X_LS.matrix(), body.id, transparent ? 0.35f : 1.0f);

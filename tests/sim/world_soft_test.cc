@@ -53,3 +53,31 @@ TEST(WorldSoftTest, BadSoftSpecNamesTheField) {
 
 }  // namespace
 }  // namespace nasgrasp
+
+#include "sim/renderer.h"
+
+namespace nasgrasp {
+namespace {
+
+TEST(WorldSoftTest, SoftSurfaceIsRenderedWhereTheNodesAre) {
+  Sponge s;
+  World world(s.config);
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  X_WO.translation() = Eigen::Vector3d(0.5, 0.0, s.spec.margin_m);
+  const int id = world.AddSoftObject("sponge", s.spec, X_WO);
+  for (int k = 0; k < 24; ++k) ASSERT_FALSE(world.Step().has_value());
+  Eigen::Vector3d lo, hi;
+  world.SoftBodyBounds(id, &lo, &hi);
+  const CameraConfig camera;  // 0.70 m above (0.5, 0), looking down
+  Renderer renderer(camera.intrinsics);
+  const RgbdFrame frame = renderer.Render(world, camera.X_WC);
+  EXPECT_EQ(frame.id_at(320, 240), id);
+  EXPECT_NEAR(frame.depth_at(320, 240), 0.70 - hi.z(), 0.002);  // the top face of the nodes
+  int pixels = 0;
+  for (auto m : frame.mask) pixels += m == id;
+  // 5 x 8 cm at 0.66 m with fx = 615: about 47 x 75 px.
+  EXPECT_NEAR(pixels, 47 * 75, 600);
+}
+
+}  // namespace
+}  // namespace nasgrasp
