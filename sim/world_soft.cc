@@ -72,7 +72,7 @@ void GridTetGen(const SoftObjectSpec& s, std::string* node_text, std::string* el
           // Odd permutations give negatively oriented tetrahedra: swap two vertices.
           const bool odd = (p[0] == 0 && p[1] == 2) || (p[0] == 1 && p[1] == 0) ||
                            (p[0] == 2 && p[1] == 1);
-          if (!odd) std::swap(v[2], v[3]);
+          if (odd) std::swap(v[2], v[3]);
           eles << count++ << " " << v[0] << " " << v[1] << " " << v[2] << " " << v[3] << "\n";
         }
       }

@@ -1,6 +1,5 @@
-// Soft bodies in the World on their own: what works in Bullet 3.24 on these machines. Contact
-// with moving rigid bodies or the gripper still blows up (see docs/objects.md), so no test here
-// claims it.
+// Soft bodies in the World: a Neo-Hookean sponge settling unstrained, stable without damping
+// (it blew up within one step while its tetrahedra were built inside out), and being rendered.
 
 #include <gtest/gtest.h>
 
@@ -35,6 +34,20 @@ TEST(WorldSoftTest, SpongeSettlesOnTheTableUnstrained) {
   world.SoftBodySurface(id, &surface);
   EXPECT_GT(surface.triangle_count(), 50u);  // boundary faces for rendering and face contacts
   EXPECT_TRUE(world.FindBody(id)->soft);
+}
+
+TEST(WorldSoftTest, UndampedSpongeStaysPut) {
+  Sponge s;
+  s.spec.elastic_damping = 0.0;
+  World world(s.config);
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  X_WO.translation() = Eigen::Vector3d(0.5, 0.0, s.spec.margin_m);
+  const int id = world.AddSoftObject("sponge", s.spec, X_WO);
+  for (int k = 0; k < 48; ++k) ASSERT_FALSE(world.Step().has_value()) << "step " << k;
+  Eigen::Vector3d lo, hi;
+  world.SoftBodyBounds(id, &lo, &hi);
+  EXPECT_NEAR(hi.x() - lo.x(), 0.05, 0.002);
+  EXPECT_NEAR(hi.z() - lo.z(), 0.04, 0.002);
 }
 
 TEST(WorldSoftTest, BadSoftSpecNamesTheField) {
