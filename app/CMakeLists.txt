@@ -5,6 +5,7 @@ add_executable(nasgrasp
   grasp_command.cc
   info_command.cc
   model_command.cc
+  object_flags.cc
   objects_command.cc
   render_command.cc
 )

@@ -5,7 +5,7 @@
 
 #include "app/arg_parsing.h"
 #include "app/commands.h"
-#include "objects/catalogue.h"
+#include "app/object_flags.h"
 #include "sim/single_trial.h"
 
 namespace nasgrasp::app {
@@ -50,14 +50,7 @@ nlohmann::json ToJson(const TrialResult& trial, const GraspFlags& flags) {
 }
 
 void Run(const GraspFlags& flags) {
-  if (flags.mass_kg < 0.0) throw std::invalid_argument("--mass must be positive (kg)");
-  if (flags.scale < 0.0) throw std::invalid_argument("--scale must be positive");
-  ObjectSpec object = ResolveObject(flags.object, flags.scale, flags.mass_kg);
-  if (!flags.size.empty()) {
-    if (!object.primitive) throw std::invalid_argument("--size applies to box, cylinder, sphere only");
-    ApplySizeFlag(flags.size, &*object.primitive);
-    object.grasp_hint->p_OT.z() = RestHeight(*object.primitive);
-  }
+  const ObjectSpec object = ObjectFromFlags(flags.object, flags.size, flags.scale, flags.mass_kg);
   const auto pose = ParseNumberList("--object-pose", flags.object_pose, 3, "X,Y,YAW (m, m, rad)");
   const auto noise = ParseNumberList("--pose-noise", flags.pose_noise, 2, "SIGMA_XY,SIGMA_YAW");
 

@@ -6,7 +6,7 @@
 #include "app/arg_parsing.h"
 #include "app/commands.h"
 #include "sim/depth_sensor.h"
-#include "objects/catalogue.h"
+#include "app/object_flags.h"
 #include "sim/grasp_executor.h"
 #include "sim/primitive_object.h"
 #include "sim/render_output.h"
@@ -29,11 +29,7 @@ struct RenderFlags {
 };
 
 void Run(const RenderFlags& flags) {
-  ObjectSpec object = ResolveObject(flags.object, flags.scale, flags.mass_kg);
-  if (!flags.size.empty()) {
-    if (!object.primitive) throw std::invalid_argument("--size applies to box, cylinder, sphere only");
-    ApplySizeFlag(flags.size, &*object.primitive);
-  }
+  const ObjectSpec object = ObjectFromFlags(flags.object, flags.size, flags.scale, flags.mass_kg);
   const auto pose = ParseNumberList("--object-pose", flags.object_pose, 3, "X,Y,YAW (m, m, rad)");
   CameraConfig camera;
   if (!flags.camera_position.empty()) {

@@ -12,14 +12,18 @@ struct Sponge {
   WorldConfig config;
   SoftObjectSpec spec;  // 5 x 8 x 4 cm, 3 x 5 x 2 cells, Neo-Hookean E = 30 kPa
   Sponge() { config.substeps = 16; }
+  /// Adds the sponge standing on the table at (0.5, 0).
+  int AddTo(World* world) const {
+    Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+    X_WO.translation() = Eigen::Vector3d(0.5, 0.0, spec.margin_m);
+    return world->AddSoftObject("sponge", spec, X_WO);
+  }
 };
 
 TEST(WorldSoftTest, SpongeSettlesOnTheTableUnstrained) {
   Sponge s;
   World world(s.config);
-  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
-  X_WO.translation() = Eigen::Vector3d(0.5, 0.0, s.spec.margin_m);
-  const int id = world.AddSoftObject("sponge", s.spec, X_WO);
+  const int id = s.AddTo(&world);
   bool inverted = true;
   EXPECT_LT(world.SoftBodyMaxStrain(id, &inverted), 1e-4);  // the grid is built at rest
   EXPECT_FALSE(inverted);
@@ -40,9 +44,7 @@ TEST(WorldSoftTest, UndampedSpongeStaysPut) {
   Sponge s;
   s.spec.elastic_damping = 0.0;
   World world(s.config);
-  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
-  X_WO.translation() = Eigen::Vector3d(0.5, 0.0, s.spec.margin_m);
-  const int id = world.AddSoftObject("sponge", s.spec, X_WO);
+  const int id = s.AddTo(&world);
   for (int k = 0; k < 48; ++k) ASSERT_FALSE(world.Step().has_value()) << "step " << k;
   Eigen::Vector3d lo, hi;
   world.SoftBodyBounds(id, &lo, &hi);
@@ -75,9 +77,7 @@ namespace {
 TEST(WorldSoftTest, SoftSurfaceIsRenderedWhereTheNodesAre) {
   Sponge s;
   World world(s.config);
-  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
-  X_WO.translation() = Eigen::Vector3d(0.5, 0.0, s.spec.margin_m);
-  const int id = world.AddSoftObject("sponge", s.spec, X_WO);
+  const int id = s.AddTo(&world);
   for (int k = 0; k < 24; ++k) ASSERT_FALSE(world.Step().has_value());
   Eigen::Vector3d lo, hi;
   world.SoftBodyBounds(id, &lo, &hi);
