@@ -45,7 +45,7 @@ void Run(const RenderFlags& flags) {
   World world;
   std::set<int> transparent_ids;
   Robot robot(&world, RobotConfig{}, JointVector::Zero());
-  robot.ResetArm(HomeConfiguration(GraspSequenceConfig{}, robot.kinematics(), robot.X_FT()));
+  MoveToHome(&robot, GraspSequenceConfig{});
   const int id = PlaceObject(&world, object, pose[0], pose[1], pose[2]).body_ids.front();
   if (flags.transparent) world.SetTransparent(id, true);
   if (world.FindBody(id)->transparent) transparent_ids.insert(id);

@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
   World empty;
   World scene;
   Robot robot(&scene, RobotConfig{}, JointVector::Zero());
-  robot.ResetArm(HomeConfiguration(GraspSequenceConfig{}, robot.kinematics(), robot.X_FT()));
+  MoveToHome(&robot, GraspSequenceConfig{});
   SpawnPrimitive(&scene, DefaultPrimitive("cylinder"), 0.5, 0.0, 0.0);
   // The default camera does not see the robot at home; a side view shows all of it.
   const CameraConfig camera;

@@ -39,8 +39,7 @@ double BareArmSteps() {
   TrialConfig config;
   World world(config.world);
   Robot robot(&world, config.robot, JointVector::Zero());
-  const JointVector q = HomeConfiguration(config.sequence, robot.kinematics(), robot.X_FT());
-  robot.ResetArm(q);
+  const JointVector q = MoveToHome(&robot, config.sequence);
   SpawnPrimitive(&world, DefaultPrimitive("box"), 0.5, 0.0, 0.0);
   const int steps = 2400;
   for (int k = 0; k < steps; ++k) {

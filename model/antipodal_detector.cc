@@ -83,17 +83,7 @@ std::vector<PixelGrasp> DetectAntipodalGrasps(const FloatImage& depth, const Ant
       }
     }
   }
-  std::sort(candidates.begin(), candidates.end(), [](const PixelGrasp& a, const PixelGrasp& b) {
-    return a.quality != b.quality ? a.quality > b.quality : (a.v != b.v ? a.v < b.v : a.u < b.u);
-  });
-  std::vector<PixelGrasp> kept;
-  for (const auto& g : candidates) {
-    if (static_cast<int>(kept.size()) >= config.top_k) break;
-    bool near = false;
-    for (const auto& k : kept) near = near || std::hypot(k.u - g.u, k.v - g.v) < config.min_distance_px;
-    if (!near) kept.push_back(g);
-  }
-  return kept;
+  return KeepBestSeparated(std::move(candidates), config.top_k, config.min_distance_px);
 }
 
 }  // namespace nasgrasp

@@ -49,8 +49,8 @@ std::vector<PixelGrasp> ExtractGrasps(const FloatImage& quality, const FloatImag
   const FloatImage wd = GaussianBlur(width, config.width_sigma_px);
   const int w = q.width, h = q.height, r = std::max(1, config.min_peak_distance_px);
 
-  // Candidates: local maxima over a (2r+1)^2 window above the threshold, then greedy
-  // suppression so that kept peaks are at least r apart.
+  // Candidates: 3x3 local maxima above the threshold, then greedy suppression so that kept
+  // peaks are at least r apart.
   struct Peak {
     int u, v;
     float value;
@@ -73,17 +73,8 @@ std::vector<PixelGrasp> ExtractGrasps(const FloatImage& quality, const FloatImag
       if (is_max) peaks.push_back({u, v, value});
     }
   }
-  std::sort(peaks.begin(), peaks.end(), [](const Peak& a, const Peak& b) {
-    return a.value != b.value ? a.value > b.value : (a.v != b.v ? a.v < b.v : a.u < b.u);
-  });
   std::vector<PixelGrasp> grasps;
   for (const Peak& p : peaks) {
-    if (static_cast<int>(grasps.size()) >= config.top_k) break;
-    bool near = false;
-    for (const auto& g : grasps) {
-      if (std::hypot(g.u - p.u, g.v - p.v) < r) near = true;
-    }
-    if (near) continue;
     PixelGrasp g;
     g.u = p.u;
     g.v = p.v;
@@ -96,7 +87,22 @@ std::vector<PixelGrasp> ExtractGrasps(const FloatImage& quality, const FloatImag
     g.jaw_px = g.opening_px * config.jaw_ratio;
     grasps.push_back(g);
   }
-  return grasps;
+  return KeepBestSeparated(std::move(grasps), config.top_k, r);
+}
+
+std::vector<PixelGrasp> KeepBestSeparated(std::vector<PixelGrasp> candidates, int top_k,
+                                          double min_distance_px) {
+  std::sort(candidates.begin(), candidates.end(), [](const PixelGrasp& a, const PixelGrasp& b) {
+    return a.quality != b.quality ? a.quality > b.quality : (a.v != b.v ? a.v < b.v : a.u < b.u);
+  });
+  std::vector<PixelGrasp> kept;
+  for (const auto& g : candidates) {
+    if (static_cast<int>(kept.size()) >= top_k) break;
+    bool near = false;
+    for (const auto& k : kept) near = near || std::hypot(k.u - g.u, k.v - g.v) < min_distance_px;
+    if (!near) kept.push_back(g);
+  }
+  return kept;
 }
 
 }  // namespace nasgrasp

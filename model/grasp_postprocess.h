@@ -44,6 +44,11 @@ std::vector<PixelGrasp> ExtractGrasps(const FloatImage& quality, const FloatImag
                                       const FloatImage& sin2, const FloatImage& width,
                                       const PostprocessConfig& config = {});
 
+/// Ranks `candidates` by quality (ties: top row, then left column first) and keeps up to `top_k`
+/// of them, each at least `min_distance_px` from every better one.
+std::vector<PixelGrasp> KeepBestSeparated(std::vector<PixelGrasp> candidates, int top_k,
+                                          double min_distance_px);
+
 /// Separable Gaussian blur with edge clamping.
 FloatImage GaussianBlur(const FloatImage& image, double sigma_px);
 

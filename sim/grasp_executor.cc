@@ -327,4 +327,10 @@ JointVector HomeConfiguration(const GraspSequenceConfig& config, const Ur5Kinema
   return *best;
 }
 
+JointVector MoveToHome(Robot* robot, const GraspSequenceConfig& config) {
+  const JointVector q_home = HomeConfiguration(config, robot->kinematics(), robot->X_FT());
+  robot->ResetArm(q_home);
+  return q_home;
+}
+
 }  // namespace nasgrasp

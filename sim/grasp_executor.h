@@ -81,4 +81,7 @@ GraspResult ExecuteGrasp(World* world, Robot* robot, const GraspTarget& target,
 JointVector HomeConfiguration(const GraspSequenceConfig& config, const Ur5Kinematics& kinematics,
                               const Eigen::Isometry3d& X_FT);
 
+/// Puts the robot's arm at HomeConfiguration (a set-up step: it teleports) and returns it.
+JointVector MoveToHome(Robot* robot, const GraspSequenceConfig& config);
+
 }  // namespace nasgrasp

@@ -20,8 +20,7 @@ TrialResult RunTrial(const TrialConfig& config, const ObjectSpec& object,
                      const ObjectPlacement& placement, std::optional<GraspCommand> command) {
   World world(config.world);
   Robot robot(&world, config.robot, JointVector::Zero());
-  const JointVector q_home = HomeConfiguration(config.sequence, robot.kinematics(), robot.X_FT());
-  robot.ResetArm(q_home);
+  MoveToHome(&robot, config.sequence);
 
   std::mt19937_64 rng(placement.seed);
   std::normal_distribution<double> unit(0.0, 1.0);

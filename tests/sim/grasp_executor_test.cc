@@ -82,7 +82,7 @@ TEST(GraspExecutorTest, NumericalBlowUpEndsAsUnstable) {
   TrialConfig config;
   World world(config.world);
   Robot robot(&world, config.robot, JointVector::Zero());
-  robot.ResetArm(HomeConfiguration(config.sequence, robot.kinematics(), robot.X_FT()));
+  MoveToHome(&robot, config.sequence);
   const int id = SpawnPrimitive(&world, DefaultPrimitive("box"), 0.5, 0.0, 0.0);
   GraspTarget target;
   target.colliders = {world.RigidBodyCollisionObject(id)};

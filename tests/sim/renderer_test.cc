@@ -109,7 +109,7 @@ TEST(RendererTest, SameSceneTwiceIsIdenticalAndMaskLabelsBodies) {
 TEST(RendererTest, RobotAtHomeStaysOutOfTheDefaultView) {
   World world;
   Robot robot(&world, RobotConfig{}, JointVector::Zero());
-  robot.ResetArm(HomeConfiguration(GraspSequenceConfig{}, robot.kinematics(), robot.X_FT()));
+  MoveToHome(&robot, GraspSequenceConfig{});
   const CameraConfig camera;  // the eye-to-hand default
   Renderer renderer(camera.intrinsics);
   const RgbdFrame frame = renderer.Render(world, camera.X_WC);

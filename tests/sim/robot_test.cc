@@ -37,9 +37,7 @@ TEST(RobotTest, TcpSitsBetweenThePads) {
 TEST(RobotTest, ArmHoldsItsPoseAgainstGravity) {
   World world;
   Robot robot(&world, RobotConfig{}, JointVector::Zero());
-  const JointVector q_home =
-      HomeConfiguration(GraspSequenceConfig{}, robot.kinematics(), robot.X_FT());
-  robot.ResetArm(q_home);
+  const JointVector q_home = MoveToHome(&robot, GraspSequenceConfig{});
   for (int k = 0; k < 480; ++k) {
     robot.CommandArm(q_home, JointVector::Zero());
     ASSERT_FALSE(world.Step().has_value());
@@ -51,9 +49,7 @@ TEST(RobotTest, ArmHoldsItsPoseAgainstGravity) {
 TEST(RobotTest, MotorsRespectTheVelocityLimitWhenAskedToJump) {
   World world;
   Robot robot(&world, RobotConfig{}, JointVector::Zero());
-  const JointVector q_home =
-      HomeConfiguration(GraspSequenceConfig{}, robot.kinematics(), robot.X_FT());
-  robot.ResetArm(q_home);
+  const JointVector q_home = MoveToHome(&robot, GraspSequenceConfig{});
   JointVector far = q_home;
   far[0] += 1.5;
   double fastest = 0.0;
@@ -71,9 +67,7 @@ TEST(RobotTest, MotorsRespectTheVelocityLimitWhenAskedToJump) {
 TEST(RobotTest, GearKeepsFingersSymmetricWhileClosing) {
   World world;
   Robot robot(&world, RobotConfig{}, JointVector::Zero());
-  const JointVector q_home =
-      HomeConfiguration(GraspSequenceConfig{}, robot.kinematics(), robot.X_FT());
-  robot.ResetArm(q_home);
+  const JointVector q_home = MoveToHome(&robot, GraspSequenceConfig{});
   double worst = 0.0;
   for (int k = 0; k < 240; ++k) {
     robot.CommandArm(q_home, JointVector::Zero());
