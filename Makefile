@@ -27,6 +27,7 @@ test-all: build
 bench: build
 	@$(BUILD)/bench/sim_bench
 	@$(BUILD)/bench/render_bench
+	@$(BUILD)/bench/soft_bench
 
 clean:
 	rm -rf $(BUILD)

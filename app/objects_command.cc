@@ -1,5 +1,5 @@
 // `nasgrasp objects`: the object catalogue. `list` shows it, `check` drops objects on the table
-// and reports whether they settle, `make-meshes` regenerates the project's own meshes.
+// and reports whether they settle (and squeezes soft ones), `make-meshes` regenerates the project's own meshes.
 
 #include <filesystem>
 #include <iostream>
@@ -10,6 +10,7 @@
 #include "sim/convex_parts.h"
 #include "sim/mass_properties.h"
 #include "sim/settle_check.h"
+#include "sim/squeeze_check.h"
 #include "sim/source_root.h"
 
 namespace nasgrasp::app {
@@ -40,7 +41,15 @@ void List(bool json) {
   std::printf("primitives: box, cylinder, sphere; any .obj/.stl/.ply path works too\n");
 }
 
-nlohmann::json CheckOne(const ObjectSpec& spec) {
+nlohmann::json SqueezeJson(const SqueezeReport& r) {
+  return {{"force_limit_n", r.force_limit_n},     {"rest_width_m", r.rest_width_m},
+          {"squeezed_width_m", r.squeezed_width_m}, {"peak_grip_force_n", r.peak_grip_force_n},
+          {"compression", r.compression},         {"rest_stretch", r.rest_stretch},
+          {"residual_stretch", r.residual_stretch},               {"damaged", r.damaged},
+          {"outcome", r.outcome},                 {"detail", r.detail}};
+}
+
+nlohmann::json CheckOne(const ObjectSpec& spec, double squeeze_force_n) {
   const SettleReport report = CheckSettling(spec);
   nlohmann::json j{{"name", spec.name},
                    {"category", spec.category},
@@ -57,10 +66,24 @@ nlohmann::json CheckOne(const ObjectSpec& spec) {
     j["parts"] = parts.size();
     j["narrowest_width_m"] = NarrowestHorizontalWidth(*spec.rigid);
   }
+  if (spec.soft && report.settled) j["squeeze"] = SqueezeJson(SqueezeSoftObject(spec, squeeze_force_n));
   return j;
 }
 
-void Check(const std::string& name, const std::string& mesh, double scale, double mass, bool json) {
+void PrintSqueeze(const nlohmann::json& q) {
+  std::printf("  squeeze at %.1f N: width %.1f -> %.1f mm (%.0f%% compressed, peak %.1f N), "
+              "largest edge-length change %.1f%% at rest, %.1f%% after release%s\n",
+              q["force_limit_n"].get<double>(), 1000 * q["rest_width_m"].get<double>(),
+              1000 * q["squeezed_width_m"].get<double>(), 100 * q["compression"].get<double>(),
+              q["peak_grip_force_n"].get<double>(), 100 * q["rest_stretch"].get<double>(),
+              100 * q["residual_stretch"].get<double>(),
+              q["damaged"].get<bool>()
+                  ? (": DAMAGED, " + q["detail"].get<std::string>()).c_str()
+                  : (", " + q["outcome"].get<std::string>()).c_str());
+}
+
+void Check(const std::string& name, const std::string& mesh, double scale, double mass,
+           double squeeze_force_n, bool json) {
   std::vector<ObjectSpec> specs;
   if (!mesh.empty()) {
     specs.push_back(ResolveObject(mesh, scale, mass));
@@ -72,7 +95,7 @@ void Check(const std::string& name, const std::string& mesh, double scale, doubl
   nlohmann::json out = nlohmann::json::array();
   bool all = true;
   for (const auto& spec : specs) {
-    const nlohmann::json j = CheckOne(spec);
+    const nlohmann::json j = CheckOne(spec, squeeze_force_n);
     all = all && j["settled"].get<bool>();
     if (!json) {
       std::printf("%-12s %-10s %s (settled after %.2f s, sink %.2f mm)%s%s\n", spec.name.c_str(),
@@ -80,6 +103,7 @@ void Check(const std::string& name, const std::string& mesh, double scale, doubl
                   j["settle_time_s"].get<double>(), 1000 * j["sink_m"].get<double>(),
                   j["problem"].get<std::string>().empty() ? "" : ": ",
                   j["problem"].get<std::string>().c_str());
+      if (j.contains("squeeze")) PrintSqueeze(j["squeeze"]);
     }
     out.push_back(j);
   }
@@ -110,7 +134,7 @@ void RegisterObjectsCommand(CLI::App* app) {
 
   struct CheckFlags {
     std::string name, mesh;
-    double scale = 0.0, mass = 0.0;
+    double scale = 0.0, mass = 0.0, force = 10.0;
     bool json = false;
   };
   auto flags = std::make_shared<CheckFlags>();
@@ -120,8 +144,12 @@ void RegisterObjectsCommand(CLI::App* app) {
   check->add_option("--mesh", flags->mesh, "An OBJ/STL/PLY file instead");
   check->add_option("--scale", flags->scale, "Mesh scale (uniform)");
   check->add_option("--mass", flags->mass, "Mass [kg]");
+  check->add_option("--force", flags->force,
+                    "Soft objects: grip force limit of the squeeze [N]")->capture_default_str();
   check->add_flag("--json", flags->json, "Print JSON");
-  check->callback([flags] { Check(flags->name, flags->mesh, flags->scale, flags->mass, flags->json); });
+  check->callback([flags] {
+    Check(flags->name, flags->mesh, flags->scale, flags->mass, flags->force, flags->json);
+  });
 
   auto out = std::make_shared<std::string>(DataPath("objects/meshes"));
   auto* make = cmd->add_subcommand("make-meshes", "Regenerate the project's procedural meshes");

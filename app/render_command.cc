@@ -42,7 +42,7 @@ void Run(const RenderFlags& flags) {
   }
   camera.Validate();
 
-  World world;
+  World world(WorldConfigFor(object, WorldConfig{}));
   std::set<int> transparent_ids;
   Robot robot(&world, RobotConfig{}, JointVector::Zero());
   MoveToHome(&robot, GraspSequenceConfig{});

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <mutex>
 #include <set>
 #include <stdexcept>
@@ -17,7 +18,85 @@ const std::set<std::string> kCategories{"target", "distractor", "deformable", "u
 const std::set<std::string> kFields{"name",     "category",    "mesh",        "scale",
                                     "mass_kg",  "friction",    "spinning_friction",
                                     "rolling_friction", "restitution", "color", "transparent",
-                                    "grasp"};
+                                    "grasp", "soft"};
+const std::set<std::string> kSoftFields{"model", "shape", "size", "cells", "youngs_modulus_pa",
+                                        "poisson_ratio", "damping", "spring_stiffness",
+                                        "bending_stiffness", "spring_damping", "margin",
+                                        "substeps", "damage"};
+const std::set<std::string> kDamageFields{"max_strain", "max_compression", "max_grip_force_n"};
+
+std::string Join(const std::set<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+// The `soft:` block of a deformable entry; problems are appended with their field names.
+SoftObjectSpec ParseSoft(const YAML::Node& node, const CatalogueEntry& e,
+                         const std::function<void(const std::string&)>& fail) {
+  SoftObjectSpec s;
+  for (const auto& field : node) {
+    const auto key = field.first.as<std::string>();
+    if (!kSoftFields.count(key)) fail("unknown field 'soft." + key + "' (valid: " + Join(kSoftFields) + ")");
+  }
+  const std::string model = node["model"].as<std::string>("");
+  if (model == "volume") {
+    s.model = SoftObjectSpec::Model::kVolume;
+  } else if (model == "cloth") {
+    s.model = SoftObjectSpec::Model::kCloth;
+  } else if (model == "shell") {
+    s.model = SoftObjectSpec::Model::kShell;
+  } else {
+    fail("`soft.model` must be one of volume, cloth, shell (got '" + model + "')");
+  }
+  const std::string shape = node["shape"].as<std::string>("box");
+  if (shape == "box") {
+    s.shape = SoftObjectSpec::Shape::kBox;
+  } else if (shape == "tube") {
+    s.shape = SoftObjectSpec::Shape::kTube;
+  } else if (shape == "patch") {
+    s.shape = SoftObjectSpec::Shape::kPatch;
+  } else {
+    fail("`soft.shape` must be one of box, tube, patch (got '" + shape + "')");
+  }
+  if (node["size"]) {
+    const auto v = node["size"].as<std::vector<double>>();
+    if (v.size() != 3) fail("`soft.size` must be [x, y, z] in m");
+    else s.size_m = Eigen::Vector3d(v[0], v[1], v[2]);
+  }
+  if (node["cells"]) {
+    const auto v = node["cells"].as<std::vector<int>>();
+    if (v.size() != 3) fail("`soft.cells` must be [nx, ny, nz]");
+    else s.cells = Eigen::Vector3i(v[0], v[1], v[2]);
+  }
+  s.mass_kg = e.mass_kg;
+  s.youngs_modulus_pa = node["youngs_modulus_pa"].as<double>(s.youngs_modulus_pa);
+  s.poisson_ratio = node["poisson_ratio"].as<double>(s.poisson_ratio);
+  s.elastic_damping = node["damping"].as<double>(s.elastic_damping);
+  s.spring_stiffness = node["spring_stiffness"].as<double>(s.spring_stiffness);
+  s.bending_stiffness = node["bending_stiffness"].as<double>(s.bending_stiffness);
+  s.spring_damping = node["spring_damping"].as<double>(s.spring_damping);
+  s.margin_m = node["margin"].as<double>(s.margin_m);
+  s.substeps = node["substeps"].as<int>(s.substeps);
+  s.friction = e.friction;
+  s.rgba = e.rgba;
+  if (!(s.substeps >= 1 && s.substeps <= 128)) fail("`soft.substeps` must be in 1..128");
+  if (const YAML::Node damage = node["damage"]) {
+    for (const auto& field : damage) {
+      const auto key = field.first.as<std::string>();
+      if (!kDamageFields.count(key)) {
+        fail("unknown field 'soft.damage." + key + "' (valid: " + Join(kDamageFields) + ")");
+      }
+    }
+    s.max_principal_strain = damage["max_strain"].as<double>(0.0);
+    s.max_compression = damage["max_compression"].as<double>(0.0);
+    s.max_grip_force_n = damage["max_grip_force_n"].as<double>(0.0);
+  }
+  if (!(s.max_principal_strain > 0 || s.max_compression > 0 || s.max_grip_force_n > 0)) {
+    fail("`soft.damage` needs at least one of " + Join(kDamageFields));
+  }
+  return s;
+}
 
 bool IsMeshPath(const std::string& text) {
   std::string ext = std::filesystem::path(text).extension().string();
@@ -67,9 +146,11 @@ Catalogue Catalogue::Load(const std::string& path) {
         fail("`category` must be one of target, distractor, deformable, unseen (got '" +
              e.category + "')");
       }
-      if (!node["mesh"]) {
-        fail("missing `mesh`");
-      } else {
+      if (node["soft"] && node["mesh"]) {
+        fail("give either `mesh` or `soft`, not both");
+      } else if (!node["mesh"] && !node["soft"]) {
+        fail("missing `mesh` (or `soft` for a deformable)");
+      } else if (node["mesh"]) {
         e.mesh_path = (dir / node["mesh"].as<std::string>()).lexically_normal().string();
       }
       e.scale = node["scale"].as<double>(1.0);
@@ -91,6 +172,7 @@ Catalogue Catalogue::Load(const std::string& path) {
           e.rgba = Eigen::Vector4f(c[0], c[1], c[2], c.size() == 4 ? c[3] : 1.0);
         }
       }
+      if (node["soft"]) e.soft = ParseSoft(node["soft"], e, fail);
       if (node["grasp"]) {
         const YAML::Node g = node["grasp"];
         e.grasp.p_OT = Eigen::Vector3d(g["x"].as<double>(0.0), g["y"].as<double>(0.0),
@@ -136,6 +218,12 @@ ObjectSpec Catalogue::Spec(const CatalogueEntry& entry) const {
   ObjectSpec spec;
   spec.name = entry.name;
   spec.category = entry.category;
+  spec.grasp_hint = entry.grasp;
+  if (entry.soft) {
+    spec.soft = *entry.soft;
+    spec.soft->mass_kg = entry.mass_kg;
+    return spec;
+  }
   RigidObjectSpec rigid;
   try {
     rigid = LoadRigidObject(entry.mesh_path, entry.scale, entry.mass_kg);
@@ -150,7 +238,6 @@ ObjectSpec Catalogue::Spec(const CatalogueEntry& entry) const {
   rigid.rgba = entry.rgba;
   rigid.transparent = entry.transparent;
   spec.rigid = rigid;
-  spec.grasp_hint = entry.grasp;
   return spec;
 }
 

@@ -2,6 +2,7 @@
 // Reads objects/catalogue.yaml and resolves what the `--object` flags name: a primitive
 // (box, cylinder, sphere), a catalogue object, or a path to an OBJ/STL/PLY file.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,8 @@ struct CatalogueEntry {
   Eigen::Vector4f rgba{0.7f, 0.7f, 0.7f, 1.0f};
   bool transparent = false;
   ObjectGraspHint grasp;
+  /// Deformables: the soft-body model instead of a mesh (`soft:` block).
+  std::optional<SoftObjectSpec> soft;
 };
 
 class Catalogue {

@@ -24,3 +24,52 @@ objects:
 
   # ---- unseen categories (paper table 8): transparent ----
   - {name: glass, category: unseen, mesh: meshes/glass.obj, mass_kg: 0.20, friction: 0.5, transparent: true, color: [0.80, 0.90, 0.95], grasp: {z: 0.075, yaw: 0.0}}
+
+  # ---- 5 low-stiffness deformables (paper section 4.4.2), Bullet deformable bodies ----
+  # soft.model: volume = Neo-Hookean tetrahedral grid (youngs_modulus_pa, poisson_ratio,
+  # damping [s]); cloth / shell = mass-spring surface (spring_stiffness, bending_stiffness [N/m]).
+  # soft.damage: the grasp fails as `damaged` past any of the given limits.
+  - name: sponge
+    category: deformable
+    mass_kg: 0.012
+    friction: 1.0
+    color: [0.95, 0.85, 0.30]
+    grasp: {z: 0.025, yaw: 0.0}
+    soft: {model: volume, shape: box, size: [0.05, 0.08, 0.04], cells: [3, 5, 2], youngs_modulus_pa: 3.0e+4, poisson_ratio: 0.3, damping: 0.01, substeps: 16, damage: {max_strain: 0.6}}
+  - name: bubble_wrap
+    category: deformable
+    mass_kg: 0.008
+    friction: 0.6
+    color: [0.85, 0.92, 0.95]
+    grasp: {z: 0.02, yaw: 0.0}
+    soft: {model: volume, shape: box, size: [0.06, 0.08, 0.03], cells: [3, 4, 2], youngs_modulus_pa: 6.0e+4, poisson_ratio: 0.2, damping: 0.01, substeps: 16, damage: {max_grip_force_n: 12.0}}
+  - name: tissue
+    category: deformable
+    mass_kg: 0.004
+    friction: 0.9
+    color: [0.97, 0.97, 0.97]
+    grasp: {z: 0.025, yaw: 0.0}
+    soft: {model: volume, shape: box, size: [0.05, 0.06, 0.03], cells: [3, 3, 2], youngs_modulus_pa: 1.5e+4, poisson_ratio: 0.2, damping: 0.01, substeps: 16, damage: {max_grip_force_n: 8.0}}
+  - name: plastic_box
+    category: deformable
+    mass_kg: 0.03
+    friction: 0.6
+    color: [0.60, 0.80, 0.95]
+    grasp: {z: 0.03, yaw: 0.0}
+    soft: {model: shell, shape: box, size: [0.06, 0.09, 0.05], cells: [3, 4, 2], spring_stiffness: 1500.0, bending_stiffness: 300.0, substeps: 16, damage: {max_compression: 0.3}}
+  - name: paper_core
+    category: deformable
+    mass_kg: 0.05
+    friction: 0.7
+    color: [0.70, 0.55, 0.40]
+    grasp: {z: 0.075, yaw: 0.0}
+    soft: {model: shell, shape: tube, size: [0.045, 0.0, 0.10], cells: [12, 1, 4], spring_stiffness: 30000.0, bending_stiffness: 10000.0, substeps: 48, damage: {max_compression: 0.25}}
+
+  # ---- unseen flexible: a cable lying on the table ----
+  - name: cable
+    category: unseen
+    mass_kg: 0.02
+    friction: 0.8
+    color: [0.10, 0.10, 0.10]
+    grasp: {z: 0.016, yaw: 1.5708}
+    soft: {model: volume, shape: box, size: [0.24, 0.018, 0.018], cells: [12, 1, 1], youngs_modulus_pa: 2.0e+5, poisson_ratio: 0.3, damping: 0.01, substeps: 16, damage: {max_strain: 0.8}}

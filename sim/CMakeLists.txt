@@ -16,6 +16,7 @@ add_library(nasgrasp_sim
   robot_description.cc
   scene_object.cc
   settle_check.cc
+  squeeze_check.cc
   single_trial.cc
   source_root.cc
   trajectory.cc

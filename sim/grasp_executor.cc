@@ -61,6 +61,7 @@ class Sequence {
     result.max_grip_force_n = max_grip_force_n_;
     result.sim_time_s = world_->time_s() - t0;
     result.final_opening_m = unstable_ ? 0.0 : robot_->Opening();
+    result.contact_opening_m = grip_.contact_opening_m;
     result.steps = steps_;
     return result;
   }
@@ -113,9 +114,17 @@ class Sequence {
     if (observer_) {
       observer_(phase == Phase::kApproach ? "approach" : phase == Phase::kClose ? "close" : "carry");
     }
-    MeasureContacts(phase);
+    if (target_.soft_touches) {
+      MeasureSoftContacts(phase);
+    } else {
+      MeasureContacts(phase);
+    }
+    if (fingers_on_object_ && grip_.contact_opening_m < 0) {
+      grip_.contact_opening_m = robot_->Opening();
+    }
+    grip_.opening_m = robot_->Opening();
     if (phase != Phase::kApproach && target_.damage_check) {
-      if (auto damage = target_.damage_check()) throw Abort{FailureReason::kDamaged, *damage};
+      if (auto damage = target_.damage_check(grip_)) throw Abort{FailureReason::kDamaged, *damage};
     }
   }
 
@@ -148,10 +157,26 @@ class Sequence {
       }
     });
     fingers_on_object_ = pad_force[0] > 0.0 && pad_force[1] > 0.0;
-    if (phase != Phase::kApproach) {
-      max_grip_force_n_ = std::max(max_grip_force_n_, 0.5 * (pad_force[0] + pad_force[1]));
-    }
+    grip_.grip_force_n = 0.5 * (pad_force[0] + pad_force[1]);
+    if (phase != Phase::kApproach) max_grip_force_n_ = std::max(max_grip_force_n_, grip_.grip_force_n);
     if (!collision.empty()) throw Abort{FailureReason::kCollision, collision};
+  }
+
+  // Soft contacts are not in the manifolds: each finger either touches the body or not, and
+  // the pads then push with the actuator's force. Pushing a soft body is never a collision.
+  void MeasureSoftContacts(Phase phase) {
+    const auto& fingers = robot_->fingers();
+    fingers_on_object_ = target_.soft_touches(fingers[0]) && target_.soft_touches(fingers[1]);
+    grip_.grip_force_n = fingers_on_object_ ? robot_->GripperForce() : 0.0;
+    if (phase != Phase::kApproach) max_grip_force_n_ = std::max(max_grip_force_n_, grip_.grip_force_n);
+    if (phase != Phase::kApproach) return;
+    for (const btCollisionObject* part : robot_->non_fingers()) {
+      const double force = world_->NormalForceBetween(part, world_->table());
+      if (force > config_.collision_force_n) {
+        throw Abort{FailureReason::kCollision, "the arm or gripper body (" + world_->BodyName(part) +
+                                                   ") hit the table (" + Fmt(force, 1) + " N)"};
+      }
+    }
   }
 
   void FollowJointMove(const JointVector& q_goal, Phase phase) {
@@ -289,6 +314,7 @@ class Sequence {
   double gripper_speed_ = 0.0;
   double z_rest_ = 0.0;
   double max_grip_force_n_ = 0.0;
+  GripState grip_;
   bool fingers_on_object_ = false;
   bool unstable_ = false;
   int steps_ = 0;

@@ -48,12 +48,22 @@ struct GraspSequenceConfig {
   bool elbow_up_only = true;
 };
 
+/// The grip as the executor measures it, handed to a target's damage check.
+struct GripState {
+  double grip_force_n = 0.0;        ///< mean pad force now [N]
+  double opening_m = 0.0;           ///< distance between the pads now
+  double contact_opening_m = -1.0;  ///< the opening when both pads first touched (-1: not yet)
+};
+
 /// What the grasp is aimed at: its colliders and a reference point (e.g. its centre of mass).
 struct GraspTarget {
   std::vector<const btCollisionObject*> colliders;
   std::function<Eigen::Vector3d()> p_WO;
+  /// Soft bodies only: whether the body touches a collider. Their contacts are not in Bullet's
+  /// manifolds, so the pad force is then the gripper actuator's force.
+  std::function<bool(const btCollisionObject*)> soft_touches;
   /// Optional: a damage check run every step after closing; returns a reason when damaged.
-  std::function<std::optional<std::string>()> damage_check;
+  std::function<std::optional<std::string>(const GripState&)> damage_check;
 };
 
 struct GraspResult {
@@ -64,6 +74,7 @@ struct GraspResult {
   double max_grip_force_n = 0.0;    ///< peak of the mean pad contact normal force
   double sim_time_s = 0.0;          ///< simulated time of the whole sequence
   double final_opening_m = 0.0;
+  double contact_opening_m = -1.0;  ///< opening when both pads first touched (-1: never)
   int steps = 0;
 };
 

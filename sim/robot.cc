@@ -180,6 +180,10 @@ void Robot::CommandGripper(double speed_mps, double force_limit_n) {
       static_cast<btScalar>(2.0 * force_limit_n * world_->internal_step_s()));
 }
 
+double Robot::GripperForce() const {
+  return 0.5 * std::abs(gripper_motor_->getAppliedImpulse(0)) / world_->internal_step_s();
+}
+
 double Robot::Opening() const {
   return handle_->multibody->getJointPos(left_link_) +
          handle_->multibody->getJointPos(right_link_);

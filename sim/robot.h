@@ -71,6 +71,9 @@ class Robot {
   double Opening() const;
   /// Rate of change of the opening [m/s].
   double OpeningRate() const;
+  /// The force each pad pushes with during the last step [N]: half the actuator's force (it
+  /// balances both pads' reactions), never above the force limit.
+  double GripperForce() const;
   /// Left minus right finger position [m]: 0 when the fingers move symmetrically.
   double FingerAsymmetry() const;
 

@@ -1,11 +1,88 @@
 #include "sim/scene_object.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace nasgrasp {
 
+namespace {
+
+std::string Fmt(double value, int decimals) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.*f", decimals, value);
+  return buffer;
+}
+
+// The damage criteria of a soft object, checked every step after the pads close.
+std::function<std::optional<std::string>(const GripState&)> SoftDamageCheck(
+    World* world, int id, const SoftObjectSpec& soft) {
+  return [world, id, soft](const GripState& grip) -> std::optional<std::string> {
+    if (soft.max_grip_force_n > 0 && grip.grip_force_n > soft.max_grip_force_n) {
+      return "grip force " + Fmt(grip.grip_force_n, 1) + " N exceeds the object's limit of " +
+             Fmt(soft.max_grip_force_n, 1) + " N";
+    }
+    if (soft.max_compression > 0 && grip.contact_opening_m > 0) {
+      // The pads touch the surface one collision margin away from it.
+      const double gap = 2.0 * soft.margin_m;
+      const double squeeze = 1.0 - (grip.opening_m - gap) / (grip.contact_opening_m - gap);
+      if (squeeze > soft.max_compression) {
+        return "squeezed by " + Fmt(100 * squeeze, 0) + "% of its width (limit " +
+               Fmt(100 * soft.max_compression, 0) + "%)";
+      }
+    }
+    if (soft.max_principal_strain > 0) {
+      bool inverted = false;
+      const double strain = world->SoftBodyMaxStrain(id, &inverted);
+      if (inverted) return std::string("a tetrahedron of the material turned inside out");
+      if (strain > soft.max_principal_strain) {
+        return "material strain " + Fmt(strain, 2) + " exceeds its limit of " +
+               Fmt(soft.max_principal_strain, 2);
+      }
+    }
+    return std::nullopt;
+  };
+}
+
+PlacedObject PlaceSoftObject(World* world, const ObjectSpec& spec, double x, double y, double yaw) {
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  X_WO.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  X_WO.translation() = Eigen::Vector3d(x, y, spec.soft->margin_m);
+  const int id = world->AddSoftObject(spec.name.empty() ? "object" : spec.name, *spec.soft, X_WO);
+  const btCollisionObject* body = world->SoftBodyCollisionObject(id);
+  PlacedObject placed;
+  placed.body_ids = {id};
+  placed.target.colliders = {body};
+  placed.target.p_WO = [world, id]() -> Eigen::Vector3d { return world->SoftBodyCentroid(id); };
+  placed.target.soft_touches = [world, id](const btCollisionObject* other) {
+    return world->SoftBodyTouches(id, other);
+  };
+  placed.target.damage_check = SoftDamageCheck(world, id, *spec.soft);
+  // A soft body has no orientation of its own: O keeps the placement yaw, follows the node
+  // centroid in x and y and stands at the lowest node.
+  const Eigen::Matrix3d R_WO = X_WO.linear();
+  placed.X_WO = [world, id, R_WO]() -> Eigen::Isometry3d {
+    Eigen::Vector3d lo, hi;
+    world->SoftBodyBounds(id, &lo, &hi);
+    const Eigen::Vector3d c = world->SoftBodyCentroid(id);
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() = R_WO;
+    X.translation() = Eigen::Vector3d(c.x(), c.y(), lo.z());
+    return X;
+  };
+  return placed;
+}
+
+}  // namespace
+
+WorldConfig WorldConfigFor(const ObjectSpec& spec, WorldConfig base) {
+  if (spec.soft) base.substeps = std::max(base.substeps, spec.soft->substeps);
+  return base;
+}
+
 PlacedObject PlaceObject(World* world, const ObjectSpec& spec, double x, double y, double yaw) {
+  if (spec.soft) return PlaceSoftObject(world, spec, x, y, yaw);
   PlacedObject placed;
   int id = 0;
   Eigen::Isometry3d X_BO = Eigen::Isometry3d::Identity();

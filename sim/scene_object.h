@@ -1,5 +1,5 @@
 #pragma once
-// Whatever a trial puts on the table: a primitive, a rigid mesh object or (later) a soft body,
+// Whatever a trial puts on the table: a primitive, a rigid mesh object or a soft body,
 // behind one interface for placing it, grasping it and rendering it.
 
 #include <functional>
@@ -9,6 +9,7 @@
 #include "sim/grasp_executor.h"
 #include "sim/primitive_object.h"
 #include "sim/rigid_object.h"
+#include "sim/soft_object_spec.h"
 #include "sim/world.h"
 
 namespace nasgrasp {
@@ -24,6 +25,7 @@ struct ObjectSpec {
   std::string category;  ///< primitive, target, distractor, deformable, unseen, user
   std::optional<PrimitiveObjectSpec> primitive;
   std::optional<RigidObjectSpec> rigid;
+  std::optional<SoftObjectSpec> soft;
   std::optional<ObjectGraspHint> grasp_hint;
 };
 
@@ -33,6 +35,9 @@ struct PlacedObject {
   GraspTarget target;                       ///< colliders and reference point for the executor
   std::function<Eigen::Isometry3d()> X_WO;  ///< the object frame now
 };
+
+/// The world settings a trial with `spec` needs: soft bodies raise the internal sub-steps.
+WorldConfig WorldConfigFor(const ObjectSpec& spec, WorldConfig base);
 
 /// Adds `spec` resting on the table at (x, y) turned by yaw [m, m, rad].
 /// @throws std::invalid_argument when the spec holds no object.

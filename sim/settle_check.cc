@@ -29,12 +29,23 @@ double LowestPoint(const ObjectSpec& object, const Eigen::Isometry3d& X_WO) {
 
 SettleReport CheckSettling(const ObjectSpec& object, double drop_height_m, double duration_s,
                            double rest_speed_mps, double max_sink_m) {
-  World world;
+  World world(WorldConfigFor(object, WorldConfig{}));
   PlacedObject placed = PlaceObject(&world, object, 0.5, 0.0, 0.3);
   const int id = placed.body_ids.front();
-  Eigen::Isometry3d X = world.RigidBodyPose(id);
-  X.translation().z() += drop_height_m;
-  world.SetRigidBodyPose(id, X);
+  if (object.soft) {
+    world.TranslateSoftBody(id, Eigen::Vector3d(0, 0, drop_height_m));
+  } else {
+    Eigen::Isometry3d X = world.RigidBodyPose(id);
+    X.translation().z() += drop_height_m;
+    world.SetRigidBodyPose(id, X);
+  }
+  // A soft body's lowest point is its lowest node; O of a rigid one carries its geometry.
+  auto lowest = [&]() {
+    if (!object.soft) return LowestPoint(object, placed.X_WO());
+    Eigen::Vector3d lo, hi;
+    world.SoftBodyBounds(id, &lo, &hi);
+    return lo.z() - object.soft->margin_m;
+  };
   SettleReport report;
   const int steps = static_cast<int>(std::ceil(duration_s / world.time_step_s()));
   const int window = static_cast<int>(std::ceil(0.1 / world.time_step_s()));
@@ -44,7 +55,7 @@ SettleReport CheckSettling(const ObjectSpec& object, double drop_height_m, doubl
       report.problem = "unstable: " + *problem;
       return report;
     }
-    history.push_back(world.RigidBodyPose(id).translation());
+    history.push_back(placed.target.p_WO());
     const std::size_t back = history.size() > static_cast<std::size_t>(window)
                                  ? history.size() - 1 - window
                                  : 0;
@@ -54,7 +65,7 @@ SettleReport CheckSettling(const ObjectSpec& object, double drop_height_m, doubl
     } else {
       report.settle_time_s = -1.0;
     }
-    report.sink_m = -LowestPoint(object, placed.X_WO());
+    report.sink_m = -lowest();
     report.max_sink_m = std::max(report.max_sink_m, report.sink_m);
     report.final_speed_mps = speed;
   }

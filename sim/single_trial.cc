@@ -18,7 +18,7 @@ TrialResult RunPrimitiveTrial(const TrialConfig& config, const PrimitiveObjectSp
 
 TrialResult RunTrial(const TrialConfig& config, const ObjectSpec& object,
                      const ObjectPlacement& placement, std::optional<GraspCommand> command) {
-  World world(config.world);
+  World world(WorldConfigFor(object, config.world));
   Robot robot(&world, config.robot, JointVector::Zero());
   MoveToHome(&robot, config.sequence);
 

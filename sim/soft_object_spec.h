@@ -31,10 +31,15 @@ struct SoftObjectSpec {
   double spring_damping = 0.002;
   double friction = 1.0;
   double margin_m = 0.002;  ///< collision margin of the surface
-  /// Damage criteria (0 = not used): the largest principal Green strain of any tetrahedron (or
-  /// any inverted one), and the squeeze between the pads as a fraction of the rest width.
+  /// Damage criteria (0 = not used; any one crossed = damaged): the largest principal Green
+  /// strain of any tetrahedron (or any inverted one), the squeeze between the pads as a fraction
+  /// of the width at first contact, and the grip force per pad [N].
   double max_principal_strain = 0.0;
   double max_compression = 0.0;
+  double max_grip_force_n = 0.0;
+  /// Internal physics steps per 1/240 s step this body needs to stay stable (explicit
+  /// integration: stiffer and lighter bodies need more).
+  int substeps = 16;
   Eigen::Vector4f rgba{0.95f, 0.85f, 0.30f, 1.0f};
 };
 

@@ -35,9 +35,10 @@ struct WorldConfig {
   /// Internal physics steps per time step, >= 1. Soft bodies need small steps to stay stable
   /// (dt <~ 0.5 element size sqrt(density / E)); controllers still act once per time step.
   int substeps = 1;
-  /// Relative tolerance of the deformable solver's linear solves (Bullet: 1e-8; 1e-3 was 4x
-  /// faster with the same squeeze results in a probe on these machines).
-  double deformable_tolerance = 1e-3;
+  /// Relative tolerance of the deformable solver's linear solves (Bullet: 1e-8). Measured on the
+  /// sponge's 10 N squeeze (`nasgrasp objects check sponge`): 1e-3 -> 16.8 s, 1e-2 -> 7.8 s,
+  /// squeezed width 41.1 vs 41.2 mm.
+  double deformable_tolerance = 1e-2;
 };
 
 /// Surface properties of a body or link.
@@ -109,6 +110,11 @@ class World {
   Eigen::Vector3d SoftBodyCentroid(int id) const;
   /// Axis-aligned bounds of the nodes in W.
   void SoftBodyBounds(int id, Eigen::Vector3d* lo, Eigen::Vector3d* hi) const;
+  /// Extent of the nodes along a unit direction [m] (max - min of their projections).
+  double SoftBodyExtent(int id, const Eigen::Vector3d& direction) const;
+  /// The largest relative length change |l / l_rest - 1| of any link (edge) of the body: 0 at
+  /// rest shape, whatever its pose.
+  double SoftBodyMaxLinkStretch(int id) const;
   /// Whether the soft body has a contact with `other` (a rigid body or multibody link).
   bool SoftBodyTouches(int id, const btCollisionObject* other) const;
   /// The largest principal Green strain over its tetrahedra; `inverted` set when any tetrahedron

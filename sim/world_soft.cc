@@ -39,25 +39,23 @@ void ValidateSpec(const std::string& name, const SoftObjectSpec& s) {
 }
 
 // A regular grid of cubes, each cut into six tetrahedra around its main diagonal (conforming
-// across cubes), as TetGen-format text with 0-based indices.
-void GridTetGen(const SoftObjectSpec& s, std::string* node_text, std::string* ele_text) {
+// across cubes), built directly (Bullet's TetGen reader prints to stdout). Tetrahedra are
+// positively oriented, with links along their edges and the boundary faces for contacts.
+btSoftBody* TetrahedralGrid(btSoftBodyWorldInfo& info, const SoftObjectSpec& s) {
   const int nx = s.cells.x(), ny = s.cells.y(), nz = s.cells.z();
   auto index = [&](int i, int j, int k) { return (k * (ny + 1) + j) * (nx + 1) + i; };
-  std::ostringstream nodes, eles;
-  nodes.precision(9);
-  nodes << (nx + 1) * (ny + 1) * (nz + 1) << " 3 0 0\n";
+  std::vector<btVector3> positions;
   for (int k = 0; k <= nz; ++k) {
     for (int j = 0; j <= ny; ++j) {
       for (int i = 0; i <= nx; ++i) {
-        nodes << index(i, j, k) << " " << s.size_m.x() * (static_cast<double>(i) / nx - 0.5) << " "
-              << s.size_m.y() * (static_cast<double>(j) / ny - 0.5) << " "
-              << s.size_m.z() * static_cast<double>(k) / nz << "\n";
+        positions.emplace_back(static_cast<btScalar>(s.size_m.x() * (static_cast<double>(i) / nx - 0.5)),
+                               static_cast<btScalar>(s.size_m.y() * (static_cast<double>(j) / ny - 0.5)),
+                               static_cast<btScalar>(s.size_m.z() * static_cast<double>(k) / nz));
       }
     }
   }
+  auto* body = new btSoftBody(&info, static_cast<int>(positions.size()), positions.data(), nullptr);
   const int permutations[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
-  eles << nx * ny * nz * 6 << " 4 0\n";
-  int count = 0;
   for (int k = 0; k < nz; ++k) {
     for (int j = 0; j < ny; ++j) {
       for (int i = 0; i < nx; ++i) {
@@ -73,13 +71,19 @@ void GridTetGen(const SoftObjectSpec& s, std::string* node_text, std::string* el
           const bool odd = (p[0] == 0 && p[1] == 2) || (p[0] == 1 && p[1] == 0) ||
                            (p[0] == 2 && p[1] == 1);
           if (odd) std::swap(v[2], v[3]);
-          eles << count++ << " " << v[0] << " " << v[1] << " " << v[2] << " " << v[3] << "\n";
+          body->appendTetra(v[0], v[1], v[2], v[3]);
+          for (int a = 0; a < 4; ++a) {
+            for (int b = a + 1; b < 4; ++b) body->appendLink(v[a], v[b], nullptr, true);
+          }
         }
       }
     }
   }
-  *node_text = nodes.str();
-  *ele_text = eles.str();
+  body->initializeDmInverse();
+  body->m_tetraScratches.resize(body->m_tetras.size());
+  body->m_tetraScratchesTn.resize(body->m_tetras.size());
+  btSoftBodyHelpers::generateBoundaryFaces(body);
+  return body;
 }
 
 // Closed box or open tube surfaces as triangle lists in the object frame.
@@ -157,11 +161,7 @@ int World::AddSoftObject(const std::string& name, const SoftObjectSpec& spec,
   btSoftBody* raw = nullptr;
   using Model = SoftObjectSpec::Model;
   if (spec.model == Model::kVolume) {
-    std::string nodes, eles;
-    GridTetGen(spec, &nodes, &eles);
-    raw = btSoftBodyHelpers::CreateFromTetGenData(info, eles.c_str(), nullptr, nodes.c_str(), false,
-                                                  true, true);
-    btSoftBodyHelpers::generateBoundaryFaces(raw);
+    raw = TetrahedralGrid(info, spec);
   } else if (spec.model == Model::kCloth) {
     const double hx = 0.5 * spec.size_m.x(), hy = 0.5 * spec.size_m.y();
     raw = btSoftBodyHelpers::CreatePatch(info, btVector3(-hx, -hy, 0), btVector3(hx, -hy, 0),
@@ -244,6 +244,28 @@ void World::SoftBodyBounds(int id, Eigen::Vector3d* lo, Eigen::Vector3d* hi) con
     *lo = lo->cwiseMin(p);
     *hi = hi->cwiseMax(p);
   }
+}
+
+double World::SoftBodyExtent(int id, const Eigen::Vector3d& direction) const {
+  const btSoftBody* body = FindSoftBody(id);
+  double lo = 1e9, hi = -1e9;
+  for (int i = 0; i < body->m_nodes.size(); ++i) {
+    const double s = ToEigen(body->m_nodes[i].m_x).dot(direction);
+    lo = std::min(lo, s);
+    hi = std::max(hi, s);
+  }
+  return hi - lo;
+}
+
+double World::SoftBodyMaxLinkStretch(int id) const {
+  const btSoftBody* body = FindSoftBody(id);
+  double worst = 0.0;
+  for (int i = 0; i < body->m_links.size(); ++i) {
+    const btSoftBody::Link& link = body->m_links[i];
+    const double length = (link.m_n[1]->m_x - link.m_n[0]->m_x).length();
+    if (link.m_rl > 0) worst = std::max(worst, std::abs(length / link.m_rl - 1.0));
+  }
+  return worst;
 }
 
 bool World::SoftBodyTouches(int id, const btCollisionObject* other) const {

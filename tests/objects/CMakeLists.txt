@@ -1,1 +1,2 @@
 nasgrasp_add_test(catalogue_test SOURCES catalogue_test.cc LIBS nasgrasp_objects)
+nasgrasp_add_test(deformables_test SOURCES deformables_test.cc LIBS nasgrasp_objects TIMEOUT 300)

@@ -33,18 +33,27 @@ using nasgrasp::testing::ErrorOf;
 
 TEST(CatalogueTest, ShippedCatalogueHasThePapersObjectSets) {
   const Catalogue& catalogue = Catalogue::Default();
-  int targets = 0, distractors = 0, unseen = 0;
+  int targets = 0, distractors = 0, deformables = 0, unseen = 0;
   for (const auto& e : catalogue.entries()) {
     targets += e.category == "target";
     distractors += e.category == "distractor";
+    deformables += e.category == "deformable";
     unseen += e.category == "unseen";
+    if (e.soft) continue;  // made from the soft model, no mesh file
     EXPECT_TRUE(std::filesystem::exists(e.mesh_path)) << e.mesh_path;
   }
   EXPECT_EQ(targets, 10);
   EXPECT_EQ(distractors, 3);
-  EXPECT_GE(unseen, 1);
+  EXPECT_EQ(deformables, 5);
+  for (const char* name : {"sponge", "bubble_wrap", "tissue", "plastic_box", "paper_core"}) {
+    ASSERT_NE(catalogue.Find(name), nullptr) << name;
+    EXPECT_TRUE(catalogue.Find(name)->soft.has_value()) << name;
+  }
+  EXPECT_GE(unseen, 2);
   ASSERT_NE(catalogue.Find("glass"), nullptr);
   EXPECT_TRUE(catalogue.Find("glass")->transparent);
+  ASSERT_NE(catalogue.Find("cable"), nullptr);  // the flexible unseen object
+  EXPECT_TRUE(catalogue.Find("cable")->soft.has_value());
 }
 
 TEST(CatalogueTest, EveryObjectSettlesWithoutSinkingOrExploding) {
@@ -96,9 +105,23 @@ TEST(CatalogueTest, BadEntriesAreAllReportedWithValidValues) {
   - {name: b, category: target, mesh: b.obj, mass_kg: -1, colour: [1, 0, 0], grasp: {z: 0.01}}
 )");
   const std::string message = ErrorOf([&] { Catalogue::Load(path); });
+  EXPECT_THAT(message, HasSubstr(path));
   EXPECT_THAT(message, HasSubstr("objects[0] (a): `category` must be one of target, distractor"));
   EXPECT_THAT(message, HasSubstr("objects[1] (b): unknown field 'colour'"));
   EXPECT_THAT(message, HasSubstr("objects[1] (b): `mass_kg` must be positive"));
+}
+
+TEST(CatalogueTest, BadSoftBlocksNameTheField) {
+  const auto dir = TempDir("catalogue_bad_soft");
+  const std::string path = Write(dir / "c.yaml", R"(objects:
+  - {name: s, category: deformable, mass_kg: 0.01, grasp: {z: 0.01}, soft: {model: jelly, stiffness: 3, damage: {}}}
+  - {name: t, category: deformable, mass_kg: 0.01, mesh: t.obj, grasp: {z: 0.01}, soft: {model: volume, damage: {max_strain: 0.5}}}
+)");
+  const std::string message = ErrorOf([&] { Catalogue::Load(path); });
+  EXPECT_THAT(message, HasSubstr("objects[0] (s): `soft.model` must be one of volume, cloth, shell"));
+  EXPECT_THAT(message, HasSubstr("objects[0] (s): unknown field 'soft.stiffness'"));
+  EXPECT_THAT(message, HasSubstr("objects[0] (s): `soft.damage` needs at least one of"));
+  EXPECT_THAT(message, HasSubstr("objects[1] (t): give either `mesh` or `soft`"));
 }
 
 TEST(UserMeshTest, EmptyMalformedDegenerateAndTooLargeAreRejected) {
