@@ -4,14 +4,22 @@ add_library(nasgrasp_model
   attention.cc
   cam.cc
   cells.cc
+  dataset_split.cc
+  evaluation.cc
   flops.cc
+  grasp_dataset.cc
   grasp_network.cc
   grasp_postprocess.cc
+  grasp_rectangle.cc
+  line_plot.cc
   model_file.cc
   preprocess.cc
   rsc_block.cc
+  statistics.cc
+  trainer.cc
+  training_example.cc
 )
 target_include_directories(nasgrasp_model PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(nasgrasp_model PUBLIC ${TORCH_LIBRARIES} ${OpenCV_LIBS})
+target_link_libraries(nasgrasp_model PUBLIC ${TORCH_LIBRARIES} ${OpenCV_LIBS} PRIVATE nlohmann_json::nlohmann_json)
 target_include_directories(nasgrasp_model SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_compile_options(nasgrasp_model PRIVATE -Wall -Wextra -Wno-unused-parameter)

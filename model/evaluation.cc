@@ -1,0 +1,54 @@
+#include "model/evaluation.h"
+
+#include <chrono>
+#include <stdexcept>
+
+#include "model/preprocess.h"
+#include "model/training_example.h"
+
+namespace nasgrasp {
+
+EvalResult Evaluate(GraspNetworkImpl& network, const std::vector<GraspSample>& samples,
+                    const EvalConfig& config) {
+  if (config.crop != "center" && config.crop != "gt") {
+    throw std::invalid_argument("crop must be center or gt (got '" + config.crop + "')");
+  }
+  EvalResult result;
+  result.parameters = CountParameters(network);
+  network.eval();
+  torch::NoGradGuard no_grad;
+  PreprocessConfig pre;
+  pre.network_size = config.network_size;
+  PostprocessConfig post;
+  post.top_k = 1;
+  double seconds = 0.0, iou_sum = 0.0;
+  for (const auto& s : samples) {
+    const cv::Mat& any = s.rgb.empty() ? s.depth : s.rgb;
+    Point2 centre{(any.cols - 1) / 2.0, (any.rows - 1) / 2.0};
+    if (config.crop == "gt") centre = GroundTruthCentre(s);
+    const CropBox crop = CropAround(any.cols, any.rows, centre.u, centre.v, config.crop_size);
+    const torch::Tensor input = PrepareInput(s.rgb, s.depth, network.spec, crop, pre);
+    const auto t0 = std::chrono::steady_clock::now();
+    const GraspMaps maps = network.Predict(input);
+    const auto grasps = ExtractGrasps(ToFloatImage(maps.quality), ToFloatImage(maps.cos2),
+                                      ToFloatImage(maps.sin2), ToFloatImage(maps.width), post);
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    SampleScore score;
+    score.id = s.ref.id;
+    if (!grasps.empty()) {
+      score.predicted = true;
+      score.top = GraspRectangle::FromPixelGrasp(CropToImage(grasps.front(), crop, config.network_size));
+      score.correct = MatchesAny(score.top, s.positives, config.metric, &score.iou);
+    }
+    result.correct += score.correct;
+    iou_sum += score.iou;
+    result.samples.push_back(score);
+  }
+  result.n = static_cast<int>(samples.size());
+  result.accuracy = result.n > 0 ? static_cast<double>(result.correct) / result.n : 0.0;
+  result.mean_iou = result.n > 0 ? iou_sum / result.n : 0.0;
+  result.fps = seconds > 0 ? result.n / seconds : 0.0;
+  return result;
+}
+
+}  // namespace nasgrasp

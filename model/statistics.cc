@@ -1,0 +1,88 @@
+#include "model/statistics.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace nasgrasp {
+namespace {
+
+// Continued fraction of the incomplete beta function (modified Lentz).
+double BetaContinuedFraction(double x, double a, double b) {
+  const double tiny = 1e-300;
+  double c = 1.0, d = 1.0 - (a + b) * x / (a + 1.0);
+  if (std::abs(d) < tiny) d = tiny;
+  d = 1.0 / d;
+  double h = d;
+  for (int m = 1; m <= 300; ++m) {
+    const double m2 = 2.0 * m;
+    double aa = m * (b - m) * x / ((a + m2 - 1.0) * (a + m2));
+    d = 1.0 + aa * d;
+    if (std::abs(d) < tiny) d = tiny;
+    c = 1.0 + aa / c;
+    if (std::abs(c) < tiny) c = tiny;
+    d = 1.0 / d;
+    h *= d * c;
+    aa = -(a + m) * (a + b + m) * x / ((a + m2) * (a + m2 + 1.0));
+    d = 1.0 + aa * d;
+    if (std::abs(d) < tiny) d = tiny;
+    c = 1.0 + aa / c;
+    if (std::abs(c) < tiny) c = tiny;
+    d = 1.0 / d;
+    const double delta = d * c;
+    h *= delta;
+    if (std::abs(delta - 1.0) < 1e-15) break;
+  }
+  return h;
+}
+
+}  // namespace
+
+MeanStd ComputeMeanStd(const std::vector<double>& values) {
+  MeanStd r;
+  r.n = static_cast<int>(values.size());
+  if (r.n == 0) return r;
+  for (double v : values) r.mean += v;
+  r.mean /= r.n;
+  if (r.n > 1) {
+    double ss = 0.0;
+    for (double v : values) ss += (v - r.mean) * (v - r.mean);
+    r.std = std::sqrt(ss / (r.n - 1));
+  }
+  return r;
+}
+
+double RegularizedIncompleteBeta(double x, double a, double b) {
+  if (x <= 0.0) return 0.0;
+  if (x >= 1.0) return 1.0;
+  const double log_front = std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) +
+                           b * std::log1p(-x);
+  if (x < (a + 1.0) / (a + b + 2.0)) return std::exp(log_front) * BetaContinuedFraction(x, a, b) / a;
+  return 1.0 - std::exp(log_front) * BetaContinuedFraction(1.0 - x, b, a) / b;
+}
+
+double StudentTCdf(double t, int dof) {
+  const double v = dof;
+  const double tail = 0.5 * RegularizedIncompleteBeta(v / (v + t * t), v / 2.0, 0.5);
+  return t >= 0 ? 1.0 - tail : tail;
+}
+
+TTestResult PairedTTest(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) throw std::invalid_argument("paired t-test: the two samples differ in size");
+  if (a.size() < 2) throw std::invalid_argument("paired t-test needs at least 2 pairs");
+  std::vector<double> d(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) d[i] = a[i] - b[i];
+  const MeanStd m = ComputeMeanStd(d);
+  TTestResult r;
+  r.dof = m.n - 1;
+  if (m.std == 0.0) {
+    r.t = m.mean == 0.0 ? 0.0 : std::copysign(std::numeric_limits<double>::infinity(), m.mean);
+    r.p_two_sided = m.mean == 0.0 ? 1.0 : 0.0;
+    return r;
+  }
+  r.t = m.mean / (m.std / std::sqrt(static_cast<double>(m.n)));
+  r.p_two_sided = 2.0 * (1.0 - StudentTCdf(std::abs(r.t), r.dof));
+  return r;
+}
+
+}  // namespace nasgrasp

@@ -1,0 +1,307 @@
+#include "model/trainer.h"
+
+#include <torch/torch.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numeric>
+#include <random>
+#include <stdexcept>
+
+#include "model/line_plot.h"
+#include "model/model_file.h"
+
+namespace nasgrasp {
+namespace fs = std::filesystem;
+namespace {
+
+// Keeps only a square around the ground-truth centre, large enough for every augmented view.
+GraspSample PreCrop(const GraspSample& s, int side) {
+  const Point2 c = GroundTruthCentre(s);
+  const cv::Mat& any = s.rgb.empty() ? s.depth : s.rgb;
+  side = std::min({side, any.cols, any.rows});
+  const CropBox box = CropAround(any.cols, any.rows, c.u, c.v, side);
+  const cv::Rect r(box.u0, box.v0, side, side);
+  GraspSample out;
+  out.ref = s.ref;
+  if (!s.rgb.empty()) out.rgb = s.rgb(r).clone();
+  if (!s.depth.empty()) out.depth = s.depth(r).clone();
+  out.positives = s.positives;
+  for (auto& p : out.positives) {
+    p.u -= box.u0;
+    p.v -= box.v0;
+  }
+  return out;
+}
+
+std::string Duration(double seconds) {
+  char text[32];
+  const int s = static_cast<int>(seconds);
+  if (s >= 3600) std::snprintf(text, sizeof(text), "%dh%02dm", s / 3600, s / 60 % 60);
+  else std::snprintf(text, sizeof(text), "%dm%02ds", s / 60, s % 60);
+  return text;
+}
+
+nlohmann::json ConfigJson(const TrainConfig& c) {
+  return {{"arch", c.arch.Serialize()},
+          {"data", c.data},
+          {"split", {{"mode", c.split.mode}, {"folds", c.split.folds}, {"fold", c.split.fold}, {"seed", c.split.seed}}},
+          {"train_fraction", c.train_fraction},
+          {"epochs", c.epochs},
+          {"batch", c.batch},
+          {"lr", c.lr},
+          {"milestones", c.milestones},
+          {"gamma", c.gamma},
+          {"seed", c.seed},
+          {"max_steps", c.max_steps},
+          {"crop_size", c.example.crop_size},
+          {"network_size", c.example.network_size},
+          {"augment", {{"rotation_rad", c.example.augment.max_rotation_rad},
+                       {"zoom", {c.example.augment.min_zoom, c.example.augment.max_zoom}},
+                       {"shift_fraction", c.example.augment.max_shift_fraction}}},
+          {"eval_crop", c.eval.crop}};
+}
+
+void WriteFileAtomically(const fs::path& path, const std::string& text) {
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream file(tmp);
+    file << text;
+    if (!file) throw std::runtime_error(tmp.string() + ": write failed");
+  }
+  fs::rename(tmp, path);
+}
+
+void WriteLog(const fs::path& dir, const std::vector<EpochRecord>& history) {
+  std::string csv = "epoch,loss,lr,val_accuracy,val_iou,seconds\n";
+  PlotSeries loss{"train loss"}, acc{"val accuracy"};
+  acc.rgb[0] = 214; acc.rgb[1] = 39; acc.rgb[2] = 40;
+  for (const auto& h : history) {
+    char line[160];
+    std::snprintf(line, sizeof(line), "%d,%.6f,%.6g,%.4f,%.4f,%.1f\n", h.epoch, h.loss, h.lr, h.val_accuracy,
+                  h.val_iou, h.seconds);
+    csv += line;
+    loss.x.push_back(h.epoch);
+    loss.y.push_back(h.loss);
+    acc.x.push_back(h.epoch);
+    acc.y.push_back(h.val_accuracy);
+  }
+  WriteFileAtomically(dir / "log.csv", csv);
+  if (history.empty()) return;
+  PlotConfig plot;
+  plot.title = "training loss";
+  plot.x_label = "epoch";
+  plot.y_label = "Smooth L1 loss";
+  plot.log_y = true;
+  WritePlot((dir / "loss.png").string(), {loss}, plot);
+  plot.title = "validation accuracy (rectangle metric)";
+  plot.y_label = "accuracy";
+  plot.log_y = false;
+  WritePlot((dir / "val_accuracy.png").string(), {acc}, plot);
+}
+
+double LrAt(const TrainConfig& c, int epoch) {
+  std::vector<int> milestones = c.milestones;
+  if (milestones.empty()) milestones = {std::max(1, c.epochs / 2), std::max(1, c.epochs * 3 / 4)};
+  double lr = c.lr;
+  for (int m : milestones) {
+    if (epoch > m) lr *= c.gamma;
+  }
+  return lr;
+}
+
+}  // namespace
+
+std::vector<GraspSampleRef> IndexDatasets(const std::vector<std::string>& specs) {
+  std::vector<GraspSampleRef> all;
+  for (const auto& spec : specs) {
+    auto refs = IndexDataset(spec);
+    all.insert(all.end(), refs.begin(), refs.end());
+  }
+  return all;
+}
+
+std::vector<GraspSample> LoadSamples(const std::vector<GraspSampleRef>& refs, const std::vector<int>& indices) {
+  std::vector<GraspSample> samples;
+  samples.reserve(indices.size());
+  for (int i : indices) samples.push_back(LoadSample(refs[i]));
+  return samples;
+}
+
+TrainResult Train(const TrainConfig& config) {
+  config.arch.Validate();
+  if (config.epochs < 1 || config.batch < 1 || !(config.lr > 0)) {
+    throw std::invalid_argument("epochs, batch and lr must be positive");
+  }
+  if (!(config.train_fraction > 0 && config.train_fraction <= 1)) {
+    throw std::invalid_argument("train fraction must be in (0, 1]");
+  }
+  const auto refs = IndexDatasets(config.data);
+  const Split split = MakeSplit(refs, config.split);
+  std::vector<int> train_indices = split.train;
+  if (config.train_fraction < 1.0) {
+    std::mt19937_64 rng(config.seed ^ 0x9e3779b97f4a7c15ULL);
+    std::shuffle(train_indices.begin(), train_indices.end(), rng);
+    train_indices.resize(std::max<std::size_t>(1, std::lround(train_indices.size() * config.train_fraction)));
+    std::sort(train_indices.begin(), train_indices.end());
+  }
+  std::vector<GraspSample> train;
+  const int keep = static_cast<int>(std::ceil(config.example.crop_size * 1.7));
+  for (int i : train_indices) {
+    GraspSample s = LoadSample(refs[i]);
+    if (s.positives.empty()) continue;  // nothing to learn from
+    train.push_back(PreCrop(s, keep));
+  }
+  if (train.empty()) throw std::runtime_error("no training samples with positive grasps");
+  const std::vector<GraspSample> val_samples = LoadSamples(refs, split.test);
+
+  TrainResult result;
+  result.train_samples = static_cast<int>(train.size());
+  result.val_samples = static_cast<int>(val_samples.size());
+  torch::manual_seed(config.seed);
+  auto network = BuildNetwork(config.arch);
+  torch::optim::Adam optimizer(network->parameters(), torch::optim::AdamOptions(config.lr));
+
+  fs::path dir;
+  int start_epoch = 1;
+  double best_accuracy = -1.0;
+  if (!config.out_dir.empty()) {
+    dir = config.out_dir;
+    fs::create_directories(dir);
+    const fs::path state_path = dir / "state.json";
+    if (config.resume && fs::exists(state_path)) {
+      nlohmann::json state;
+      std::ifstream(state_path) >> state;
+      if (state.at("config") != ConfigJson(config)) {
+        throw std::runtime_error((dir / "state.json").string() +
+                                 ": the run folder was made with a different config; use a new --out");
+      }
+      torch::serialize::InputArchive model_archive;
+      model_archive.load_from((dir / "checkpoint.pt").string());
+      network->load(model_archive);
+      torch::load(optimizer, (dir / "optimizer.pt").string());
+      for (const auto& h : state.at("history")) {
+        result.history.push_back({h.at("epoch"), h.at("loss"), h.at("lr"), h.at("val_accuracy"), h.at("val_iou"),
+                                  h.at("seconds")});
+      }
+      start_epoch = state.at("epoch").get<int>() + 1;
+      best_accuracy = state.at("best_accuracy");
+      result.best_epoch = state.at("best_epoch");
+    } else if (config.resume) {
+      std::fprintf(stderr, "no checkpoint in %s: starting from scratch\n", dir.c_str());
+    }
+    WriteFileAtomically(dir / "config.json", ConfigJson(config).dump(2) + "\n");
+  }
+
+  ExampleConfig view = config.example;
+  view.augment.enabled = true;
+  const int n = config.example.network_size;
+  const int steps_per_epoch = static_cast<int>((train.size() + config.batch - 1) / config.batch);
+  int total_steps = 0;
+  const auto t_start = std::chrono::steady_clock::now();
+  int steps_this_run = 0;
+  for (int epoch = start_epoch; epoch <= config.epochs; ++epoch) {
+    const double lr = LrAt(config, epoch);
+    for (auto& group : optimizer.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
+    network->train();
+    std::vector<int> order(train.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::mt19937_64 shuffle_rng(config.seed * 1000003ULL + epoch);
+    std::shuffle(order.begin(), order.end(), shuffle_rng);
+    const auto t_epoch = std::chrono::steady_clock::now();
+    double loss_sum = 0.0;
+    int batches = 0;
+    for (int b = 0; b < steps_per_epoch; ++b) {
+      std::vector<torch::Tensor> inputs, targets;
+      for (int k = b * config.batch; k < std::min<int>((b + 1) * config.batch, order.size()); ++k) {
+        std::mt19937_64 rng(config.seed * 7919ULL + epoch * 1000003ULL + order[k]);
+        const TrainingExample ex = MakeExample(train[order[k]], config.arch, view, &rng);
+        inputs.push_back(ex.input);
+        targets.push_back(ex.target);
+      }
+      const torch::Tensor x = torch::stack(inputs), y = torch::stack(targets);
+      const GraspMaps maps = network->forward(x);
+      const torch::Tensor loss = torch::smooth_l1_loss(maps.quality, y.slice(1, 0, 1)) +
+                                 torch::smooth_l1_loss(maps.cos2, y.slice(1, 1, 2)) +
+                                 torch::smooth_l1_loss(maps.sin2, y.slice(1, 2, 3)) +
+                                 torch::smooth_l1_loss(maps.width, y.slice(1, 3, 4));
+      optimizer.zero_grad();
+      loss.backward();
+      optimizer.step();
+      const double value = loss.item<double>();
+      if (!std::isfinite(value)) throw std::runtime_error("training diverged: loss is " + std::to_string(value));
+      loss_sum += value;
+      ++batches;
+      ++total_steps;
+      ++steps_this_run;
+      if (config.progress) {
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+        const double rate = steps_this_run / std::max(1e-9, elapsed);
+        const int left = (config.epochs - epoch) * steps_per_epoch + (steps_per_epoch - b - 1);
+        std::fprintf(stderr, "\repoch %d/%d  step %d/%d  loss %.4f  %.2f steps/s  left %s   ", epoch,
+                     config.epochs, b + 1, steps_per_epoch, loss_sum / batches, rate,
+                     Duration(left / std::max(rate, 1e-9)).c_str());
+      }
+      if (config.max_steps > 0 && total_steps >= config.max_steps) break;
+    }
+    EpochRecord record;
+    record.epoch = epoch;
+    record.loss = loss_sum / std::max(1, batches);
+    record.lr = lr;
+    EvalConfig eval = config.eval;
+    eval.crop_size = config.example.crop_size;
+    eval.network_size = n;
+    const EvalResult val = Evaluate(*network, val_samples, eval);
+    record.val_accuracy = val.accuracy;
+    record.val_iou = val.mean_iou;
+    record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_epoch).count();
+    result.history.push_back(record);
+    const bool best = val.accuracy > best_accuracy;
+    if (best) {
+      best_accuracy = val.accuracy;
+      result.best_epoch = epoch;
+      result.best_val = val;
+    }
+    if (config.progress) {
+      std::fprintf(stderr, "\repoch %d/%d  loss %.4f  val accuracy %.3f (%d/%d)  %.0f s%s\n", epoch, config.epochs,
+                   record.loss, val.accuracy, val.correct, val.n, record.seconds, best ? "  best" : "");
+    }
+    if (!dir.empty()) {
+      if (best) SaveModel((dir / "model.pt").string(), *network);
+      torch::serialize::OutputArchive archive;
+      network->save(archive);
+      archive.save_to((dir / "checkpoint.pt.tmp").string());
+      fs::rename(dir / "checkpoint.pt.tmp", dir / "checkpoint.pt");
+      torch::save(optimizer, (dir / "optimizer.pt.tmp").string());
+      fs::rename(dir / "optimizer.pt.tmp", dir / "optimizer.pt");
+      nlohmann::json history = nlohmann::json::array();
+      for (const auto& h : result.history) {
+        history.push_back({{"epoch", h.epoch}, {"loss", h.loss}, {"lr", h.lr}, {"val_accuracy", h.val_accuracy},
+                           {"val_iou", h.val_iou}, {"seconds", h.seconds}});
+      }
+      const nlohmann::json state{{"config", ConfigJson(config)}, {"epoch", epoch}, {"best_accuracy", best_accuracy},
+                                 {"best_epoch", result.best_epoch}, {"history", history}};
+      WriteFileAtomically(dir / "state.json", state.dump(2) + "\n");
+      WriteLog(dir, result.history);
+    }
+    if (config.max_steps > 0 && total_steps >= config.max_steps) break;
+  }
+  if (!dir.empty()) {
+    result.model_path = (dir / "model.pt").string();
+    result.network = LoadModel(result.model_path);
+    EvalConfig eval = config.eval;
+    eval.crop_size = config.example.crop_size;
+    eval.network_size = n;
+    result.best_val = Evaluate(*result.network, val_samples, eval);
+  } else {
+    result.network = network;
+  }
+  return result;
+}
+
+}  // namespace nasgrasp

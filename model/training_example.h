@@ -1,0 +1,51 @@
+#pragma once
+// From a dataset sample to what the network trains on: a square view of the image (centred on the
+// ground-truth grasps, optionally rotated, zoomed and shifted), prepared like inference input, and
+// the four target maps drawn from the positive rectangles (GG-CNN's convention: the middle third
+// of each rectangle along its opening, the full jaw size across).
+
+#include <torch/torch.h>
+
+#include <random>
+
+#include "model/grasp_dataset.h"
+#include "model/grasp_network.h"
+#include "model/preprocess.h"
+
+namespace nasgrasp {
+
+struct AugmentConfig {
+  bool enabled = false;
+  double max_rotation_rad = 3.14159265358979323846;  ///< uniform in [-max, max]
+  double min_zoom = 0.8, max_zoom = 1.0;  ///< view side = crop_size * zoom
+  double max_shift_fraction = 0.1;        ///< of the crop size, each axis
+};
+
+struct ExampleConfig {
+  int crop_size = 224;     ///< side of the image region the network sees [px]
+  int network_size = 224;
+  double width_scale_px = 150.0;  ///< width target = opening [network px] / this
+  AugmentConfig augment;
+};
+
+struct TrainingExample {
+  torch::Tensor input;   ///< [C, n, n]
+  torch::Tensor target;  ///< [4, n, n]: quality, cos 2theta, sin 2theta, width
+  std::vector<GraspRectangle> positives;  ///< in network pixels
+};
+
+/// The mean of the positive rectangles' centres (the published crop centre); image centre when
+/// there are none.
+Point2 GroundTruthCentre(const GraspSample& sample);
+
+/// @throws std::invalid_argument when the sample lacks an image the architecture needs.
+TrainingExample MakeExample(const GraspSample& sample, const ArchSpec& spec, const ExampleConfig& config,
+                            std::mt19937_64* rng);
+
+/// The view transform used by MakeExample without augmentation: image -> network pixels.
+cv::Mat ViewTransform(Point2 centre, double crop_size, int network_size, double rotation_rad);
+
+/// Draws the target maps [4, n, n] of rectangles given in network pixels.
+torch::Tensor DrawTargets(const std::vector<GraspRectangle>& rects, int n, double width_scale_px);
+
+}  // namespace nasgrasp
