@@ -27,7 +27,7 @@ std::vector<double> ParseNumberList(const std::string& flag, const std::string& 
     }
     values.push_back(value);
   }
-  if (values.size() != count) {
+  if (count != kAnyCount && values.size() != count) {
     throw std::invalid_argument(expected + ", got '" + text + "' (" +
                                 std::to_string(values.size()) + " values)");
   }

@@ -15,5 +15,8 @@ void RegisterRenderCommand(CLI::App* app);
 void RegisterObjectsCommand(CLI::App* app);
 void RegisterModelCommand(CLI::App* app);
 void RegisterDetectCommand(CLI::App* app);
+void RegisterDatasetCommand(CLI::App* app);
+void RegisterTrainCommand(CLI::App* app);
+void RegisterEvalCommand(CLI::App* app);
 
 }  // namespace nasgrasp::app

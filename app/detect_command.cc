@@ -14,6 +14,7 @@
 #include "app/commands.h"
 #include "model/antipodal_detector.h"
 #include "model/cam.h"
+#include "model/grasp_drawing.h"
 #include "model/model_file.h"
 #include "model/preprocess.h"
 #include "sim/camera.h"
@@ -56,15 +57,6 @@ CameraConfig ReadCamera(const std::string& path) {
     throw std::runtime_error(path + ": bad camera file (needs width, height, fx, fy, cx, cy, near, far, "
                              "X_WC 4x4): " + e.what());
   }
-}
-
-// Corners of the grasp rectangle: `opening` along the closing line, `jaw` across it.
-std::vector<cv::Point2f> Rectangle(const PixelGrasp& g) {
-  const double c = std::cos(g.angle_rad), s = -std::sin(g.angle_rad);  // v points down
-  const cv::Point2f along(static_cast<float>(c * g.opening_px / 2), static_cast<float>(s * g.opening_px / 2));
-  const cv::Point2f across(static_cast<float>(-s * g.jaw_px / 2), static_cast<float>(c * g.jaw_px / 2));
-  const cv::Point2f centre(static_cast<float>(g.u), static_cast<float>(g.v));
-  return {centre - along - across, centre + along - across, centre + along + across, centre - along + across};
 }
 
 void Run(const DetectFlags& flags) {
@@ -161,12 +153,8 @@ void Run(const DetectFlags& flags) {
       }
     }
     out["grasps"].push_back(j);
-    const auto corners = Rectangle(g);
-    const cv::Scalar colour = i == 0 ? cv::Scalar(0, 0, 255) : cv::Scalar(0, 200, 255);
-    for (int k = 0; k < 4; ++k) {
-      // Jaw sides thick, opening sides thin, as grasp rectangles are usually drawn.
-      cv::line(overlay, corners[k], corners[(k + 1) % 4], colour, k % 2 == 1 ? 2 : 1, cv::LINE_AA);
-    }
+    DrawGraspRectangle(&overlay, GraspRectangle::FromPixelGrasp(g),
+                       i == 0 ? cv::Scalar(0, 0, 255) : cv::Scalar(0, 200, 255));
   }
   cv::imwrite(flags.out + "/overlay.png", overlay);
   if (network && !network->LayerNames().empty()) {

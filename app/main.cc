@@ -17,6 +17,9 @@ int main(int argc, char** argv) {
   nasgrasp::app::RegisterObjectsCommand(&app);
   nasgrasp::app::RegisterModelCommand(&app);
   nasgrasp::app::RegisterDetectCommand(&app);
+  nasgrasp::app::RegisterDatasetCommand(&app);
+  nasgrasp::app::RegisterTrainCommand(&app);
+  nasgrasp::app::RegisterEvalCommand(&app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

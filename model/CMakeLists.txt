@@ -8,6 +8,7 @@ add_library(nasgrasp_model
   evaluation.cc
   flops.cc
   grasp_dataset.cc
+  grasp_drawing.cc
   grasp_network.cc
   grasp_postprocess.cc
   grasp_rectangle.cc

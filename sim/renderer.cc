@@ -29,14 +29,16 @@ constexpr const char* kFragmentShader = R"(#version 330 core
 in vec3 eye_normal;
 uniform vec4 colour;
 uniform uint body_id;
+uniform vec3 light_weights;  // ambient, head light, key light
+uniform vec3 key_direction;  // towards the key light, in the eye frame
 layout(location = 0) out vec4 out_colour;
 layout(location = 1) out uint out_id;
 void main() {
   // A head light plus a fixed key light, two-sided: enough shape cues for people and networks.
   vec3 n = normalize(eye_normal);
   float head = abs(n.z);
-  float key = abs(dot(n, normalize(vec3(-0.3, 0.6, 0.75))));
-  float light = 0.30 + 0.45 * head + 0.25 * key;
+  float key = abs(dot(n, normalize(key_direction)));
+  float light = light_weights.x + light_weights.y * head + light_weights.z * key;
   out_colour = vec4(colour.rgb * light, colour.a);
   out_id = body_id;
 }
@@ -87,6 +89,7 @@ struct Renderer::Gl {
   EglContext context;
   GLuint program = 0;
   GLint mvp_location = -1, normal_location = -1, colour_location = -1, id_location = -1;
+  GLint light_location = -1, key_location = -1;
   GLuint framebuffer = 0;
   GLuint colour_buffer = 0, id_buffer = 0, depth_buffer = 0;
   GpuMesh box, cylinder, sphere;
@@ -139,6 +142,8 @@ Renderer::Renderer(const CameraIntrinsics& intrinsics)
   g.normal_location = glGetUniformLocation(g.program, "normal_to_eye");
   g.colour_location = glGetUniformLocation(g.program, "colour");
   g.id_location = glGetUniformLocation(g.program, "body_id");
+  g.light_location = glGetUniformLocation(g.program, "light_weights");
+  g.key_location = glGetUniformLocation(g.program, "key_direction");
 
   const int w = intrinsics.width, h = intrinsics.height;
   glGenFramebuffers(1, &g.framebuffer);
@@ -210,6 +215,10 @@ void Renderer::RenderInto(const World& world, const Eigen::Isometry3d& X_WC, Rgb
   glClearBufferuiv(GL_COLOR, 1, no_body);
   glClearBufferfv(GL_DEPTH, 0, &far_depth);
   glUseProgram(g.program);
+  glUniform3f(g.light_location, static_cast<float>(lighting_.ambient), static_cast<float>(lighting_.head),
+              static_cast<float>(lighting_.key));
+  glUniform3f(g.key_location, static_cast<float>(lighting_.key_direction_C.x()),
+              -static_cast<float>(lighting_.key_direction_C.y()), -static_cast<float>(lighting_.key_direction_C.z()));
 
   Eigen::Matrix4d C_to_eye = Eigen::Matrix4d::Identity();
   C_to_eye(1, 1) = -1.0;

@@ -23,6 +23,13 @@ struct RgbdFrame {
   std::uint16_t id_at(int u, int v) const { return mask[static_cast<std::size_t>(v) * width + u]; }
 };
 
+/// Shading: colour x (ambient + head x |n.z| + key x |n . key direction|), two-sided.
+struct Lighting {
+  double ambient = 0.30, head = 0.45, key = 0.25;
+  /// Towards the key light, in the camera frame C (X right, Y down, Z forward).
+  Eigen::Vector3d key_direction_C{-0.3, -0.6, -0.75};
+};
+
 class Renderer {
  public:
   /// Creates its own EGL context (one renderer per thread).
@@ -39,11 +46,14 @@ class Renderer {
   void RenderInto(const World& world, const Eigen::Isometry3d& X_WC, RgbdFrame* frame);
 
   const CameraIntrinsics& intrinsics() const { return intrinsics_; }
+  void set_lighting(const Lighting& lighting) { lighting_ = lighting; }
+  const Lighting& lighting() const { return lighting_; }
   std::string description() const;  ///< "llvmpipe, OpenGL 4.5, EGL surfaceless"
 
  private:
   struct Gl;
   CameraIntrinsics intrinsics_;
+  Lighting lighting_;
   std::unique_ptr<Gl> gl_;
 };
 

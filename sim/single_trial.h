@@ -3,6 +3,9 @@
 // the table, then the grasp sequence. A fresh world per trial keeps trials reproducible.
 
 #include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
 
 #include "sim/grasp_executor.h"
 #include "sim/primitive_object.h"
@@ -37,6 +40,24 @@ struct TrialResult {
   double object_tilt_final_rad = 0.0;  ///< angle between the object's Z and W's Z at the end
   GraspCommand command;                ///< the grasp that was executed
 };
+
+/// A trial's world before the grasp: the robot at home and the object settled where the
+/// placement (and its noise, drawn from its seed) puts it. The same config and placement always
+/// give the same scene, so a scene can be rebuilt to try another grasp on it.
+struct TrialScene {
+  std::unique_ptr<World> world;
+  std::unique_ptr<Robot> robot;
+  PlacedObject placed;
+  Eigen::Isometry3d X_WO_rest = Eigen::Isometry3d::Identity();  ///< object frame after settling
+  std::optional<std::string> problem;  ///< the physics went wrong while settling
+};
+
+/// @throws std::invalid_argument / std::runtime_error for bad settings or robot files.
+TrialScene SetUpTrialScene(const TrialConfig& config, const ObjectSpec& object,
+                           const ObjectPlacement& placement);
+
+/// Runs the grasp in a scene from SetUpTrialScene and fills the result.
+TrialResult GraspInScene(const TrialConfig& config, TrialScene* scene, const GraspCommand& command);
 
 /// @throws std::invalid_argument / std::runtime_error for bad settings or robot files.
 /// Without a command, the object's hand-picked grasp (ObjectSpec::grasp_hint) at its settled pose.

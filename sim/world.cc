@@ -207,6 +207,16 @@ const BodyInfo* World::FindBody(int id) const {
   return nullptr;
 }
 
+void World::SetColor(int id, const Eigen::Vector4f& rgba) {
+  for (auto& body : bodies_) {
+    if (body.id == id) {
+      for (auto& visual : body.visuals) visual.rgba = rgba;
+      return;
+    }
+  }
+  throw std::out_of_range("no body with id " + std::to_string(id));
+}
+
 void World::SetTransparent(int id, bool transparent) {
   for (auto& body : bodies_) {
     if (body.id == id) {

@@ -155,6 +155,8 @@ class World {
                                                double, double)>& f) const;
 
   const std::vector<BodyInfo>& bodies() const { return bodies_; }
+  /// Sets the colour of every visual of a body (renderer only; the table has id 1).
+  void SetColor(int id, const Eigen::Vector4f& rgba);
   /// Marks a body as transparent for the renderer (glass, clear plastic).
   void SetTransparent(int id, bool transparent);
   /// Pose of a body's collision object (the frame its visuals are given in) in W.

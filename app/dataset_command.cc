@@ -1,0 +1,116 @@
+// `nasgrasp dataset generate`: the physics-labelled simulated dataset (runner/dataset_generator.h).
+// `nasgrasp dataset info`: what a dataset folder holds.
+
+#include <iostream>
+#include <set>
+#include <nlohmann/json.hpp>
+
+#include "app/commands.h"
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <filesystem>
+
+#include "model/grasp_dataset.h"
+#include "model/grasp_drawing.h"
+#include "runner/dataset_generator.h"
+
+namespace nasgrasp::app {
+namespace {
+
+struct GenerateFlags {
+  std::string out;
+  int scenes = 100;
+  std::uint64_t seed = 0;
+  int jobs = 1;
+  int candidates = 12;
+};
+
+void Generate(const GenerateFlags& f) {
+  DatasetGeneratorConfig config;
+  config.out_dir = f.out;
+  config.scenes = f.scenes;
+  config.seed = f.seed;
+  config.candidates = f.candidates;
+  const int done = GenerateDataset(config, f.jobs);
+  const auto refs = IndexDataset("sim:" + f.out);
+  int with_grasps = 0, positives = 0;
+  for (const auto& ref : refs) {
+    const int n = static_cast<int>(ReadJacquardGrasps(ref.grasps_path).size());
+    positives += n;
+    with_grasps += n > 0;
+  }
+  std::cout << done << " scenes in " << f.out << "; " << with_grasps << " with at least one successful grasp, "
+            << positives << " successful grasps in all\n";
+}
+
+void Info(const std::string& spec, bool json) {
+  const auto refs = IndexDataset(spec);
+  std::set<std::string> objects;
+  int positives = 0, skipped = 0, empty = 0;
+  for (const auto& ref : refs) {
+    objects.insert(ref.object);
+    int bad = 0;
+    const auto rects = ref.format == "cornell" ? ReadCornellRectangles(ref.grasps_path, &bad)
+                                               : ReadJacquardGrasps(ref.grasps_path, &bad);
+    positives += static_cast<int>(rects.size());
+    skipped += bad;
+    empty += rects.empty();
+  }
+  nlohmann::json j{{"samples", refs.size()}, {"objects", objects.size()}, {"positive_grasps", positives},
+                   {"skipped_rectangles", skipped}, {"samples_without_grasps", empty}};
+  if (json) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << refs.size() << " samples of " << objects.size() << " objects, " << positives
+              << " positive grasps (" << skipped << " malformed rectangles skipped, " << empty
+              << " samples without any)\n";
+  }
+}
+
+void Show(const std::string& spec, const std::string& out, int count) {
+  const auto refs = IndexDataset(spec);
+  std::filesystem::create_directories(out);
+  for (int i = 0; i < std::min<int>(count, refs.size()); ++i) {
+    const GraspSample s = LoadSample(refs[i]);
+    cv::Mat bgr;
+    cv::cvtColor(s.rgb, bgr, cv::COLOR_RGB2BGR);
+    for (const auto& g : s.positives) DrawGraspRectangle(&bgr, g, cv::Scalar(0, 200, 0));
+    const std::string path = out + "/" + s.ref.id + ".png";
+    cv::imwrite(path, bgr);
+    std::cout << path << " (" << s.positives.size() << " grasps)\n";
+  }
+}
+
+}  // namespace
+
+void RegisterDatasetCommand(CLI::App* app) {
+  auto* cmd = app->add_subcommand("dataset", "Grasp datasets: generate the simulated one, inspect any");
+  cmd->require_subcommand(1);
+  auto flags = std::make_shared<GenerateFlags>();
+  auto* gen = cmd->add_subcommand("generate", "Render scenes and label grasp candidates by executing them");
+  gen->add_option("--out", flags->out, "Output folder (Jacquard format)")->required();
+  gen->add_option("--scenes", flags->scenes, "Number of scenes")->capture_default_str();
+  gen->add_option("--seed", flags->seed, "Seed; scene i draws from (seed, i)")->capture_default_str();
+  gen->add_option("--jobs", flags->jobs, "Worker processes")->capture_default_str();
+  gen->add_option("--candidates", flags->candidates, "Grasp attempts per scene")->capture_default_str();
+  gen->callback([flags] { Generate(*flags); });
+
+  auto spec = std::make_shared<std::string>();
+  auto json = std::make_shared<bool>(false);
+  auto* info = cmd->add_subcommand("info", "Count the samples, objects and grasps of a dataset");
+  info->add_option("data", *spec, "cornell:DIR, jacquard:DIR or sim:DIR")->required();
+  info->add_flag("--json", *json, "Print JSON");
+  info->callback([spec, json] { Info(*spec, *json); });
+
+  auto show_spec = std::make_shared<std::string>();
+  auto show_out = std::make_shared<std::string>();
+  auto show_count = std::make_shared<int>(10);
+  auto* show = cmd->add_subcommand("show", "Draw the positive grasps on the first images");
+  show->add_option("data", *show_spec, "cornell:DIR, jacquard:DIR or sim:DIR")->required();
+  show->add_option("--out", *show_out, "Folder for the PNGs")->required();
+  show->add_option("--count", *show_count, "How many images")->capture_default_str();
+  show->callback([show_spec, show_out, show_count] { Show(*show_spec, *show_out, *show_count); });
+}
+
+}  // namespace nasgrasp::app

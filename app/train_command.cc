@@ -1,0 +1,83 @@
+// `nasgrasp train`: trains a grasp network (model/trainer.h) into a run folder.
+
+#include <torch/torch.h>
+
+#include <iostream>
+
+#include "app/arg_parsing.h"
+#include "app/commands.h"
+#include "model/rsc_block.h"
+#include "model/trainer.h"
+
+namespace nasgrasp::app {
+namespace {
+
+struct TrainFlags {
+  std::string arch = kModelTwo, input, rsc = "full", split = "image:5:0", out, milestones, crop = "center";
+  std::vector<std::string> data;
+  int epochs = 10, batch = 16, max_steps = 0, crop_size = 224, threads = 0;
+  double lr = 1e-3, gamma = 0.1, fraction = 1.0;
+  std::uint64_t seed = 0;
+  bool resume = false;
+};
+
+void Run(const TrainFlags& f) {
+  if (f.threads > 0) torch::set_num_threads(f.threads);
+  TrainConfig config;
+  config.arch.arch = f.arch;
+  config.arch.input = f.input.empty() ? (f.arch == "ggcnn" ? "depth" : "rgbd") : f.input;
+  config.arch.rsc = ParseRscVariant(f.rsc);
+  config.data = f.data;
+  config.split = SplitSpec::Parse(f.split);
+  config.split.seed = f.seed;
+  config.epochs = f.epochs;
+  config.batch = f.batch;
+  config.lr = f.lr;
+  config.gamma = f.gamma;
+  config.train_fraction = f.fraction;
+  config.seed = f.seed;
+  config.out_dir = f.out;
+  config.resume = f.resume;
+  config.max_steps = f.max_steps;
+  config.example.crop_size = f.crop_size;
+  config.eval.crop = f.crop;
+  if (!f.milestones.empty()) {
+    for (double m : ParseNumberList("--milestones", f.milestones, kAnyCount, "E1,E2,... (epochs)")) {
+      config.milestones.push_back(static_cast<int>(m));
+    }
+  }
+  const TrainResult r = Train(config);
+  std::cout << "trained " << config.arch.Serialize() << " on " << r.train_samples << " samples; best epoch "
+            << r.best_epoch << ": validation accuracy " << r.best_val.accuracy << " (" << r.best_val.correct << "/"
+            << r.best_val.n << ", crop " << config.eval.crop << "), mean IoU " << r.best_val.mean_iou << "\n"
+            << "model: " << r.model_path << "\n";
+}
+
+}  // namespace
+
+void RegisterTrainCommand(CLI::App* app) {
+  auto f = std::make_shared<TrainFlags>();
+  auto* cmd = app->add_subcommand("train", "Train a grasp network into a run folder");
+  cmd->add_option("--arch", f->arch, "A genome (8 cells), ggcnn or grconvnet")->capture_default_str();
+  cmd->add_option("--input", f->input, "rgbd, depth or rgb (default: depth for ggcnn, else rgbd)");
+  cmd->add_option("--rsc", f->rsc, "RSC blocks: full, conv, swin, none")->capture_default_str();
+  cmd->add_option("--data", f->data, "Datasets: cornell:DIR, jacquard:DIR, sim:DIR (several allowed)")->required();
+  cmd->add_option("--split", f->split, "MODE:FOLDS:FOLD, MODE image or object; the fold validates")
+      ->capture_default_str();
+  cmd->add_option("--epochs", f->epochs)->capture_default_str();
+  cmd->add_option("--batch", f->batch)->capture_default_str();
+  cmd->add_option("--lr", f->lr, "Adam learning rate")->capture_default_str();
+  cmd->add_option("--milestones", f->milestones, "Epochs after which lr *= gamma (default 50%, 75%)");
+  cmd->add_option("--gamma", f->gamma)->capture_default_str();
+  cmd->add_option("--fraction", f->fraction, "Random fraction of the training split")->capture_default_str();
+  cmd->add_option("--seed", f->seed)->capture_default_str();
+  cmd->add_option("--crop-size", f->crop_size, "Image pixels the network sees")->capture_default_str();
+  cmd->add_option("--eval-crop", f->crop, "Validation crop: center or gt")->capture_default_str();
+  cmd->add_option("--max-steps", f->max_steps, "Stop after this many steps (smoke runs)")->capture_default_str();
+  cmd->add_option("--threads", f->threads, "LibTorch threads (0 = default)");
+  cmd->add_option("--out", f->out, "Run folder")->required();
+  cmd->add_flag("--resume", f->resume, "Continue from the run folder's checkpoint");
+  cmd->callback([f] { Run(*f); });
+}
+
+}  // namespace nasgrasp::app

@@ -1,0 +1,303 @@
+#include "runner/dataset_generator.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <stdexcept>
+#include <thread>
+
+#include "model/antipodal_detector.h"
+#include "model/grasp_dataset.h"
+#include "objects/catalogue.h"
+#include "runner/seeding.h"
+
+namespace nasgrasp {
+namespace fs = std::filesystem;
+namespace {
+
+struct SceneObject {
+  ObjectSpec spec;
+  std::string folder;  ///< the object name datasets group by
+};
+
+SceneObject DrawObject(const DatasetGeneratorConfig& config, int index, std::mt19937_64* rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const Catalogue& catalogue = Catalogue::Default();
+  std::vector<const CatalogueEntry*> rigid;
+  for (const auto& e : catalogue.entries()) {
+    if (!e.soft && !e.transparent && (e.category == "target" || e.category == "distractor")) rigid.push_back(&e);
+  }
+  SceneObject out;
+  if (unit(*rng) < config.catalogue_fraction && !rigid.empty()) {
+    const CatalogueEntry& e = *rigid[static_cast<std::size_t>(unit(*rng) * rigid.size()) % rigid.size()];
+    const double scale = 1.0 + config.scale_jitter * (2.0 * unit(*rng) - 1.0);
+    try {
+      out.spec = ResolveObject(e.name, e.scale * scale, 0.0, catalogue);
+    } catch (const std::exception&) {
+      out.spec = ResolveObject(e.name, 0.0, 0.0, catalogue);  // too large once scaled
+    }
+    out.folder = e.name;
+    return out;
+  }
+  static const char* kShapes[] = {"box", "cylinder", "sphere"};
+  const std::string shape = kShapes[static_cast<int>(unit(*rng) * 3) % 3];
+  PrimitiveObjectSpec p = DefaultPrimitive(shape);
+  auto between = [&](double lo, double hi) { return lo + (hi - lo) * unit(*rng); };
+  if (shape == "box") p.size_m = {between(0.02, 0.07), between(0.02, 0.12), between(0.02, 0.08)};
+  if (shape == "cylinder") {
+    const double d = between(0.03, 0.07);
+    p.size_m = {d, d, between(0.03, 0.12)};
+  }
+  if (shape == "sphere") p.size_m = Eigen::Vector3d::Constant(between(0.035, 0.07));
+  p.mass_kg = between(0.05, 0.3);
+  const float grey = static_cast<float>(between(0.2, 0.9));
+  p.rgba = Eigen::Vector4f(grey * static_cast<float>(between(0.6, 1.0)), grey * static_cast<float>(between(0.6, 1.0)),
+                           grey * static_cast<float>(between(0.6, 1.0)), 1.0f);
+  out.spec.name = shape;
+  out.spec.category = "primitive";
+  out.spec.primitive = p;
+  char folder[32];
+  std::snprintf(folder, sizeof(folder), "%s%05d", shape.c_str(), index);
+  out.folder = folder;
+  return out;
+}
+
+fs::path DoneMarker(const DatasetGeneratorConfig& config, int index) {
+  return fs::path(config.out_dir) / "_done" / std::to_string(index);
+}
+
+void WriteImage(const fs::path& path, const cv::Mat& image) {
+  const fs::path tmp = path.parent_path() / (".tmp_" + path.filename().string());
+  if (!cv::imwrite(tmp.string(), image)) throw std::runtime_error(tmp.string() + ": cannot write image");
+  fs::rename(tmp, path);
+}
+
+void WriteText(const fs::path& path, const std::string& text) {
+  const fs::path tmp = path.parent_path() / (".tmp_" + path.filename().string());
+  {
+    std::ofstream file(tmp);
+    file << text;
+    if (!file) throw std::runtime_error(tmp.string() + ": write failed");
+  }
+  fs::rename(tmp, path);
+}
+
+std::string Duration(double seconds) {
+  char text[32];
+  const int s = static_cast<int>(seconds);
+  std::snprintf(text, sizeof(text), s >= 3600 ? "%dh%02dm" : "%dm%02ds", s >= 3600 ? s / 3600 : s / 60,
+                s >= 3600 ? s / 60 % 60 : s % 60);
+  return text;
+}
+
+}  // namespace
+
+DatasetGeneratorConfig::DatasetGeneratorConfig() {
+  sensor.enabled = true;
+  trial.sequence.approach_height_m = 0.10;
+  trial.sequence.lift_height_m = 0.10;
+  trial.sequence.hold_time_s = 0.5;
+}
+
+bool SceneDone(const DatasetGeneratorConfig& config, int index) { return fs::exists(DoneMarker(config, index)); }
+
+SceneSummary GenerateScene(const DatasetGeneratorConfig& config, int index, Renderer* renderer) {
+  SceneSummary summary;
+  summary.index = index;
+  if (SceneDone(config, index)) {
+    summary.skipped = true;
+    return summary;
+  }
+  std::mt19937_64 rng(ItemSeed(config.seed, static_cast<std::uint64_t>(index)));
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  auto symmetric = [&](double half) { return half * (2.0 * unit(rng) - 1.0); };
+  const SceneObject object = DrawObject(config, index, &rng);
+  summary.object = object.folder;
+  ObjectPlacement placement;
+  placement.x = 0.5 + symmetric(config.place_radius_m);
+  placement.y = symmetric(config.place_radius_m);
+  placement.yaw = symmetric(M_PI);
+
+  CameraConfig camera;
+  camera.intrinsics = renderer->intrinsics();
+  const Eigen::Vector3d p_WC = CameraConfig::DefaultCameraPose().translation() +
+                               Eigen::Vector3d(symmetric(config.camera_jitter_m), symmetric(config.camera_jitter_m),
+                                               symmetric(config.camera_jitter_m));
+  const Eigen::Vector3d p_WTarget(0.5 + symmetric(config.camera_target_jitter_m),
+                                  symmetric(config.camera_target_jitter_m), 0.0);
+  camera.X_WC = CameraConfig::LookAt(p_WC, p_WTarget, Eigen::Vector3d::UnitX());
+  Lighting lighting;
+  lighting.ambient *= 1.0 + symmetric(config.lighting_jitter);
+  lighting.head *= 1.0 + symmetric(config.lighting_jitter);
+  lighting.key *= 1.0 + symmetric(config.lighting_jitter);
+  lighting.key_direction_C += Eigen::Vector3d(symmetric(0.3), symmetric(0.3), 0.0);
+  renderer->set_lighting(lighting);
+  const std::uint64_t sensor_seed = ItemSeed(config.seed, static_cast<std::uint64_t>(index), 1);
+  const std::uint64_t candidate_seed = ItemSeed(config.seed, static_cast<std::uint64_t>(index), 2);
+
+  TrialScene scene = SetUpTrialScene(config.trial, object.spec, placement);
+  if (scene.problem) throw std::runtime_error("scene " + std::to_string(index) + ": " + *scene.problem);
+  const int object_id = scene.placed.body_ids.front();
+  // The table's colour varies from dark to white (real benchmark tables are often white).
+  const float shade = static_cast<float>(0.25 + 0.7 * unit(rng));
+  const Eigen::Vector4f tint(static_cast<float>(0.85 + 0.15 * unit(rng)), static_cast<float>(0.8 + 0.2 * unit(rng)),
+                             static_cast<float>(0.7 + 0.3 * unit(rng)), 1.0f);
+  scene.world->SetColor(1, Eigen::Vector4f(shade * tint[0], shade * tint[1], shade * tint[2], 1.0f));
+  RgbdFrame frame = renderer->Render(*scene.world, camera.X_WC);
+  RgbdFrame noisy = frame;
+  ApplyDepthSensor(config.sensor, sensor_seed, {}, &noisy);
+
+  // Candidates: antipodal ones on the noise-free depth, then random ones on the object.
+  const int w = frame.width, h = frame.height;
+  FloatImage depth{w, h, frame.depth};
+  const double median = MedianDepth(frame);
+  AntipodalConfig antipodal;
+  antipodal.max_opening_px = median > 0 ? 0.085 * camera.intrinsics.fx / median : antipodal.max_opening_px;
+  antipodal.top_k = static_cast<int>(std::lround(config.candidates * config.antipodal_fraction));
+  antipodal.min_distance_px = 6;
+  std::vector<PixelGrasp> candidates = DetectAntipodalGrasps(depth, antipodal);
+  std::vector<int> object_pixels;
+  for (int i = 0; i < w * h; ++i) {
+    if (frame.mask[i] == object_id) object_pixels.push_back(i);
+  }
+  std::mt19937_64 candidate_rng(candidate_seed);
+  std::uniform_real_distribution<double> cu(0.0, 1.0);
+  while (static_cast<int>(candidates.size()) < config.candidates && !object_pixels.empty()) {
+    const int pixel = object_pixels[static_cast<std::size_t>(cu(candidate_rng) * object_pixels.size()) % object_pixels.size()];
+    PixelGrasp g;
+    g.u = pixel % w;
+    g.v = pixel / w;
+    g.angle_rad = M_PI * (cu(candidate_rng) - 0.5);
+    g.opening_px = 0.9 * antipodal.max_opening_px;
+    candidates.push_back(g);
+  }
+
+  std::vector<GraspRectangle> positives;
+  std::string attempts = "u,v,angle_rad,opening_px,jaw_px,outcome,reason,lift_m,detail\n";
+  for (PixelGrasp g : candidates) {
+    const auto command = CommandFromPixelGrasp(camera, frame, g, config.pixel_grasp);
+    const double z = frame.depth_at(std::clamp(static_cast<int>(std::lround(g.u)), 0, w - 1),
+                                    std::clamp(static_cast<int>(std::lround(g.v)), 0, h - 1));
+    g.jaw_px = 0.022 * camera.intrinsics.fx / (z > 0 ? z : median);
+    std::string outcome = "failure", reason = "none", detail;
+    double lift = 0.0;
+    if (command) {
+      TrialScene attempt = SetUpTrialScene(config.trial, object.spec, placement);
+      const TrialResult result = GraspInScene(config.trial, &attempt, *command);
+      outcome = result.grasp.success ? "success" : "failure";
+      reason = ReasonName(result.grasp.reason);
+      detail = result.grasp.detail;
+      lift = result.grasp.lift_height_m;
+      if (result.grasp.success) positives.push_back(GraspRectangle::FromPixelGrasp(g));
+    } else {
+      detail = "no depth at the grasp centre";
+    }
+    ++summary.attempts;
+    summary.successes += outcome == "success";
+    std::replace(detail.begin(), detail.end(), ',', ';');
+    char line[512];
+    std::snprintf(line, sizeof(line), "%.2f,%.2f,%.5f,%.2f,%.2f,%s,%s,%.4f,%s\n", g.u, g.v, g.angle_rad,
+                  g.opening_px, g.jaw_px, outcome.c_str(), reason.c_str(), lift, detail.c_str());
+    attempts += line;
+  }
+
+  const fs::path folder = fs::path(config.out_dir) / object.folder;
+  fs::create_directories(folder);
+  fs::create_directories(fs::path(config.out_dir) / "_done");
+  const std::string stem = std::to_string(index) + "_" + object.folder;
+  cv::Mat rgb(h, w, CV_8UC3, frame.rgb.data()), bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  WriteImage(folder / (stem + "_RGB.png"), bgr);
+  WriteImage(folder / (stem + "_perfect_depth.tiff"), cv::Mat(h, w, CV_32FC1, frame.depth.data()).clone());
+  cv::Mat stereo(h, w, CV_32FC1, noisy.depth.data());
+  stereo = stereo.clone();
+  stereo.setTo(-1.0f, stereo <= 0.0f);  // Jacquard's invalid value
+  WriteImage(folder / (stem + "_stereo_depth.tiff"), stereo);
+  cv::Mat mask(h, w, CV_8UC1);
+  for (int i = 0; i < w * h; ++i) mask.data[i] = frame.mask[i] == object_id ? 255 : 0;
+  WriteImage(folder / (stem + "_mask.png"), mask);
+  nlohmann::json camera_json{{"width", w}, {"height", h}, {"fx", camera.intrinsics.fx}, {"fy", camera.intrinsics.fy},
+                             {"cx", camera.intrinsics.cx}, {"cy", camera.intrinsics.cy},
+                             {"near", camera.intrinsics.near_m}, {"far", camera.intrinsics.far_m}};
+  for (int r = 0; r < 4; ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int c = 0; c < 4; ++c) row.push_back(camera.X_WC.matrix()(r, c));
+    camera_json["X_WC"].push_back(row);
+  }
+  camera_json["object"] = object.spec.name;
+  camera_json["placement"] = {placement.x, placement.y, placement.yaw};
+  WriteText(folder / (stem + "_camera.json"), camera_json.dump(2) + "\n");
+  WriteText(folder / (stem + "_attempts.csv"), attempts);
+  const fs::path grasps = folder / (stem + "_grasps.txt");
+  WriteJacquardGrasps((folder / (".tmp_" + stem + "_grasps.txt")).string(), positives);
+  fs::rename(folder / (".tmp_" + stem + "_grasps.txt"), grasps);
+  WriteText(DoneMarker(config, index), stem + "\n");
+  return summary;
+}
+
+int GenerateDataset(const DatasetGeneratorConfig& config, int jobs) {
+  if (config.scenes < 1) throw std::invalid_argument("--scenes must be >= 1");
+  if (jobs < 1) throw std::invalid_argument("--jobs must be >= 1");
+  fs::create_directories(fs::path(config.out_dir) / "_done");
+  auto done_count = [&] {
+    int n = 0;
+    for (int i = 0; i < config.scenes; ++i) n += SceneDone(config, i);
+    return n;
+  };
+  const int already = done_count();
+  auto work = [&](int worker) {
+    Renderer renderer(CameraIntrinsics{});
+    for (int i = worker; i < config.scenes; i += jobs) GenerateScene(config, i, &renderer);
+  };
+  std::vector<pid_t> children;
+  for (int k = 0; k < jobs; ++k) {
+    const pid_t pid = fork();
+    if (pid < 0) throw std::runtime_error("fork failed");
+    if (pid == 0) {
+      try {
+        work(k);
+        std::fflush(nullptr);
+        _exit(0);
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "\ndataset worker %d: %s\n", k, e.what());
+        _exit(1);
+      }
+    }
+    children.push_back(pid);
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  int running = jobs;
+  bool failed = false;
+  while (running > 0) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+    for (auto& pid : children) {
+      if (pid <= 0) continue;
+      int status = 0;
+      if (waitpid(pid, &status, WNOHANG) == pid) {
+        failed = failed || !WIFEXITED(status) || WEXITSTATUS(status) != 0;
+        pid = 0;
+        --running;
+      }
+    }
+    const int done = done_count();
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double rate = (done - already) / std::max(1e-9, elapsed);
+    std::fprintf(stderr, "\rscenes %d/%d  %.2f scenes/s  left %s   ", done, config.scenes, rate,
+                 rate > 0 ? Duration((config.scenes - done) / rate).c_str() : "?");
+  }
+  std::fprintf(stderr, "\n");
+  if (failed) throw std::runtime_error("a dataset worker failed (see above); rerun to resume");
+  return done_count();
+}
+
+}  // namespace nasgrasp
