@@ -38,6 +38,7 @@ include(cmake/nasgrasp_helpers.cmake)
 add_subdirectory(sim)
 add_subdirectory(objects)
 add_subdirectory(model)
+add_subdirectory(experiments)
 add_subdirectory(runner)
 add_subdirectory(app)
 

@@ -18,5 +18,6 @@ void RegisterDetectCommand(CLI::App* app);
 void RegisterDatasetCommand(CLI::App* app);
 void RegisterTrainCommand(CLI::App* app);
 void RegisterEvalCommand(CLI::App* app);
+void RegisterRunCommand(CLI::App* app);
 
 }  // namespace nasgrasp::app

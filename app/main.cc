@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   nasgrasp::app::RegisterDatasetCommand(&app);
   nasgrasp::app::RegisterTrainCommand(&app);
   nasgrasp::app::RegisterEvalCommand(&app);
+  nasgrasp::app::RegisterRunCommand(&app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,12 +1,22 @@
 #include "model/antipodal_detector.h"
 
+#include <opencv2/imgproc.hpp>
+
 #include <algorithm>
 #include <cmath>
 
 namespace nasgrasp {
 
-std::vector<PixelGrasp> DetectAntipodalGrasps(const FloatImage& depth, const AntipodalConfig& config) {
-  const int w = depth.width, h = depth.height;
+std::vector<PixelGrasp> DetectAntipodalGrasps(const FloatImage& raw_depth, const AntipodalConfig& config) {
+  const int w = raw_depth.width, h = raw_depth.height;
+  // Sensor noise makes specks stand out of the table: a median filter removes them (holes stay
+  // holes where most of the window is a hole).
+  FloatImage depth = raw_depth;
+  if (config.median_px >= 3) {
+    cv::Mat in(h, w, CV_32FC1, const_cast<float*>(raw_depth.data.data())), out;
+    cv::medianBlur(in, out, config.median_px >= 5 ? 5 : 3);
+    depth.data.assign(out.ptr<float>(), out.ptr<float>() + out.total());
+  }
   std::vector<float> valid;
   for (float z : depth.data) {
     if (z > 0 && std::isfinite(z)) valid.push_back(z);
@@ -20,6 +30,11 @@ std::vector<PixelGrasp> DetectAntipodalGrasps(const FloatImage& depth, const Ant
   for (std::size_t i = 0; i < mask.size(); ++i) {
     const float z = depth.data[i];
     mask[i] = (z > 0 && z < table - config.object_height_m) ? 1.0f : 0.0f;
+  }
+  if (config.median_px >= 3) {
+    // Opening: isolated pixels are not objects.
+    cv::Mat m(h, w, CV_32FC1, mask.data());
+    cv::morphologyEx(m, m, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
   }
   FloatImage mask_image{w, h, mask};
   const FloatImage smooth = GaussianBlur(mask_image, 1.5);

@@ -15,6 +15,7 @@ struct AntipodalConfig {
   double object_height_m = 0.005;  ///< pixels this much above the table belong to objects
   double table_percentile = 0.9;   ///< the table depth is this percentile of valid depths
   int stride_px = 3;               ///< spacing of candidate centres
+  int median_px = 5;               ///< median filter of the depth first (3 or 5; 0 = none)
   int angles = 12;                 ///< closing directions tried over 180 degrees
   double max_opening_px = 120.0;   ///< the gripper's stroke in the image (85 mm at the object)
   double jaw_margin_px = 4.0;      ///< free space needed beyond each contact

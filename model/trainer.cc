@@ -58,7 +58,6 @@ nlohmann::json ConfigJson(const TrainConfig& c) {
           {"milestones", c.milestones},
           {"gamma", c.gamma},
           {"seed", c.seed},
-          {"max_steps", c.max_steps},
           {"crop_size", c.example.crop_size},
           {"network_size", c.example.network_size},
           {"augment", {{"rotation_rad", c.example.augment.max_rotation_rad},

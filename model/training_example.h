@@ -18,7 +18,7 @@ struct AugmentConfig {
   bool enabled = false;
   double max_rotation_rad = 3.14159265358979323846;  ///< uniform in [-max, max]
   double min_zoom = 0.8, max_zoom = 1.0;  ///< view side = crop_size * zoom
-  double max_shift_fraction = 0.1;        ///< of the crop size, each axis
+  double max_shift_fraction = 0.2;        ///< of the crop size, each axis
 };
 
 struct ExampleConfig {

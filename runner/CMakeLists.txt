@@ -2,9 +2,13 @@
 # detectors (model/) together. app/ -> runner -> sim + model.
 add_library(nasgrasp_runner
   dataset_generator.cc
+  detector.cc
+  experiment_run.cc
   pixel_grasp_command.cc
+  report.cc
+  trial_runner.cc
 )
 target_include_directories(nasgrasp_runner PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(nasgrasp_runner PUBLIC nasgrasp_sim nasgrasp_objects nasgrasp_model
-                      PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(nasgrasp_runner PUBLIC nasgrasp_sim nasgrasp_objects nasgrasp_experiments nasgrasp_model
+                      PUBLIC nlohmann_json::nlohmann_json)
 target_compile_options(nasgrasp_runner PRIVATE -Wall -Wextra -Wno-unused-parameter)

@@ -3,11 +3,12 @@
 #include <array>
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 namespace nasgrasp {
 namespace {
 
-constexpr std::array<std::pair<FailureReason, const char*>, 8> kNames{{
+constexpr std::array<std::pair<FailureReason, const char*>, 9> kNames{{
     {FailureReason::kNone, "none"},
     {FailureReason::kUnreachable, "unreachable"},
     {FailureReason::kCollision, "collision"},
@@ -16,9 +17,16 @@ constexpr std::array<std::pair<FailureReason, const char*>, 8> kNames{{
     {FailureReason::kDropped, "dropped"},
     {FailureReason::kUnstable, "unstable"},
     {FailureReason::kDamaged, "damaged"},
+    {FailureReason::kNoGrasp, "no_grasp"},
 }};
 
 }  // namespace
+
+std::vector<std::string> ReasonNames() {
+  std::vector<std::string> names;
+  for (const auto& [value, name] : kNames) names.push_back(name);
+  return names;
+}
 
 std::string ReasonName(FailureReason reason) {
   for (const auto& [value, name] : kNames) {

@@ -2,6 +2,7 @@
 // The fixed list of grasp outcomes. docs/grasp_outcomes.md explains each one.
 
 #include <string>
+#include <vector>
 
 namespace nasgrasp {
 
@@ -14,8 +15,11 @@ enum class FailureReason {
   kDropped,      ///< lifted, then lost during the hold (or shake)
   kUnstable,     ///< the simulation went numerically wrong (NaN, exploding velocity)
   kDamaged,      ///< a deformable object was squeezed past its damage threshold
+  kNoGrasp,      ///< the detector found no grasp (or failed), so nothing was executed
 };
 
+/// Every name, in the order of the enum ("none" first).
+std::vector<std::string> ReasonNames();
 /// "none", "unreachable", "collision", ...
 std::string ReasonName(FailureReason reason);
 /// @throws std::invalid_argument listing the valid names.

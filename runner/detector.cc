@@ -1,0 +1,101 @@
+#include "runner/detector.h"
+
+#include <torch/torch.h>
+
+#include <chrono>
+#include <stdexcept>
+
+#include "model/antipodal_detector.h"
+#include "model/cam.h"
+#include "model/model_file.h"
+#include "runner/pixel_grasp_command.h"
+
+namespace nasgrasp {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+class NetworkDetector : public Detector {
+ public:
+  NetworkDetector(const std::string& path, int crop_size) : network_(LoadModel(path)), crop_size_(crop_size) {}
+
+  Detection Detect(const RgbdFrame& frame, const CameraConfig& camera, bool want_cam) override {
+    Detection d;
+    const auto t0 = Clock::now();
+    const Point2 c = ObjectCentre(frame, camera);
+    d.crop = CropAround(frame.width, frame.height, c.u, c.v, crop_size_);
+    const torch::Tensor input = PrepareInput(FrameRgb(frame), FrameDepth(frame), network_->spec, d.crop, pre_);
+    GraspMaps maps;
+    {
+      torch::NoGradGuard no_grad;
+      maps = network_->Predict(input);
+    }
+    for (const auto& g : ExtractGrasps(ToFloatImage(maps.quality), ToFloatImage(maps.cos2), ToFloatImage(maps.sin2),
+                                       ToFloatImage(maps.width), post_)) {
+      d.grasps.push_back(CropToImage(g, d.crop, pre_.network_size));
+    }
+    d.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    if (want_cam && !network_->LayerNames().empty()) {
+      const FloatImage cam = GradCam(*network_, input, network_->LayerNames().back());
+      d.cam = cv::Mat(cam.height, cam.width, CV_32FC1, const_cast<float*>(cam.data.data())).clone();
+    }
+    return d;
+  }
+
+ private:
+  std::shared_ptr<GraspNetworkImpl> network_;
+  int crop_size_;
+  PreprocessConfig pre_;
+  PostprocessConfig post_;
+};
+
+class AntipodalBaseline : public Detector {
+ public:
+  Detection Detect(const RgbdFrame& frame, const CameraConfig& camera, bool) override {
+    Detection d;
+    const auto t0 = Clock::now();
+    d.crop = CropBox{0, 0, std::min(frame.width, frame.height)};
+    AntipodalConfig config;
+    const double z = MedianDepth(frame);
+    if (z > 0) config.max_opening_px = 0.085 * camera.intrinsics.fx / z;
+    d.grasps = DetectAntipodalGrasps(FloatImage{frame.width, frame.height, frame.depth}, config);
+    d.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    return d;
+  }
+};
+
+}  // namespace
+
+cv::Mat FrameRgb(const RgbdFrame& frame) {
+  return cv::Mat(frame.height, frame.width, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb.data()));
+}
+
+cv::Mat FrameDepth(const RgbdFrame& frame) {
+  return cv::Mat(frame.height, frame.width, CV_32FC1, const_cast<float*>(frame.depth.data()));
+}
+
+Point2 ObjectCentre(const RgbdFrame& frame, const CameraConfig& camera, double height_m) {
+  double su = 0.0, sv = 0.0;
+  long n = 0;
+  for (int v = 0; v < frame.height; v += 2) {
+    for (int u = 0; u < frame.width; u += 2) {
+      const double z = frame.depth_at(u, v);
+      if (!(z > 0)) continue;
+      if (BackProjectToWorld(camera, u, v, z).z() > height_m) {
+        su += u;
+        sv += v;
+        ++n;
+      }
+    }
+  }
+  if (n == 0) return {(frame.width - 1) / 2.0, (frame.height - 1) / 2.0};
+  return {su / n, sv / n};
+}
+
+std::unique_ptr<Detector> MakeDetector(const DetectorSpec& spec, int crop_size) {
+  if (!spec.model.empty()) return std::make_unique<NetworkDetector>(spec.model, crop_size);
+  if (spec.baseline == "antipodal") return std::make_unique<AntipodalBaseline>();
+  throw std::invalid_argument("detector '" + spec.name + "': no image detector for baseline '" + spec.baseline + "'");
+}
+
+}  // namespace nasgrasp

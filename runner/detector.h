@@ -1,0 +1,47 @@
+#pragma once
+// Grasp detectors as the trials use them: an RGB-D frame and its camera in, ranked grasps in image
+// pixels out. A network sees a square crop centred on what stands out of the table (found from the
+// depth and the camera model, without labels), resized to its input; the antipodal baseline looks
+// at the whole depth image.
+
+#include <opencv2/core.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "experiments/experiment_file.h"
+#include "model/grasp_network.h"
+#include "model/grasp_rectangle.h"
+#include "model/preprocess.h"
+#include "sim/renderer.h"
+
+namespace nasgrasp {
+
+struct Detection {
+  std::vector<PixelGrasp> grasps;  ///< best first, image pixels
+  CropBox crop;                    ///< what the network saw (the whole image for baselines)
+  cv::Mat cam;                     ///< CV_32FC1 Grad-CAM over the crop, [0, 1]; empty if not asked
+  double seconds = 0.0;            ///< detection time (network + post-processing)
+};
+
+class Detector {
+ public:
+  virtual ~Detector() = default;
+  /// @throws std::runtime_error / std::invalid_argument on a detector failure.
+  virtual Detection Detect(const RgbdFrame& frame, const CameraConfig& camera, bool want_cam) = 0;
+};
+
+/// A detector for `spec` (a model file or the antipodal baseline; not `hint`, which needs the
+/// scene). @throws std::runtime_error naming a bad model file.
+std::unique_ptr<Detector> MakeDetector(const DetectorSpec& spec, int crop_size);
+
+/// Image centre of the pixels more than `height_m` above the table plane z = 0; the image centre
+/// when there are none.
+Point2 ObjectCentre(const RgbdFrame& frame, const CameraConfig& camera, double height_m = 0.005);
+
+/// RGB and depth of a frame as OpenCV images (views of the frame's storage).
+cv::Mat FrameRgb(const RgbdFrame& frame);
+cv::Mat FrameDepth(const RgbdFrame& frame);
+
+}  // namespace nasgrasp

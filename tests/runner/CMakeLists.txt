@@ -1,0 +1,1 @@
+nasgrasp_add_test(dataset_generator_test SOURCES dataset_generator_test.cc LIBS nasgrasp_runner TIMEOUT 300)
