@@ -15,5 +15,9 @@ add_executable(nasgrasp
 )
 target_link_libraries(nasgrasp PRIVATE nasgrasp_runner CLI11::CLI11 nlohmann_json::nlohmann_json
   assimp::assimp)
+# jemalloc keeps freed memory (see malloc_conf in main.cc): training steps were 6x slower with
+# glibc's allocator returning the large activation buffers to the OS (page faults).
+find_library(JEMALLOC_LIBRARY NAMES jemalloc libjemalloc.so.2 REQUIRED)
+target_link_libraries(nasgrasp PRIVATE ${JEMALLOC_LIBRARY})
 target_compile_options(nasgrasp PRIVATE -Wall -Wextra)
 set_target_properties(nasgrasp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -7,6 +7,11 @@
 #include "app/commands.h"
 #include "sim/memory_tuning.h"
 
+// Read by jemalloc (linked into the binary) at start-up: never return freed pages to the OS.
+// Measured: a GG-CNN training step 12 s with glibc's allocator, 2 s with this.
+extern "C" const char* malloc_conf;
+const char* malloc_conf = "dirty_decay_ms:-1,muzzy_decay_ms:-1";
+
 int main(int argc, char** argv) {
   nasgrasp::KeepFreedMemory();
   CLI::App app{"nasgrasp: NAS grasp detection and simulated UR5 grasp trials"};

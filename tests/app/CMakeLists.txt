@@ -6,3 +6,5 @@ target_include_directories(render_command_test SYSTEM PRIVATE ${OpenCV_INCLUDE_D
 add_dependencies(render_command_test nasgrasp)
 nasgrasp_add_test(detect_command_test SOURCES detect_command_test.cc LIBS nlohmann_json::nlohmann_json)
 add_dependencies(detect_command_test nasgrasp)
+nasgrasp_add_test(run_command_test SOURCES run_command_test.cc LIBS nlohmann_json::nlohmann_json TIMEOUT 300)
+add_dependencies(run_command_test nasgrasp)

@@ -1,1 +1,2 @@
 nasgrasp_add_test(dataset_generator_test SOURCES dataset_generator_test.cc LIBS nasgrasp_runner TIMEOUT 300)
+nasgrasp_add_test(experiment_run_test SOURCES experiment_run_test.cc LIBS nasgrasp_runner TIMEOUT 300)

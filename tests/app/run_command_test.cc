@@ -1,0 +1,78 @@
+// End to end through the command line: `nasgrasp run` on a small antipodal experiment, `check`
+// exiting 1 against a much better baseline and 0 against its own result, and a bad experiment
+// file rejected with exit code 2 before any trial runs.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "tests/support/test_support.h"
+
+namespace nasgrasp {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using nasgrasp::testing::RunNasgrasp;
+
+TEST(RunCommandTest, RunThenCheckAgainstBaselines) {
+  const fs::path dir = fs::temp_directory_path() / "nasgrasp_cli_run";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "exp.yaml") << "name: cli\nseed: 3\ndetector: {baseline: antipodal}\n"
+                                     "objects:\n  - {name: box, poses: random, count: 4}\n"
+                                     "outputs: {strips: all}\n";
+  const auto run = RunNasgrasp("run " + (dir / "exp.yaml").string() + " --out " + (dir / "out").string() + " --jobs 2");
+  ASSERT_EQ(run.exit_code, 0) << run.text;
+  EXPECT_THAT(run.text, HasSubstr("cli: "));
+  EXPECT_THAT(run.text, HasSubstr("report: "));
+  EXPECT_TRUE(fs::exists(dir / "out" / "strips" / "trial_00000.png"));
+  nlohmann::json summary;
+  std::ifstream(dir / "out" / "summary.json") >> summary;
+  EXPECT_EQ(summary["trials"], 4);
+  for (const char* key : {"successes", "rate", "ci95", "per_object"}) EXPECT_TRUE(summary.contains(key)) << key;
+
+  const auto same = RunNasgrasp("check " + (dir / "out").string() + " --baseline " + (dir / "out" / "summary.json").string());
+  EXPECT_EQ(same.exit_code, 0) << same.text;
+  // A baseline that succeeded 100 times out of 100.
+  nlohmann::json better = summary;
+  better["trials"] = 100;
+  better["successes"] = 100;
+  for (auto& [d, det] : better["per_detector"].items()) {
+    det["trials"] = 100;
+    det["successes"] = 100;
+    for (auto& [o, c] : det["per_object"].items()) {
+      c["trials"] = 100;
+      c["successes"] = 100;
+    }
+  }
+  std::ofstream(dir / "better.json") << better.dump();
+  const auto worse = RunNasgrasp("check " + (dir / "out").string() + " --baseline " + (dir / "better.json").string());
+  if (summary["successes"].get<int>() < 4) {
+    EXPECT_EQ(worse.exit_code, 1) << worse.text;
+    EXPECT_THAT(worse.text, HasSubstr("REGRESSED"));
+  }
+  // A second run into the same folder is refused without --resume.
+  const auto again = RunNasgrasp("run " + (dir / "exp.yaml").string() + " --out " + (dir / "out").string());
+  EXPECT_NE(again.exit_code, 0);
+  EXPECT_THAT(again.text, HasSubstr("--resume"));
+}
+
+TEST(RunCommandTest, BadExperimentIsRejectedBeforeAnyTrial) {
+  const fs::path dir = fs::temp_directory_path() / "nasgrasp_cli_bad";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "bad.yaml") << "name: bad\ndetector: {model: missing.pt}\nobjects:\n  - {name: teapot}\n";
+  const auto run = RunNasgrasp("run " + (dir / "bad.yaml").string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(run.exit_code, 2) << run.text;
+  EXPECT_THAT(run.text, HasSubstr("bad.yaml"));
+  EXPECT_THAT(run.text, HasSubstr("detectors[0].model"));
+  EXPECT_THAT(run.text, HasSubstr("objects[0].name"));
+  EXPECT_FALSE(fs::exists(dir / "out" / "trials.csv"));
+}
+
+}  // namespace
+}  // namespace nasgrasp

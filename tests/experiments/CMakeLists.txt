@@ -1,0 +1,1 @@
+nasgrasp_add_test(experiment_file_test SOURCES experiment_file_test.cc LIBS nasgrasp_experiments)
