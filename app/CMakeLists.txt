@@ -11,6 +11,7 @@ add_executable(nasgrasp
   objects_command.cc
   render_command.cc
   run_command.cc
+  search_command.cc
   train_command.cc
 )
 target_link_libraries(nasgrasp PRIVATE nasgrasp_runner CLI11::CLI11 nlohmann_json::nlohmann_json

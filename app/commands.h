@@ -19,5 +19,6 @@ void RegisterDatasetCommand(CLI::App* app);
 void RegisterTrainCommand(CLI::App* app);
 void RegisterEvalCommand(CLI::App* app);
 void RegisterRunCommand(CLI::App* app);
+void RegisterSearchCommand(CLI::App* app);
 
 }  // namespace nasgrasp::app

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   nasgrasp::app::RegisterTrainCommand(&app);
   nasgrasp::app::RegisterEvalCommand(&app);
   nasgrasp::app::RegisterRunCommand(&app);
+  nasgrasp::app::RegisterSearchCommand(&app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,6 +1,7 @@
 # The detector library: LibTorch only (never Bullet or EGL).
 add_library(nasgrasp_model
   antipodal_detector.cc
+  architecture_search.cc
   attention.cc
   cam.cc
   cells.cc

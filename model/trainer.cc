@@ -63,7 +63,8 @@ nlohmann::json ConfigJson(const TrainConfig& c) {
           {"augment", {{"rotation_rad", c.example.augment.max_rotation_rad},
                        {"zoom", {c.example.augment.min_zoom, c.example.augment.max_zoom}},
                        {"shift_fraction", c.example.augment.max_shift_fraction}}},
-          {"eval_crop", c.eval.crop}};
+          {"eval_crop", c.eval.crop},
+          {"val_limit", c.val_limit}};
 }
 
 void WriteFileAtomically(const fs::path& path, const std::string& text) {
@@ -157,7 +158,9 @@ TrainResult Train(const TrainConfig& config) {
     train.push_back(PreCrop(s, keep));
   }
   if (train.empty()) throw std::runtime_error("no training samples with positive grasps");
-  const std::vector<GraspSample> val_samples = LoadSamples(refs, split.test);
+  std::vector<int> val_indices = split.test;
+  if (config.val_limit > 0 && static_cast<int>(val_indices.size()) > config.val_limit) val_indices.resize(config.val_limit);
+  const std::vector<GraspSample> val_samples = LoadSamples(refs, val_indices);
 
   TrainResult result;
   result.train_samples = static_cast<int>(train.size());

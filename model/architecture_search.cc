@@ -1,0 +1,421 @@
+#include "model/architecture_search.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+#include <torch/torch.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "model/attention.h"
+#include "model/evaluation.h"
+#include "model/grasp_network.h"
+#include "model/line_plot.h"
+#include "model/trainer.h"
+
+namespace nasgrasp {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr int kNormalPositions[] = {0, 1, 4, 5};
+constexpr int kAttentionPositions[] = {2, 6};
+constexpr int kReductionPositions[] = {3, 7};
+
+std::uint64_t Mix(std::uint64_t a, std::uint64_t b, std::uint64_t c) {
+  std::uint64_t z = a * 0x9E3779B97F4A7C15ULL + b * 0xBF58476D1CE4E5B9ULL + c * 0x94D049BB133111EBULL + 1;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+std::vector<std::string> Cells(const std::string& genome) { return ParseGenome(genome); }
+
+nlohmann::json CandidateJson(const Candidate& c) {
+  return {{"stage", c.stage}, {"index", c.index}, {"genome", c.genome}, {"params", c.params},
+          {"latency_ms", c.latency_ms}, {"proxy_accuracy", c.accuracy}, {"score", c.score},
+          {"seed", c.seed}, {"seconds", c.seconds}};
+}
+
+Candidate CandidateFrom(const nlohmann::json& j) {
+  Candidate c;
+  c.stage = j.at("stage");
+  c.index = j.at("index");
+  c.genome = j.at("genome");
+  c.params = j.at("params");
+  c.latency_ms = j.at("latency_ms");
+  c.accuracy = j.at("proxy_accuracy");
+  c.score = j.at("score");
+  c.seed = j.at("seed");
+  c.seconds = j.at("seconds");
+  return c;
+}
+
+// Complete lines of the log and of unmerged worker parts, keyed by (stage, index).
+std::map<std::pair<int, int>, Candidate> ReadCandidates(const fs::path& dir) {
+  std::map<std::pair<int, int>, Candidate> out;
+  auto read = [&](const fs::path& path) {
+    std::ifstream file(path);
+    std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+    std::size_t start = 0;
+    while (true) {
+      const std::size_t end = text.find('\n', start);
+      if (end == std::string::npos) break;  // a line cut off by a kill
+      const std::string line = text.substr(start, end - start);
+      start = end + 1;
+      if (line.empty()) continue;
+      try {
+        const Candidate c = CandidateFrom(nlohmann::json::parse(line));
+        out.emplace(std::make_pair(c.stage, c.index), c);
+      } catch (const std::exception& e) {
+        throw std::runtime_error(path.string() + ": malformed log line: " + e.what());
+      }
+    }
+  };
+  if (fs::exists(dir / "search_log.jsonl")) read(dir / "search_log.jsonl");
+  if (fs::is_directory(dir / "parts")) {
+    for (const auto& e : fs::directory_iterator(dir / "parts")) read(e.path());
+  }
+  return out;
+}
+
+double LatencyMs(const std::string& genome) {
+  ArchSpec spec;
+  spec.arch = genome;
+  auto net = BuildNetwork(spec);
+  net->eval();
+  torch::NoGradGuard no_grad;
+  const torch::Tensor x = torch::zeros({1, 4, 224, 224});
+  net->forward(x);
+  std::vector<double> times;
+  for (int k = 0; k < 3; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    net->forward(x);
+    times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::sort(times.begin(), times.end());
+  return times[1];
+}
+
+Candidate Evaluate(const SearchConfig& config, int stage, int index, const CellPools& pools) {
+  Candidate c;
+  c.stage = stage;
+  c.index = index;
+  c.seed = Mix(config.seed, stage, index);
+  std::mt19937_64 rng(c.seed);
+  c.genome = SampleGenome(pools, &rng);
+  const auto t0 = std::chrono::steady_clock::now();
+  TrainConfig train;
+  train.arch.arch = c.genome;
+  train.data = config.data;
+  train.split = config.split;
+  train.train_fraction = config.proxy_fraction;
+  train.epochs = config.proxy_epochs;
+  train.batch = config.batch;
+  train.lr = config.lr;
+  train.seed = c.seed;
+  train.progress = false;
+  train.val_limit = config.val_limit;
+  const TrainResult r = Train(train);
+  c.accuracy = r.best_val.accuracy;
+  c.params = CountParameters(*r.network);
+  c.latency_ms = LatencyMs(c.genome);
+  c.score = c.accuracy - config.latency_weight * c.latency_ms - config.param_weight * c.params / 1e6;
+  c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return c;
+}
+
+std::string Duration(double seconds) {
+  char text[32];
+  const int s = static_cast<int>(seconds);
+  std::snprintf(text, sizeof(text), s >= 3600 ? "%dh%02dm" : "%dm%02ds", s >= 3600 ? s / 3600 : s / 60,
+                s >= 3600 ? s / 60 % 60 : s % 60);
+  return text;
+}
+
+// Runs the candidates of one stage that are not in `done`, over worker processes.
+void RunStage(const SearchConfig& config, int stage, int count, const CellPools& pools, const fs::path& dir) {
+  const auto done = ReadCandidates(dir);
+  std::vector<int> todo;
+  for (int i = 0; i < count; ++i) {
+    if (!done.count({stage, i})) todo.push_back(i);
+  }
+  if (todo.empty()) return;
+  fs::create_directories(dir / "parts");
+  const int workers = std::max(1, std::min<int>(config.workers, static_cast<int>(todo.size())));
+  std::vector<pid_t> children;
+  for (int k = 0; k < workers; ++k) {
+    const pid_t pid = fork();
+    if (pid < 0) throw std::runtime_error("fork failed");
+    if (pid == 0) {
+      try {
+        torch::set_num_threads(1);  // deterministic and independent of the worker count
+        const fs::path part = dir / "parts" / ("stage" + std::to_string(stage) + "_w" + std::to_string(k) + ".jsonl");
+        FILE* file = std::fopen(part.c_str(), "a");
+        if (file == nullptr) throw std::runtime_error(part.string() + ": cannot open");
+        for (std::size_t i = k; i < todo.size(); i += workers) {
+          const std::string line = CandidateJson(Evaluate(config, stage, todo[i], pools)).dump() + "\n";
+          std::fputs(line.c_str(), file);
+          std::fflush(file);
+          fsync(fileno(file));
+        }
+        std::fclose(file);
+        _exit(0);
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "\nsearch worker %d: %s\n", k, e.what());
+        _exit(1);
+      }
+    }
+    children.push_back(pid);
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  int running = workers;
+  bool failed = false;
+  const int before = count - static_cast<int>(todo.size());
+  while (running > 0) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+    for (auto& pid : children) {
+      int status = 0;
+      if (pid > 0 && waitpid(pid, &status, WNOHANG) == pid) {
+        failed = failed || !WIFEXITED(status) || WEXITSTATUS(status) != 0;
+        pid = 0;
+        --running;
+      }
+    }
+    if (!config.progress) continue;
+    int now = 0;
+    double best = 0.0;
+    std::string best_genome;
+    for (const auto& [key, c] : ReadCandidates(dir)) {
+      if (key.first != stage) continue;
+      ++now;
+      if (c.score > best || best_genome.empty()) {
+        best = c.score;
+        best_genome = c.genome;
+      }
+    }
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double rate = (now - before) / std::max(1e-9, elapsed);
+    std::fprintf(stderr, "\rstage %d: candidates %d/%d  best %.3f (%s)  left %s   ", stage, now, count, best,
+                 best_genome.c_str(), rate > 0 ? Duration((count - now) / rate).c_str() : "?");
+  }
+  if (config.progress) std::fprintf(stderr, "\n");
+  if (failed) throw std::runtime_error("a search worker failed (see above); rerun with --resume");
+}
+
+void WriteLog(const fs::path& dir, const std::vector<Candidate>& all) {
+  const fs::path tmp = dir / "search_log.jsonl.tmp";
+  {
+    std::ofstream file(tmp);
+    for (const auto& c : all) file << CandidateJson(c).dump() << "\n";
+  }
+  fs::rename(tmp, dir / "search_log.jsonl");
+  fs::remove_all(dir / "parts");
+}
+
+std::vector<Candidate> Best(std::vector<Candidate> candidates, int k) {
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
+  if (static_cast<int>(candidates.size()) > k) candidates.resize(k);
+  return candidates;
+}
+
+void WriteEffectiveness(const fs::path& dir, const std::vector<Candidate>& top, const CellPools& full) {
+  const auto eff = Effectiveness(top);
+  const char* types[8] = {"normal", "normal", "attention", "reduction", "normal", "normal", "attention", "reduction"};
+  std::ofstream md(dir / "effectiveness.md"), csv(dir / "effectiveness.csv");
+  md << "Effectiveness probabilities: each cell's share at each position among the top " << top.size()
+     << " candidates (paper table 2).\n\n| position | type |";
+  csv << "position,type,cell,probability\n";
+  std::vector<std::string> all_cells = full.normal;
+  all_cells.insert(all_cells.end(), full.attention.begin(), full.attention.end());
+  all_cells.insert(all_cells.end(), full.reduction.begin(), full.reduction.end());
+  md << " cells (probability) |\n|---|---|---|\n";
+  for (int p = 0; p < 8; ++p) {
+    std::vector<std::pair<double, std::string>> ranked;
+    for (const auto& [cell, share] : eff[p]) ranked.push_back({share, cell});
+    std::sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) {
+      return a.first != b.first ? a.first > b.first : a.second < b.second;
+    });
+    md << "| " << p + 1 << " | " << types[p] << " |";
+    for (const auto& [share, cell] : ranked) {
+      char text[48];
+      std::snprintf(text, sizeof(text), " %s %.2f", cell.c_str(), share);
+      md << text;
+      csv << p + 1 << "," << types[p] << "," << cell << "," << share << "\n";
+    }
+    md << " |\n";
+  }
+}
+
+}  // namespace
+
+CellPools CellPools::Full() {
+  CellPools p;
+  for (char c = 'A'; c <= 'H'; ++c) p.normal.push_back(std::string(1, c));
+  p.attention = AttentionCellNames();
+  for (char c = 'I'; c <= 'P'; ++c) p.reduction.push_back(std::string(1, c));
+  return p;
+}
+
+std::string SampleGenome(const CellPools& pools, std::mt19937_64* rng) {
+  auto pick = [&](const std::vector<std::string>& pool) {
+    std::uniform_int_distribution<std::size_t> d(0, pool.size() - 1);
+    return pool[d(*rng)];
+  };
+  std::string genome;
+  for (int p = 0; p < 8; ++p) {
+    const bool attention = p == 2 || p == 6, reduction = p == 3 || p == 7;
+    genome += (p ? "," : "") + pick(attention ? pools.attention : reduction ? pools.reduction : pools.normal);
+  }
+  return genome;
+}
+
+std::vector<std::map<std::string, double>> Effectiveness(const std::vector<Candidate>& top) {
+  std::vector<std::map<std::string, double>> eff(8);
+  for (const auto& c : top) {
+    const auto cells = Cells(c.genome);
+    for (int p = 0; p < 8; ++p) eff[p][cells[p]] += 1.0 / top.size();
+  }
+  return eff;
+}
+
+CellPools PrunedPools(const std::vector<Candidate>& top, const SearchConfig& config) {
+  const auto eff = Effectiveness(top);
+  const CellPools full = CellPools::Full();
+  auto keep = [&](const std::vector<std::string>& pool, std::initializer_list<int> positions, int n) {
+    std::vector<std::pair<double, std::string>> ranked;
+    for (const auto& cell : pool) {
+      double share = 0.0;
+      for (int p : positions) share += eff[p].count(cell) ? eff[p].at(cell) : 0.0;
+      ranked.push_back({share, cell});
+    }
+    std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    std::vector<std::string> out;
+    for (int i = 0; i < n && i < static_cast<int>(ranked.size()); ++i) out.push_back(ranked[i].second);
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  CellPools pruned;
+  pruned.normal = keep(full.normal, {kNormalPositions[0], kNormalPositions[1], kNormalPositions[2], kNormalPositions[3]},
+                       config.keep_normal);
+  pruned.attention = keep(full.attention, {kAttentionPositions[0], kAttentionPositions[1]}, config.keep_attention);
+  pruned.reduction = keep(full.reduction, {kReductionPositions[0], kReductionPositions[1]}, config.keep_reduction);
+  return pruned;
+}
+
+SearchResult RunSearch(const SearchConfig& config) {
+  if (config.iterations < 1) throw std::invalid_argument("--iterations must be >= 1");
+  if (config.out_dir.empty()) throw std::invalid_argument("search needs an output folder");
+  const fs::path dir = config.out_dir;
+  fs::create_directories(dir);
+  const nlohmann::json settings{{"data", config.data}, {"split", config.split.mode + ":" + std::to_string(config.split.folds) + ":" + std::to_string(config.split.fold)},
+                                {"iterations", config.iterations}, {"second_iterations", config.second_iterations},
+                                {"proxy_fraction", config.proxy_fraction}, {"proxy_epochs", config.proxy_epochs},
+                                {"val_limit", config.val_limit}, {"batch", config.batch}, {"lr", config.lr},
+                                {"seed", config.seed}, {"top_k", config.top_k}, {"latency_weight", config.latency_weight},
+                                {"param_weight", config.param_weight}};
+  const fs::path settings_path = dir / "search_config.json";
+  if (!ReadCandidates(dir).empty()) {
+    if (!config.resume) throw std::runtime_error(dir.string() + " holds a search: use --resume or another --out");
+    std::ifstream file(settings_path);
+    nlohmann::json old;
+    if (file) file >> old;
+    if (old != settings) throw std::runtime_error(settings_path.string() + ": the folder holds a search with other settings");
+  }
+  std::ofstream(settings_path) << settings.dump(2) << "\n";
+
+  const CellPools full = CellPools::Full();
+  RunStage(config, 1, config.iterations, full, dir);
+  std::vector<Candidate> stage1;
+  for (const auto& [key, c] : ReadCandidates(dir)) {
+    if (key.first == 1) stage1.push_back(c);
+  }
+  const std::vector<Candidate> top = Best(stage1, config.top_k);
+  WriteEffectiveness(dir, top, full);
+  SearchResult result;
+  result.pruned = PrunedPools(top, config);
+  std::ofstream(dir / "pruned_space.json") << nlohmann::json{{"normal", result.pruned.normal},
+                                                              {"attention", result.pruned.attention},
+                                                              {"reduction", result.pruned.reduction}}.dump(2) << "\n";
+  const int second = config.second_iterations < 0 ? config.iterations / 2 : config.second_iterations;
+  if (second > 0) RunStage(config, 2, second, result.pruned, dir);
+  for (const auto& [key, c] : ReadCandidates(dir)) result.candidates.push_back(c);
+  WriteLog(dir, result.candidates);
+
+  // The best distinct structures, retrained in full.
+  std::vector<Candidate> finalists;
+  std::set<std::string> seen;
+  for (const auto& c : Best(result.candidates, static_cast<int>(result.candidates.size()))) {
+    if (static_cast<int>(finalists.size()) >= config.final_top) break;
+    if (seen.insert(c.genome).second) finalists.push_back(c);
+  }
+  for (auto& f : finalists) {
+    const fs::path run = dir / "final" / ([&] {
+      std::string g = f.genome;
+      std::replace(g.begin(), g.end(), ',', '_');
+      return g;
+    })();
+    TrainConfig train;
+    train.arch.arch = f.genome;
+    train.data = config.data;
+    train.split = config.split;
+    train.epochs = config.final_epochs;
+    train.batch = config.batch;
+    train.lr = config.lr;
+    train.seed = f.seed;
+    train.out_dir = run.string();
+    train.resume = true;
+    train.progress = config.progress;
+    const TrainResult r = Train(train);
+    Candidate full_run = f;
+    full_run.accuracy = r.best_val.accuracy;
+    full_run.latency_ms = r.best_val.fps > 0 ? 1000.0 / r.best_val.fps : f.latency_ms;
+    result.final.push_back(full_run);
+  }
+  std::stable_sort(result.final.begin(), result.final.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.accuracy > b.accuracy; });
+  {
+    std::ofstream md(dir / "final.md"), csv(dir / "final.csv");
+    md << "The best " << result.final.size() << " structures retrained for " << config.final_epochs
+       << " epochs on the full training split (paper table 3).\n\n"
+          "| genome | proxy accuracy | accuracy | parameters | frames/s |\n|---|---|---|---|---|\n";
+    csv << "genome,proxy_accuracy,accuracy,params,fps\n";
+    for (const auto& f : result.final) {
+      char line[256];
+      std::snprintf(line, sizeof(line), "| %s | %.3f | %.3f | %lld | %.1f |\n", f.genome.c_str(),
+                    f.score, f.accuracy,
+                    static_cast<long long>(f.params), f.latency_ms > 0 ? 1000.0 / f.latency_ms : 0.0);
+      md << line;
+      csv << '"' << f.genome << "\"," << f.score << "," << f.accuracy << "," << f.params << ","
+          << (f.latency_ms > 0 ? 1000.0 / f.latency_ms : 0.0) << "\n";
+    }
+  }
+  PlotSeries s1{"stage 1"}, s2{"stage 2 (pruned)"}, fin{"retrained"};
+  s1.points = s2.points = fin.points = true;
+  s2.rgb[0] = 255; s2.rgb[1] = 127; s2.rgb[2] = 14;
+  fin.rgb[0] = 214; fin.rgb[1] = 39; fin.rgb[2] = 40;
+  for (const auto& c : result.candidates) {
+    auto& s = c.stage == 1 ? s1 : s2;
+    s.x.push_back(c.params / 1e6);
+    s.y.push_back(c.accuracy);
+  }
+  for (const auto& f : result.final) {
+    fin.x.push_back(f.params / 1e6);
+    fin.y.push_back(f.accuracy);
+  }
+  PlotConfig plot;
+  plot.title = "search: validation accuracy against parameters";
+  plot.x_label = "parameters [M]";
+  plot.y_label = "accuracy";
+  WritePlot((dir / "accuracy_vs_params.png").string(), {s1, s2, fin}, plot);
+  return result;
+}
+
+}  // namespace nasgrasp
