@@ -13,7 +13,7 @@ namespace nasgrasp::app {
 namespace {
 
 struct TrainFlags {
-  std::string arch = kModelTwo, input, rsc = "full", split = "image:5:0", out, milestones, crop = "center";
+  std::string arch = kModelTwo, input, rsc = "full", split = "image:5:0", out, milestones, crop = "center", init;
   std::vector<std::string> data;
   int epochs = 10, batch = 16, max_steps = 0, crop_size = 224, threads = 0;
   double lr = 1e-3, gamma = 0.1, fraction = 1.0;
@@ -41,6 +41,7 @@ void Run(const TrainFlags& f) {
   config.max_steps = f.max_steps;
   config.example.crop_size = f.crop_size;
   config.eval.crop = f.crop;
+  config.init_model = f.init;
   if (!f.milestones.empty()) {
     for (double m : ParseNumberList("--milestones", f.milestones, kAnyCount, "E1,E2,... (epochs)")) {
       config.milestones.push_back(static_cast<int>(m));
@@ -75,6 +76,7 @@ void RegisterTrainCommand(CLI::App* app) {
   cmd->add_option("--eval-crop", f->crop, "Validation crop: center or gt")->capture_default_str();
   cmd->add_option("--max-steps", f->max_steps, "Stop after this many steps (smoke runs)")->capture_default_str();
   cmd->add_option("--threads", f->threads, "LibTorch threads (0 = default)");
+  cmd->add_option("--init", f->init, "Start from this model file's weights (fine-tuning)");
   cmd->add_option("--out", f->out, "Run folder")->required();
   cmd->add_flag("--resume", f->resume, "Continue from the run folder's checkpoint");
   cmd->callback([f] { Run(*f); });

@@ -64,7 +64,8 @@ nlohmann::json ConfigJson(const TrainConfig& c) {
                        {"zoom", {c.example.augment.min_zoom, c.example.augment.max_zoom}},
                        {"shift_fraction", c.example.augment.max_shift_fraction}}},
           {"eval_crop", c.eval.crop},
-          {"val_limit", c.val_limit}};
+          {"val_limit", c.val_limit},
+          {"init_model", c.init_model}};
 }
 
 void WriteFileAtomically(const fs::path& path, const std::string& text) {
@@ -167,6 +168,15 @@ TrainResult Train(const TrainConfig& config) {
   result.val_samples = static_cast<int>(val_samples.size());
   torch::manual_seed(config.seed);
   auto network = BuildNetwork(config.arch);
+  if (!config.init_model.empty()) {
+    // Fine-tuning: the weights of a trained model of the same architecture.
+    auto init = LoadModel(config.init_model, config.arch);
+    torch::NoGradGuard no_grad;
+    const auto from = init->named_parameters(), to = network->named_parameters();
+    for (const auto& item : from) to[item.key()].copy_(item.value());
+    const auto from_buffers = init->named_buffers(), to_buffers = network->named_buffers();
+    for (const auto& item : from_buffers) to_buffers[item.key()].copy_(item.value());
+  }
   torch::optim::Adam optimizer(network->parameters(), torch::optim::AdamOptions(config.lr));
 
   fs::path dir;

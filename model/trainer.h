@@ -29,6 +29,7 @@ struct TrainConfig {
   std::string out_dir;            ///< empty: no run folder (search candidates)
   bool resume = false;
   int max_steps = 0;              ///< stop after this many optimiser steps (0 = all): smoke runs
+  std::string init_model;         ///< start from this model file's weights (same architecture)
   int val_limit = 0;              ///< validate on the first this many of the split (0 = all)
   ExampleConfig example;          ///< augment.enabled is set for training views
   EvalConfig eval;
