@@ -20,6 +20,7 @@ add_library(nasgrasp_model
   statistics.cc
   trainer.cc
   training_example.cc
+  worker_processes.cc
 )
 target_include_directories(nasgrasp_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nasgrasp_model PUBLIC ${TORCH_LIBRARIES} ${OpenCV_LIBS} PRIVATE nlohmann_json::nlohmann_json)

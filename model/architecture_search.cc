@@ -1,7 +1,5 @@
 #include "model/architecture_search.h"
 
-#include <sys/wait.h>
-#include <unistd.h>
 #include <torch/torch.h>
 
 #include <algorithm>
@@ -12,13 +10,13 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
-#include <thread>
 
 #include "model/attention.h"
 #include "model/evaluation.h"
 #include "model/grasp_network.h"
 #include "model/line_plot.h"
 #include "model/trainer.h"
+#include "model/worker_processes.h"
 
 namespace nasgrasp {
 namespace fs = std::filesystem;
@@ -131,13 +129,6 @@ Candidate Evaluate(const SearchConfig& config, int stage, int index, const CellP
   return c;
 }
 
-std::string Duration(double seconds) {
-  char text[32];
-  const int s = static_cast<int>(seconds);
-  std::snprintf(text, sizeof(text), s >= 3600 ? "%dh%02dm" : "%dm%02ds", s >= 3600 ? s / 3600 : s / 60,
-                s >= 3600 ? s / 60 % 60 : s % 60);
-  return text;
-}
 
 // Runs the candidates of one stage that are not in `done`, over worker processes.
 void RunStage(const SearchConfig& config, int stage, int count, const CellPools& pools, const fs::path& dir) {
@@ -149,46 +140,20 @@ void RunStage(const SearchConfig& config, int stage, int count, const CellPools&
   if (todo.empty()) return;
   fs::create_directories(dir / "parts");
   const int workers = std::max(1, std::min<int>(config.workers, static_cast<int>(todo.size())));
-  std::vector<pid_t> children;
-  for (int k = 0; k < workers; ++k) {
-    const pid_t pid = fork();
-    if (pid < 0) throw std::runtime_error("fork failed");
-    if (pid == 0) {
-      try {
-        torch::set_num_threads(1);  // deterministic and independent of the worker count
-        const fs::path part = dir / "parts" / ("stage" + std::to_string(stage) + "_w" + std::to_string(k) + ".jsonl");
-        FILE* file = std::fopen(part.c_str(), "a");
-        if (file == nullptr) throw std::runtime_error(part.string() + ": cannot open");
-        for (std::size_t i = k; i < todo.size(); i += workers) {
-          const std::string line = CandidateJson(Evaluate(config, stage, todo[i], pools)).dump() + "\n";
-          std::fputs(line.c_str(), file);
-          std::fflush(file);
-          fsync(fileno(file));
-        }
-        std::fclose(file);
-        _exit(0);
-      } catch (const std::exception& e) {
-        std::fprintf(stderr, "\nsearch worker %d: %s\n", k, e.what());
-        _exit(1);
-      }
+  auto work = [&](int k) {
+    torch::set_num_threads(1);  // deterministic and independent of the worker count
+    const fs::path part = dir / "parts" / ("stage" + std::to_string(stage) + "_w" + std::to_string(k) + ".jsonl");
+    FILE* file = std::fopen(part.c_str(), "a");
+    if (file == nullptr) throw std::runtime_error(part.string() + ": cannot open");
+    for (std::size_t i = k; i < todo.size(); i += workers) {
+      AppendDurably(file, CandidateJson(Evaluate(config, stage, todo[i], pools)).dump() + "\n");
     }
-    children.push_back(pid);
-  }
+    std::fclose(file);
+  };
   const auto t0 = std::chrono::steady_clock::now();
-  int running = workers;
-  bool failed = false;
   const int before = count - static_cast<int>(todo.size());
-  while (running > 0) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(1000));
-    for (auto& pid : children) {
-      int status = 0;
-      if (pid > 0 && waitpid(pid, &status, WNOHANG) == pid) {
-        failed = failed || !WIFEXITED(status) || WEXITSTATUS(status) != 0;
-        pid = 0;
-        --running;
-      }
-    }
-    if (!config.progress) continue;
+  auto poll = [&] {
+    if (!config.progress) return;
     int now = 0;
     double best = 0.0;
     std::string best_genome;
@@ -203,8 +168,9 @@ void RunStage(const SearchConfig& config, int stage, int count, const CellPools&
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double rate = (now - before) / std::max(1e-9, elapsed);
     std::fprintf(stderr, "\rstage %d: candidates %d/%d  best %.3f (%s)  left %s   ", stage, now, count, best,
-                 best_genome.c_str(), rate > 0 ? Duration((count - now) / rate).c_str() : "?");
-  }
+                 best_genome.c_str(), rate > 0 ? FormatDuration((count - now) / rate).c_str() : "?");
+  };
+  const bool failed = !RunInWorkerProcesses(workers, work, poll);
   if (config.progress) std::fprintf(stderr, "\n");
   if (failed) throw std::runtime_error("a search worker failed (see above); rerun with --resume");
 }

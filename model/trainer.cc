@@ -15,6 +15,7 @@
 
 #include "model/line_plot.h"
 #include "model/model_file.h"
+#include "model/worker_processes.h"
 
 namespace nasgrasp {
 namespace fs = std::filesystem;
@@ -39,13 +40,6 @@ GraspSample PreCrop(const GraspSample& s, int side) {
   return out;
 }
 
-std::string Duration(double seconds) {
-  char text[32];
-  const int s = static_cast<int>(seconds);
-  if (s >= 3600) std::snprintf(text, sizeof(text), "%dh%02dm", s / 3600, s / 60 % 60);
-  else std::snprintf(text, sizeof(text), "%dm%02ds", s / 60, s % 60);
-  return text;
-}
 
 nlohmann::json ConfigJson(const TrainConfig& c) {
   return {{"arch", c.arch.Serialize()},
@@ -257,7 +251,7 @@ TrainResult Train(const TrainConfig& config) {
         const int left = (config.epochs - epoch) * steps_per_epoch + (steps_per_epoch - b - 1);
         std::fprintf(stderr, "\repoch %d/%d  step %d/%d  loss %.4f  %.2f steps/s  left %s   ", epoch,
                      config.epochs, b + 1, steps_per_epoch, loss_sum / batches, rate,
-                     Duration(left / std::max(rate, 1e-9)).c_str());
+                     FormatDuration(left / std::max(rate, 1e-9)).c_str());
       }
       if (config.max_steps > 0 && total_steps >= config.max_steps) break;
     }

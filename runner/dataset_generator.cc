@@ -1,8 +1,5 @@
 #include "runner/dataset_generator.h"
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -14,10 +11,10 @@
 #include <nlohmann/json.hpp>
 #include <random>
 #include <stdexcept>
-#include <thread>
 
 #include "model/antipodal_detector.h"
 #include "model/grasp_dataset.h"
+#include "model/worker_processes.h"
 #include "objects/catalogue.h"
 #include "runner/seeding.h"
 
@@ -92,13 +89,6 @@ void WriteText(const fs::path& path, const std::string& text) {
   fs::rename(tmp, path);
 }
 
-std::string Duration(double seconds) {
-  char text[32];
-  const int s = static_cast<int>(seconds);
-  std::snprintf(text, sizeof(text), s >= 3600 ? "%dh%02dm" : "%dm%02ds", s >= 3600 ? s / 3600 : s / 60,
-                s >= 3600 ? s / 60 % 60 : s % 60);
-  return text;
-}
 
 }  // namespace
 
@@ -259,42 +249,15 @@ int GenerateDataset(const DatasetGeneratorConfig& config, int jobs) {
     Renderer renderer(CameraIntrinsics{});
     for (int i = worker; i < config.scenes; i += jobs) GenerateScene(config, i, &renderer);
   };
-  std::vector<pid_t> children;
-  for (int k = 0; k < jobs; ++k) {
-    const pid_t pid = fork();
-    if (pid < 0) throw std::runtime_error("fork failed");
-    if (pid == 0) {
-      try {
-        work(k);
-        std::fflush(nullptr);
-        _exit(0);
-      } catch (const std::exception& e) {
-        std::fprintf(stderr, "\ndataset worker %d: %s\n", k, e.what());
-        _exit(1);
-      }
-    }
-    children.push_back(pid);
-  }
   const auto t0 = std::chrono::steady_clock::now();
-  int running = jobs;
-  bool failed = false;
-  while (running > 0) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(1000));
-    for (auto& pid : children) {
-      if (pid <= 0) continue;
-      int status = 0;
-      if (waitpid(pid, &status, WNOHANG) == pid) {
-        failed = failed || !WIFEXITED(status) || WEXITSTATUS(status) != 0;
-        pid = 0;
-        --running;
-      }
-    }
+  auto poll = [&] {
     const int done = done_count();
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double rate = (done - already) / std::max(1e-9, elapsed);
     std::fprintf(stderr, "\rscenes %d/%d  %.2f scenes/s  left %s   ", done, config.scenes, rate,
-                 rate > 0 ? Duration((config.scenes - done) / rate).c_str() : "?");
-  }
+                 rate > 0 ? FormatDuration((config.scenes - done) / rate).c_str() : "?");
+  };
+  const bool failed = !RunInWorkerProcesses(jobs, work, poll);
   std::fprintf(stderr, "\n");
   if (failed) throw std::runtime_error("a dataset worker failed (see above); rerun to resume");
   return done_count();

@@ -1,7 +1,5 @@
 #include "runner/experiment_run.h"
 
-#include <sys/wait.h>
-#include <unistd.h>
 #include <torch/torch.h>
 
 #include <chrono>
@@ -10,8 +8,8 @@
 #include <fstream>
 #include <map>
 #include <sstream>
-#include <thread>
 
+#include "model/worker_processes.h"
 #include "runner/report.h"
 
 namespace nasgrasp {
@@ -53,13 +51,6 @@ void WriteTrialsCsv(const fs::path& dir, const std::vector<TrialRecord>& records
   fs::rename(tmp, dir / "trials.csv");
 }
 
-std::string Duration(double seconds) {
-  char text[32];
-  const int s = static_cast<int>(seconds);
-  std::snprintf(text, sizeof(text), s >= 3600 ? "%dh%02dm" : "%dm%02ds", s >= 3600 ? s / 3600 : s / 60,
-                s >= 3600 ? s / 60 % 60 : s % 60);
-  return text;
-}
 
 void AppendLog(const fs::path& dir, const std::string& line) {
   std::ofstream(dir / "log.txt", std::ios::app) << line << "\n";
@@ -116,49 +107,23 @@ std::vector<TrialRecord> RunExperiment(const Experiment& experiment, const RunOp
   if (experiment.outputs.strips != "none") fs::create_directories(strips);
 
   const int jobs = std::max(1, std::min<int>(options.jobs, static_cast<int>(todo.size())));
-  std::vector<pid_t> children;
-  for (int k = 0; k < jobs && !todo.empty(); ++k) {
-    const pid_t pid = fork();
-    if (pid < 0) throw std::runtime_error("fork failed");
-    if (pid == 0) {
-      try {
-        if (jobs > 1) torch::set_num_threads(1);  // one core per worker
-        TrialWorker worker(experiment);
-        char name[64];
-        std::snprintf(name, sizeof(name), "s%d_w%d.csv", options.shard, k);
-        FILE* part = std::fopen((dir / "parts" / name).c_str(), "a");
-        if (part == nullptr) throw std::runtime_error((dir / "parts" / name).string() + ": cannot open");
-        for (std::size_t i = k; i < todo.size(); i += jobs) {
-          const TrialRecord r = worker.Run(todo[i], experiment.outputs.strips == "none" ? "" : strips.string());
-          const std::string row = TrialCsvRow(r) + "\n";
-          std::fputs(row.c_str(), part);
-          std::fflush(part);
-          fsync(fileno(part));
-        }
-        std::fclose(part);
-        _exit(0);
-      } catch (const std::exception& e) {
-        std::fprintf(stderr, "\nworker %d: %s\n", k, e.what());
-        _exit(1);
-      }
+  auto work = [&](int k) {
+    if (jobs > 1) torch::set_num_threads(1);  // one core per worker
+    TrialWorker worker(experiment);
+    char name[64];
+    std::snprintf(name, sizeof(name), "s%d_w%d.csv", options.shard, k);
+    FILE* part = std::fopen((dir / "parts" / name).c_str(), "a");
+    if (part == nullptr) throw std::runtime_error((dir / "parts" / name).string() + ": cannot open");
+    for (std::size_t i = k; i < todo.size(); i += jobs) {
+      const TrialRecord r = worker.Run(todo[i], experiment.outputs.strips == "none" ? "" : strips.string());
+      AppendDurably(part, TrialCsvRow(r) + "\n");
     }
-    children.push_back(pid);
-  }
+    std::fclose(part);
+  };
   const auto t0 = std::chrono::steady_clock::now();
-  int running = static_cast<int>(children.size());
-  bool failed = false;
   const int already = shard_total - static_cast<int>(todo.size());
-  while (running > 0) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));
-    for (auto& pid : children) {
-      int status = 0;
-      if (pid > 0 && waitpid(pid, &status, WNOHANG) == pid) {
-        failed = failed || !WIFEXITED(status) || WEXITSTATUS(status) != 0;
-        pid = 0;
-        --running;
-      }
-    }
-    if (!options.progress) continue;
+  auto poll = [&] {
+    if (!options.progress) return;
     const auto rows = ReadRunTrials(dir.string());
     int successes = 0;
     for (const auto& r : rows) successes += r.success;
@@ -167,8 +132,9 @@ std::vector<TrialRecord> RunExperiment(const Experiment& experiment, const RunOp
     const double rate = (now_done - already) / std::max(1e-9, elapsed);
     std::fprintf(stderr, "\rtrials %d/%d  success %.1f%%  %.2f trials/s  left %s   ", now_done, shard_total,
                  now_done > 0 ? 100.0 * successes / now_done : 0.0, rate,
-                 rate > 0 ? Duration((shard_total - now_done) / rate).c_str() : "?");
-  }
+                 rate > 0 ? FormatDuration((shard_total - now_done) / rate).c_str() : "?");
+  };
+  const bool failed = !todo.empty() && !RunInWorkerProcesses(jobs, work, poll, 500);
   if (options.progress) std::fprintf(stderr, "\n");
   const std::vector<TrialRecord> records = ReadRunTrials(dir.string());
   WriteTrialsCsv(dir, records);

@@ -15,7 +15,7 @@ PACKAGES=(
   # the network, with a fast BLAS and an allocator that keeps its pages
   libtorch-dev libopenblas0-openmp libjemalloc2
   # tests and benchmarks
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev bc
   # optional: MPI for distributed search and trials
   libopenmpi-dev openmpi-bin
 )
