@@ -1,5 +1,6 @@
 add_executable(nasgrasp
   main.cc
+  mpi_ranks.cc
   arg_parsing.cc
   dataset_command.cc
   detect_command.cc
@@ -20,5 +21,11 @@ target_link_libraries(nasgrasp PRIVATE nasgrasp_runner CLI11::CLI11 nlohmann_jso
 # glibc's allocator returning the large activation buffers to the OS (page faults).
 find_library(JEMALLOC_LIBRARY NAMES jemalloc libjemalloc.so.2 REQUIRED)
 target_link_libraries(nasgrasp PRIVATE ${JEMALLOC_LIBRARY})
+# MPI is optional: with it, `mpirun -np K nasgrasp run ...` shares the trials over the ranks.
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND)
+  target_link_libraries(nasgrasp PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(nasgrasp PRIVATE NASGRASP_WITH_MPI=1)
+endif()
 target_compile_options(nasgrasp PRIVATE -Wall -Wextra)
 set_target_properties(nasgrasp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/mpi_ranks.h"
 #include "sim/memory_tuning.h"
 
 // Read by jemalloc (linked into the binary) at start-up: never return freed pages to the OS.
@@ -14,6 +15,7 @@ const char* malloc_conf = "dirty_decay_ms:-1,muzzy_decay_ms:-1";
 
 int main(int argc, char** argv) {
   nasgrasp::KeepFreedMemory();
+  nasgrasp::app::StartMpi(&argc, &argv);
   CLI::App app{"nasgrasp: NAS grasp detection and simulated UR5 grasp trials"};
   app.require_subcommand(1);
   nasgrasp::app::RegisterInfoCommand(&app);
@@ -27,13 +29,17 @@ int main(int argc, char** argv) {
   nasgrasp::app::RegisterEvalCommand(&app);
   nasgrasp::app::RegisterRunCommand(&app);
   nasgrasp::app::RegisterSearchCommand(&app);
+  int code = 0;
   try {
     app.parse(argc, argv);
+    code = nasgrasp::app::ExitCode();
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    code = app.exit(e);
   } catch (const std::exception& e) {
     std::cerr << "nasgrasp: error: " << e.what() << "\n";
-    return 2;
+    code = 2;
+    nasgrasp::app::AbortMpi(code);
   }
-  return nasgrasp::app::ExitCode();
+  nasgrasp::app::StopMpi();
+  return code;
 }

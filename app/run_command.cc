@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/mpi_ranks.h"
 #include "runner/experiment_run.h"
 #include "runner/report.h"
 
@@ -48,6 +49,24 @@ void Run(const RunFlags& f) {
     } catch (const std::exception&) {
       throw std::invalid_argument("--shard: expected I/N (e.g. 0/4), got '" + f.shard + "'");
     }
+  }
+  const MpiRanks& mpi = CurrentMpiRanks();
+  if (mpi.active()) {
+    // Each rank runs its share as a shard in its own folder; rank 0 merges them.
+    if (!f.shard.empty()) throw std::invalid_argument("--shard cannot be combined with mpirun");
+    const std::string top = options.out_dir;
+    options.shard = mpi.rank;
+    options.shards = mpi.size;
+    options.out_dir = top + "/ranks/rank" + std::to_string(mpi.rank);
+    options.progress = mpi.rank == 0;
+    RunExperiment(experiment, options);
+    MpiBarrier();
+    if (mpi.rank != 0) return;
+    std::vector<std::string> dirs;
+    for (int r = 0; r < mpi.size; ++r) dirs.push_back(top + "/ranks/rank" + std::to_string(r));
+    MergeRuns(dirs, top);
+    PrintSummary(top);
+    return;
   }
   RunExperiment(experiment, options);
   PrintSummary(options.out_dir);

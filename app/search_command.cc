@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/mpi_ranks.h"
 #include "model/architecture_search.h"
 
 namespace nasgrasp::app {
@@ -41,7 +42,14 @@ void RegisterSearchCommand(CLI::App* app) {
   cmd->add_flag("--resume", c.resume, "Continue a killed search");
   cmd->callback([f] {
     f->config.split = SplitSpec::Parse(f->split);
+    const MpiRanks& mpi = CurrentMpiRanks();
+    if (mpi.active()) {
+      f->config.rank = mpi.rank;
+      f->config.ranks = mpi.size;
+      f->config.barrier = MpiBarrier;
+    }
     const SearchResult r = RunSearch(f->config);
+    if (mpi.rank != 0) return;
     std::cout << r.candidates.size() << " candidates; pruned space: normal";
     for (const auto& x : r.pruned.normal) std::cout << " " << x;
     std::cout << ", attention";

@@ -137,6 +137,22 @@ void RunStage(const SearchConfig& config, int stage, int count, const CellPools&
   for (int i = 0; i < count; ++i) {
     if (!done.count({stage, i})) todo.push_back(i);
   }
+  if (config.ranks > 1) {
+    // This rank's share, in this process; the ranks meet at the barrier.
+    torch::set_num_threads(1);
+    fs::create_directories(dir / "parts");
+    const fs::path part = dir / "parts" / ("stage" + std::to_string(stage) + "_r" + std::to_string(config.rank) + ".jsonl");
+    FILE* file = std::fopen(part.c_str(), "a");
+    if (file == nullptr) throw std::runtime_error(part.string() + ": cannot open");
+    for (int i : todo) {
+      if (i % config.ranks != config.rank) continue;
+      AppendDurably(file, CandidateJson(Evaluate(config, stage, i, pools)).dump() + "\n");
+      if (config.progress && config.rank == 0) std::fprintf(stderr, "\rstage %d: rank 0 finished candidate %d   ", stage, i);
+    }
+    std::fclose(file);
+    if (config.barrier) config.barrier();
+    return;
+  }
   if (todo.empty()) return;
   fs::create_directories(dir / "parts");
   const int workers = std::max(1, std::min<int>(config.workers, static_cast<int>(todo.size())));
@@ -288,6 +304,7 @@ SearchResult RunSearch(const SearchConfig& config) {
                                 {"seed", config.seed}, {"top_k", config.top_k}, {"latency_weight", config.latency_weight},
                                 {"param_weight", config.param_weight}};
   const fs::path settings_path = dir / "search_config.json";
+  if (config.ranks > 1 && config.barrier) config.barrier();  // every rank checks the folder as it was
   if (!ReadCandidates(dir).empty()) {
     if (!config.resume) throw std::runtime_error(dir.string() + " holds a search: use --resume or another --out");
     std::ifstream file(settings_path);
@@ -295,7 +312,8 @@ SearchResult RunSearch(const SearchConfig& config) {
     if (file) file >> old;
     if (old != settings) throw std::runtime_error(settings_path.string() + ": the folder holds a search with other settings");
   }
-  std::ofstream(settings_path) << settings.dump(2) << "\n";
+  if (config.ranks > 1 && config.barrier) config.barrier();
+  if (config.rank == 0) std::ofstream(settings_path) << settings.dump(2) << "\n";
 
   const CellPools full = CellPools::Full();
   RunStage(config, 1, config.iterations, full, dir);
@@ -304,13 +322,17 @@ SearchResult RunSearch(const SearchConfig& config) {
     if (key.first == 1) stage1.push_back(c);
   }
   const std::vector<Candidate> top = Best(stage1, config.top_k);
-  WriteEffectiveness(dir, top, full);
   SearchResult result;
   result.pruned = PrunedPools(top, config);
+  const int second = config.second_iterations < 0 ? config.iterations / 2 : config.second_iterations;
+  if (config.rank != 0) {  // other ranks only help with the candidates
+    if (second > 0) RunStage(config, 2, second, result.pruned, dir);
+    return result;
+  }
+  WriteEffectiveness(dir, top, full);
   std::ofstream(dir / "pruned_space.json") << nlohmann::json{{"normal", result.pruned.normal},
                                                               {"attention", result.pruned.attention},
                                                               {"reduction", result.pruned.reduction}}.dump(2) << "\n";
-  const int second = config.second_iterations < 0 ? config.iterations / 2 : config.second_iterations;
   if (second > 0) RunStage(config, 2, second, result.pruned, dir);
   for (const auto& [key, c] : ReadCandidates(dir)) result.candidates.push_back(c);
   WriteLog(dir, result.candidates);

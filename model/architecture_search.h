@@ -9,6 +9,7 @@
 // whatever the number of worker processes.
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <random>
 #include <string>
@@ -47,6 +48,11 @@ struct SearchConfig {
   double latency_weight = 0.0;    ///< score = accuracy - weight x latency [ms] - param weight x params [M]
   double param_weight = 0.0;
   bool progress = true;
+  /// Several cooperating processes (MPI ranks, each a worker): rank r evaluates the candidates
+  /// with index % ranks == r; `barrier` waits for all ranks; only rank 0 writes the tables and
+  /// retrains the finalists. With ranks > 1, `workers` is ignored.
+  int rank = 0, ranks = 1;
+  std::function<void()> barrier;
 };
 
 struct Candidate {

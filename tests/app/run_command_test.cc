@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "tests/support/test_support.h"
@@ -59,6 +60,39 @@ TEST(RunCommandTest, RunThenCheckAgainstBaselines) {
   const auto again = RunNasgrasp("run " + (dir / "exp.yaml").string() + " --out " + (dir / "out").string());
   EXPECT_NE(again.exit_code, 0);
   EXPECT_THAT(again.text, HasSubstr("--resume"));
+}
+
+TEST(RunCommandTest, MpiRanksGiveTheSameRowsAsOneProcess) {
+  if (std::system("command -v mpirun > /dev/null 2>&1") != 0) GTEST_SKIP() << "no mpirun";
+  const fs::path dir = fs::temp_directory_path() / "nasgrasp_cli_mpi";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "exp.yaml") << "name: mpi\nseed: 9\ndetector: {baseline: antipodal}\n"
+                                     "objects:\n  - {name: box, poses: random, count: 3}\n"
+                                     "outputs: {strips: none}\n";
+  ASSERT_EQ(RunNasgrasp("run " + (dir / "exp.yaml").string() + " --out " + (dir / "one").string()).exit_code, 0);
+  const std::string mpirun = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 " +
+                             std::string(NASGRASP_BINARY_DIR) + "/nasgrasp run " + (dir / "exp.yaml").string() +
+                             " --out " + (dir / "two").string() + " > " + (dir / "mpi.log").string() + " 2>&1";
+  ASSERT_EQ(std::system(mpirun.c_str()), 0);
+  auto rows = [](const fs::path& csv) {
+    std::ifstream file(csv);
+    std::vector<std::string> out;
+    std::string line;
+    while (std::getline(file, line)) {
+      // Drop the two wall-time columns (22 and 23 of 24).
+      std::vector<std::string> f;
+      std::stringstream in(line);
+      std::string x;
+      while (std::getline(in, x, ',')) f.push_back(x);
+      if (f.size() >= 24) f.erase(f.begin() + 21, f.begin() + 23);
+      std::string joined;
+      for (const auto& y : f) joined += y + ",";
+      out.push_back(joined);
+    }
+    return out;
+  };
+  EXPECT_EQ(rows(dir / "one" / "trials.csv"), rows(dir / "two" / "trials.csv"));
 }
 
 TEST(RunCommandTest, BadExperimentIsRejectedBeforeAnyTrial) {
