@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -24,7 +25,14 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using nasgrasp::testing::ErrorOf;
 
-const fs::path kData = fs::path(NASGRASP_SOURCE_ROOT) / ".." / "shared" / "data";
+// The real samples: $NASGRASP_SHARED_DATA, else ../shared/data beside the checkout, else the
+// workplace's /work/shared/data.
+fs::path SamplesRoot() {
+  if (const char* env = std::getenv("NASGRASP_SHARED_DATA")) return env;
+  const fs::path beside = fs::path(NASGRASP_SOURCE_ROOT) / ".." / "shared" / "data";
+  return fs::exists(beside) ? beside : fs::path("/work/shared/data");
+}
+const fs::path kData = SamplesRoot();
 
 #define REQUIRE_SAMPLES(sub)                                              \
   if (!fs::exists(kData / sub)) GTEST_SKIP() << "no samples in " << (kData / sub)
