@@ -50,7 +50,7 @@ class TrialWorker {
   explicit TrialWorker(const Experiment& experiment);
   ~TrialWorker();
   /// Never throws for a failure inside the physics or the detector: those become the record's
-  /// reason. `strip_path`: where to write the trial's image strip ("" = none); written when the
+  /// reason. `strip_dir`: the folder for the trial's image strip ("" = none); written when the
   /// experiment's outputs ask for it.
   TrialRecord Run(const TrialSpec& spec, const std::string& strip_dir);
 
