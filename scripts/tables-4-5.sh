@@ -18,13 +18,13 @@ row() {  # label, then train flags
   for seed in $(seq 0 $((SEEDS - 1))); do
     local dir="$OUT/$(echo "$label" | tr ' ,/' '___')_s$seed"
     "$BIN" train --data "sim:$DATA" --epochs "$EPOCHS" --fraction "$FRACTION" --seed "$seed" \
-      --split image:5:0 --out "$dir" --resume "$@" >/dev/null
+      --split image:5:0 --out "$dir" --resume "$@" > "$dir.log" 2>&1
     models="$models${models:+,}$dir/model.pt"
   done
   local json mean std
   json=$("$BIN" eval --model "$models" --data "sim:$DATA" --split image:5:0 --crop center --json)
-  mean=$(echo "$json" | sed -n 's/^  "mean": \(.*\),$/\1/p')
-  std=$(echo "$json" | sed -n 's/^  "std": \(.*\),$/\1/p')
+  mean=$(echo "$json" | sed -n 's/^  "mean": \([^,]*\),*$/\1/p')
+  std=$(echo "$json" | sed -n 's/^  "std": \([^,]*\),*$/\1/p')
   printf '| %s | %.1f +- %.1f |\n' "$label" "$(echo "$mean * 100" | bc -l)" "$(echo "$std * 100" | bc -l)"
 }
 {
