@@ -101,6 +101,18 @@ double LatencyMs(const std::string& genome) {
   return times[1];
 }
 
+// What the proxy and the final retraining of a candidate share.
+TrainConfig CandidateTraining(const SearchConfig& config, const std::string& genome, std::uint64_t seed) {
+  TrainConfig train;
+  train.arch.arch = genome;
+  train.data = config.data;
+  train.split = config.split;
+  train.batch = config.batch;
+  train.lr = config.lr;
+  train.seed = seed;
+  return train;
+}
+
 Candidate Evaluate(const SearchConfig& config, int stage, int index, const CellPools& pools) {
   Candidate c;
   c.stage = stage;
@@ -109,15 +121,9 @@ Candidate Evaluate(const SearchConfig& config, int stage, int index, const CellP
   std::mt19937_64 rng(c.seed);
   c.genome = SampleGenome(pools, &rng);
   const auto t0 = std::chrono::steady_clock::now();
-  TrainConfig train;
-  train.arch.arch = c.genome;
-  train.data = config.data;
-  train.split = config.split;
+  TrainConfig train = CandidateTraining(config, c.genome, c.seed);
   train.train_fraction = config.proxy_fraction;
   train.epochs = config.proxy_epochs;
-  train.batch = config.batch;
-  train.lr = config.lr;
-  train.seed = c.seed;
   train.progress = false;
   train.val_limit = config.val_limit;
   const TrainResult r = Train(train);
@@ -350,14 +356,8 @@ SearchResult RunSearch(const SearchConfig& config) {
       std::replace(g.begin(), g.end(), ',', '_');
       return g;
     })();
-    TrainConfig train;
-    train.arch.arch = f.genome;
-    train.data = config.data;
-    train.split = config.split;
+    TrainConfig train = CandidateTraining(config, f.genome, f.seed);
     train.epochs = config.final_epochs;
-    train.batch = config.batch;
-    train.lr = config.lr;
-    train.seed = f.seed;
     train.out_dir = run.string();
     train.resume = true;
     train.progress = config.progress;

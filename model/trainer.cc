@@ -207,6 +207,10 @@ TrainResult Train(const TrainConfig& config) {
   ExampleConfig view = config.example;
   view.augment.enabled = true;
   const int n = config.example.network_size;
+  // Validation sees what training sees: the same crop and network size.
+  EvalConfig eval = config.eval;
+  eval.crop_size = config.example.crop_size;
+  eval.network_size = n;
   const int steps_per_epoch = static_cast<int>((train.size() + config.batch - 1) / config.batch);
   int total_steps = 0;
   const auto t_start = std::chrono::steady_clock::now();
@@ -259,9 +263,6 @@ TrainResult Train(const TrainConfig& config) {
     record.epoch = epoch;
     record.loss = loss_sum / std::max(1, batches);
     record.lr = lr;
-    EvalConfig eval = config.eval;
-    eval.crop_size = config.example.crop_size;
-    eval.network_size = n;
     const EvalResult val = Evaluate(*network, val_samples, eval);
     record.val_accuracy = val.accuracy;
     record.val_iou = val.mean_iou;
@@ -300,9 +301,6 @@ TrainResult Train(const TrainConfig& config) {
   if (!dir.empty()) {
     result.model_path = (dir / "model.pt").string();
     result.network = LoadModel(result.model_path);
-    EvalConfig eval = config.eval;
-    eval.crop_size = config.example.crop_size;
-    eval.network_size = n;
     result.best_val = Evaluate(*result.network, val_samples, eval);
   } else {
     result.network = network;
