@@ -122,7 +122,7 @@ void Run(const DetectFlags& flags) {
     post.top_k = flags.top_k;
     for (const auto& g : ExtractGrasps(ToFloatImage(maps.quality), ToFloatImage(maps.cos2),
                                        ToFloatImage(maps.sin2), ToFloatImage(maps.width), post)) {
-      grasps.push_back(CropToImage(g, crop, pre.network_size));
+      grasps.push_back(CropToImage(g, crop, network->spec.input_size));
     }
   }
 

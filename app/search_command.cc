@@ -28,6 +28,8 @@ void RegisterSearchCommand(CLI::App* app) {
   cmd->add_option("--proxy-fraction", c.proxy_fraction, "Fraction of the training data per candidate")
       ->capture_default_str();
   cmd->add_option("--proxy-epochs", c.proxy_epochs)->capture_default_str();
+  cmd->add_option("--proxy-size", c.proxy_size, "Network input side for the proxy: the 224 px region is resized to it")
+      ->capture_default_str();
   cmd->add_option("--val-limit", c.val_limit, "Validation images per candidate")->capture_default_str();
   cmd->add_option("--batch", c.batch)->capture_default_str();
   cmd->add_option("--lr", c.lr)->capture_default_str();
@@ -36,6 +38,8 @@ void RegisterSearchCommand(CLI::App* app) {
   cmd->add_option("--top-k", c.top_k, "Effectiveness among the best K")->capture_default_str();
   cmd->add_option("--final-top", c.final_top, "Structures retrained in full")->capture_default_str();
   cmd->add_option("--final-epochs", c.final_epochs)->capture_default_str();
+  cmd->add_option("--reference", c.reference, "A genome retrained with the finalists for comparison ('' = none)")
+      ->capture_default_str();
   cmd->add_option("--latency-weight", c.latency_weight, "Score penalty per ms of latency")->capture_default_str();
   cmd->add_option("--param-weight", c.param_weight, "Score penalty per million parameters")->capture_default_str();
   cmd->add_option("--out", c.out_dir, "Search folder")->required();
@@ -58,8 +62,9 @@ void RegisterSearchCommand(CLI::App* app) {
     for (const auto& x : r.pruned.reduction) std::cout << " " << x;
     std::cout << "\n";
     if (!r.final.empty()) {
-      std::cout << "best after full training: " << r.final.front().genome << " (accuracy " << r.final.front().accuracy
-                << ")\n";
+      const Candidate& best = r.final.front();
+      std::cout << "best after full training: " << best.genome << (best.stage == 0 ? " (the reference)" : "")
+                << " (accuracy " << best.accuracy << ")\n";
     }
     std::cout << "tables: " << f->config.out_dir << "/effectiveness.md, final.md; plot: accuracy_vs_params.png\n";
   });

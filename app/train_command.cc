@@ -15,9 +15,9 @@ namespace {
 struct TrainFlags {
   std::string arch = kModelTwo, input, rsc = "full", split = "image:5:0", out, milestones, crop = "center", init;
   std::vector<std::string> data;
-  int epochs = 10, batch = 16, max_steps = 0, crop_size = 224, threads = 0;
+  int epochs = 10, batch = 16, max_steps = 0, crop_size = 224, network_size = 224, threads = 0;
   double lr = 1e-3, gamma = 0.1, fraction = 1.0;
-  std::uint64_t seed = 0;
+  std::uint64_t seed = 0, split_seed = 0;
   bool resume = false;
 };
 
@@ -27,9 +27,10 @@ void Run(const TrainFlags& f) {
   config.arch.arch = f.arch;
   config.arch.input = f.input.empty() ? (f.arch == "ggcnn" ? "depth" : "rgbd") : f.input;
   config.arch.rsc = ParseRscVariant(f.rsc);
+  config.arch.input_size = f.network_size;
   config.data = f.data;
   config.split = SplitSpec::Parse(f.split);
-  config.split.seed = f.seed;
+  config.split.seed = f.split_seed;  // not the training seed: runs of several seeds share one split
   config.epochs = f.epochs;
   config.batch = f.batch;
   config.lr = f.lr;
@@ -71,8 +72,13 @@ void RegisterTrainCommand(CLI::App* app) {
   cmd->add_option("--milestones", f->milestones, "Epochs after which lr *= gamma (default 50%, 75%)");
   cmd->add_option("--gamma", f->gamma)->capture_default_str();
   cmd->add_option("--fraction", f->fraction, "Random fraction of the training split")->capture_default_str();
-  cmd->add_option("--seed", f->seed)->capture_default_str();
-  cmd->add_option("--crop-size", f->crop_size, "Image pixels the network sees")->capture_default_str();
+  cmd->add_option("--seed", f->seed, "Initial weights, data order, augmentation")->capture_default_str();
+  cmd->add_option("--split-seed", f->split_seed, "Which images fall in which fold (as eval's --seed)")
+      ->capture_default_str();
+  cmd->add_option("--crop-size", f->crop_size, "Side of the image region the network sees [px]")->capture_default_str();
+  cmd->add_option("--network-size", f->network_size,
+                  "Side of the network input the region is resized to [px] (kept in the model file)")
+      ->capture_default_str();
   cmd->add_option("--eval-crop", f->crop, "Validation crop: center or gt")->capture_default_str();
   cmd->add_option("--max-steps", f->max_steps, "Stop after this many steps (smoke runs)")->capture_default_str();
   cmd->add_option("--threads", f->threads, "LibTorch threads (0 = default)");

@@ -37,7 +37,8 @@ std::vector<std::string> Cells(const std::string& genome) { return ParseGenome(g
 
 nlohmann::json CandidateJson(const Candidate& c) {
   return {{"stage", c.stage}, {"index", c.index}, {"genome", c.genome}, {"params", c.params},
-          {"latency_ms", c.latency_ms}, {"proxy_accuracy", c.accuracy}, {"score", c.score},
+          {"latency_ms", c.latency_ms}, {"proxy_accuracy", c.accuracy}, {"proxy_iou", c.iou},
+          {"score", c.score},
           {"seed", c.seed}, {"seconds", c.seconds}};
 }
 
@@ -49,6 +50,7 @@ Candidate CandidateFrom(const nlohmann::json& j) {
   c.params = j.at("params");
   c.latency_ms = j.at("latency_ms");
   c.accuracy = j.at("proxy_accuracy");
+  c.iou = j.value("proxy_iou", 0.0);
   c.score = j.at("score");
   c.seed = j.at("seed");
   c.seconds = j.at("seconds");
@@ -124,10 +126,13 @@ Candidate Evaluate(const SearchConfig& config, int stage, int index, const CellP
   TrainConfig train = CandidateTraining(config, c.genome, c.seed);
   train.train_fraction = config.proxy_fraction;
   train.epochs = config.proxy_epochs;
+  train.milestones = {config.proxy_epochs};  // a constant learning rate: a short run cannot afford decay
+  train.arch.input_size = config.proxy_size;
   train.progress = false;
   train.val_limit = config.val_limit;
   const TrainResult r = Train(train);
   c.accuracy = r.best_val.accuracy;
+  c.iou = r.best_val.mean_iou;
   c.params = CountParameters(*r.network);
   c.latency_ms = LatencyMs(c.genome);
   c.score = c.accuracy - config.latency_weight * c.latency_ms - config.param_weight * c.params / 1e6;
@@ -135,6 +140,21 @@ Candidate Evaluate(const SearchConfig& config, int stage, int index, const CellP
   return c;
 }
 
+
+// Evaluates one candidate in a child process on one thread (deterministic whatever the number of
+// workers) and appends its log line to `file`. The child's exit returns all its memory: the
+// allocator keeps freed pages for speed (app/main.cc), and in one long-lived process training
+// one architecture after another those pages piled up to 10 GB within five candidates.
+void EvaluateInChild(const SearchConfig& config, int stage, int index, const CellPools& pools, std::FILE* file) {
+  const bool ok = RunInWorkerProcesses(
+      1,
+      [&](int) {
+        torch::set_num_threads(1);
+        AppendDurably(file, CandidateJson(Evaluate(config, stage, index, pools)).dump() + "\n");
+      },
+      nullptr, 100);
+  if (!ok) throw std::runtime_error("candidate " + std::to_string(index) + " of stage " + std::to_string(stage) + " failed");
+}
 
 // Runs the candidates of one stage that are not in `done`, over worker processes.
 void RunStage(const SearchConfig& config, int stage, int count, const CellPools& pools, const fs::path& dir) {
@@ -144,15 +164,14 @@ void RunStage(const SearchConfig& config, int stage, int count, const CellPools&
     if (!done.count({stage, i})) todo.push_back(i);
   }
   if (config.ranks > 1) {
-    // This rank's share, in this process; the ranks meet at the barrier.
-    torch::set_num_threads(1);
+    // This rank's share; the ranks meet at the barrier.
     fs::create_directories(dir / "parts");
     const fs::path part = dir / "parts" / ("stage" + std::to_string(stage) + "_r" + std::to_string(config.rank) + ".jsonl");
     FILE* file = std::fopen(part.c_str(), "a");
     if (file == nullptr) throw std::runtime_error(part.string() + ": cannot open");
     for (int i : todo) {
       if (i % config.ranks != config.rank) continue;
-      AppendDurably(file, CandidateJson(Evaluate(config, stage, i, pools)).dump() + "\n");
+      EvaluateInChild(config, stage, i, pools, file);
       if (config.progress && config.rank == 0) std::fprintf(stderr, "\rstage %d: rank 0 finished candidate %d   ", stage, i);
     }
     std::fclose(file);
@@ -163,12 +182,11 @@ void RunStage(const SearchConfig& config, int stage, int count, const CellPools&
   fs::create_directories(dir / "parts");
   const int workers = std::max(1, std::min<int>(config.workers, static_cast<int>(todo.size())));
   auto work = [&](int k) {
-    torch::set_num_threads(1);  // deterministic and independent of the worker count
     const fs::path part = dir / "parts" / ("stage" + std::to_string(stage) + "_w" + std::to_string(k) + ".jsonl");
     FILE* file = std::fopen(part.c_str(), "a");
     if (file == nullptr) throw std::runtime_error(part.string() + ": cannot open");
     for (std::size_t i = k; i < todo.size(); i += workers) {
-      AppendDurably(file, CandidateJson(Evaluate(config, stage, todo[i], pools)).dump() + "\n");
+      EvaluateInChild(config, stage, todo[i], pools, file);
     }
     std::fclose(file);
   };
@@ -209,7 +227,9 @@ void WriteLog(const fs::path& dir, const std::vector<Candidate>& all) {
 
 std::vector<Candidate> Best(std::vector<Candidate> candidates, int k) {
   std::stable_sort(candidates.begin(), candidates.end(),
-                   [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
+                   [](const Candidate& a, const Candidate& b) {
+                     return a.score != b.score ? a.score > b.score : a.iou > b.iou;
+                   });
   if (static_cast<int>(candidates.size()) > k) candidates.resize(k);
   return candidates;
 }
@@ -306,6 +326,7 @@ SearchResult RunSearch(const SearchConfig& config) {
   const nlohmann::json settings{{"data", config.data}, {"split", config.split.mode + ":" + std::to_string(config.split.folds) + ":" + std::to_string(config.split.fold)},
                                 {"iterations", config.iterations}, {"second_iterations", config.second_iterations},
                                 {"proxy_fraction", config.proxy_fraction}, {"proxy_epochs", config.proxy_epochs},
+                                {"proxy_size", config.proxy_size},
                                 {"val_limit", config.val_limit}, {"batch", config.batch}, {"lr", config.lr},
                                 {"seed", config.seed}, {"top_k", config.top_k}, {"latency_weight", config.latency_weight},
                                 {"param_weight", config.param_weight}};
@@ -350,39 +371,70 @@ SearchResult RunSearch(const SearchConfig& config) {
     if (static_cast<int>(finalists.size()) >= config.final_top) break;
     if (seen.insert(c.genome).second) finalists.push_back(c);
   }
+  if (!config.reference.empty() && !seen.count(config.reference)) {
+    // The hand-picked structure, retrained the same way, as a yardstick (stage 0: not searched).
+    Candidate ref;
+    ref.stage = 0;
+    ref.genome = config.reference;
+    ref.seed = Mix(config.seed, 0, 0);
+    finalists.push_back(ref);  // its parameters come from the retraining (torch stays out of this process)
+  }
   for (auto& f : finalists) {
     const fs::path run = dir / "final" / ([&] {
       std::string g = f.genome;
       std::replace(g.begin(), g.end(), ',', '_');
       return g;
     })();
-    TrainConfig train = CandidateTraining(config, f.genome, f.seed);
-    train.epochs = config.final_epochs;
-    train.out_dir = run.string();
-    train.resume = true;
-    train.progress = config.progress;
-    const TrainResult r = Train(train);
+    const fs::path outcome = run / "final_result.json";
+    if (!fs::exists(outcome)) {
+      // In a child process, as the candidates (see EvaluateInChild); resumable through its run folder.
+      const bool ok = RunInWorkerProcesses(
+          1,
+          [&](int) {
+            TrainConfig train = CandidateTraining(config, f.genome, f.seed);
+            train.epochs = config.final_epochs;
+            train.out_dir = run.string();
+            train.resume = true;
+            train.progress = config.progress;
+            const TrainResult r = Train(train);
+            WriteFileAtomically(outcome.string(), nlohmann::json{{"accuracy", r.best_val.accuracy},
+                                                                 {"fps", r.best_val.fps},
+                                                                 {"params", CountParameters(*r.network)}}
+                                                      .dump() + "\n");
+          },
+          nullptr, 200);
+      if (!ok) throw std::runtime_error("retraining " + f.genome + " failed; rerun with --resume");
+    }
+    nlohmann::json r;
+    std::ifstream(outcome) >> r;
     Candidate full_run = f;
-    full_run.accuracy = r.best_val.accuracy;
-    full_run.latency_ms = r.best_val.fps > 0 ? 1000.0 / r.best_val.fps : f.latency_ms;
+    full_run.accuracy = r.at("accuracy");
+    full_run.params = r.at("params");
+    const double fps = r.at("fps");
+    full_run.latency_ms = fps > 0 ? 1000.0 / fps : f.latency_ms;
     result.final.push_back(full_run);
   }
   std::stable_sort(result.final.begin(), result.final.end(),
                    [](const Candidate& a, const Candidate& b) { return a.accuracy > b.accuracy; });
   {
     std::ofstream md(dir / "final.md"), csv(dir / "final.csv");
-    md << "The best " << result.final.size() << " structures retrained for " << config.final_epochs
-       << " epochs on the full training split (paper table 3).\n\n"
-          "| genome | proxy accuracy | accuracy | parameters | frames/s |\n|---|---|---|---|---|\n";
-    csv << "genome,proxy_accuracy,accuracy,params,fps\n";
+    md << "The best structures retrained for " << config.final_epochs
+       << " epochs on the full training split at 224 px (paper table 3); `reference` was not searched.\n\n"
+          "| genome | proxy score | accuracy | parameters | frames/s |\n|---|---|---|---|---|\n";
+    csv << "genome,stage,proxy_score,accuracy,params,fps\n";
     for (const auto& f : result.final) {
+      const double fps = f.latency_ms > 0 ? 1000.0 / f.latency_ms : 0.0;
       char line[256];
-      std::snprintf(line, sizeof(line), "| %s | %.3f | %.3f | %lld | %.1f |\n", f.genome.c_str(),
-                    f.score, f.accuracy,
-                    static_cast<long long>(f.params), f.latency_ms > 0 ? 1000.0 / f.latency_ms : 0.0);
+      if (f.stage == 0) {
+        std::snprintf(line, sizeof(line), "| %s (reference) | - | %.3f | %lld | %.1f |\n", f.genome.c_str(),
+                      f.accuracy, static_cast<long long>(f.params), fps);
+      } else {
+        std::snprintf(line, sizeof(line), "| %s | %.3f | %.3f | %lld | %.1f |\n", f.genome.c_str(), f.score,
+                      f.accuracy, static_cast<long long>(f.params), fps);
+      }
       md << line;
-      csv << '"' << f.genome << "\"," << f.score << "," << f.accuracy << "," << f.params << ","
-          << (f.latency_ms > 0 ? 1000.0 / f.latency_ms : 0.0) << "\n";
+      csv << '"' << f.genome << "\"," << f.stage << "," << f.score << "," << f.accuracy << "," << f.params << ","
+          << fps << "\n";
     }
   }
   PlotSeries s1{"stage 1"}, s2{"stage 2 (pruned)"}, fin{"retrained"};

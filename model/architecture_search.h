@@ -34,6 +34,7 @@ struct SearchConfig {
   int second_iterations = -1;     ///< in the pruned space; -1 = iterations / 2
   double proxy_fraction = 0.1;
   int proxy_epochs = 10;
+  int proxy_size = 224;           ///< network input side for the proxy (the same 224 px region, resized)
   int val_limit = 100;            ///< validation images per candidate (the first of the split)
   int batch = 16;
   double lr = 1e-3;
@@ -45,6 +46,7 @@ struct SearchConfig {
   int keep_normal = 4, keep_attention = 3, keep_reduction = 4;
   int final_top = 5;              ///< retrained in full
   int final_epochs = 10;
+  std::string reference = "B,H,SE,L,A,H,SE,K";  ///< also retrained for comparison (empty: none)
   double latency_weight = 0.0;    ///< score = accuracy - weight x latency [ms] - param weight x params [M]
   double param_weight = 0.0;
   bool progress = true;
@@ -61,6 +63,7 @@ struct Candidate {
   std::int64_t params = 0;
   double latency_ms = 0.0;  ///< 1x4x224x224 forward, one thread (a timing: not reproducible)
   double accuracy = 0.0;    ///< proxy validation accuracy
+  double iou = 0.0;         ///< proxy mean IoU of the top prediction: breaks ties in accuracy
   double score = 0.0;       ///< accuracy minus the hardware penalties
   std::uint64_t seed = 0;
   double seconds = 0.0;
@@ -75,7 +78,7 @@ CellPools PrunedPools(const std::vector<Candidate>& top, const SearchConfig& con
 struct SearchResult {
   std::vector<Candidate> candidates;  ///< both stages, in (stage, index) order
   CellPools pruned;
-  std::vector<Candidate> final;       ///< retrained in full, best first
+  std::vector<Candidate> final;       ///< retrained in full, best first (the reference has stage 0)
 };
 
 /// Runs (or resumes) the search and writes into out_dir: search_log.jsonl, effectiveness.md/.csv,

@@ -17,8 +17,6 @@ EvalResult Evaluate(GraspNetworkImpl& network, const std::vector<GraspSample>& s
   result.parameters = CountParameters(network);
   network.eval();
   torch::NoGradGuard no_grad;
-  PreprocessConfig pre;
-  pre.network_size = config.network_size;
   PostprocessConfig post;
   post.top_k = 1;
   double seconds = 0.0, iou_sum = 0.0;
@@ -27,7 +25,7 @@ EvalResult Evaluate(GraspNetworkImpl& network, const std::vector<GraspSample>& s
     Point2 centre{(any.cols - 1) / 2.0, (any.rows - 1) / 2.0};
     if (config.crop == "gt") centre = GroundTruthCentre(s);
     const CropBox crop = CropAround(any.cols, any.rows, centre.u, centre.v, config.crop_size);
-    const torch::Tensor input = PrepareInput(s.rgb, s.depth, network.spec, crop, pre);
+    const torch::Tensor input = PrepareInput(s.rgb, s.depth, network.spec, crop);
     const auto t0 = std::chrono::steady_clock::now();
     const GraspMaps maps = network.Predict(input);
     const auto grasps = ExtractGrasps(ToFloatImage(maps.quality), ToFloatImage(maps.cos2),
@@ -37,7 +35,7 @@ EvalResult Evaluate(GraspNetworkImpl& network, const std::vector<GraspSample>& s
     score.id = s.ref.id;
     if (!grasps.empty()) {
       score.predicted = true;
-      score.top = GraspRectangle::FromPixelGrasp(CropToImage(grasps.front(), crop, config.network_size));
+      score.top = GraspRectangle::FromPixelGrasp(CropToImage(grasps.front(), crop, network.spec.input_size));
       score.correct = MatchesAny(score.top, s.positives, config.metric, &score.iou);
     }
     result.correct += score.correct;

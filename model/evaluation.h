@@ -16,8 +16,7 @@ namespace nasgrasp {
 
 struct EvalConfig {
   std::string crop = "center";  ///< center or gt
-  int crop_size = 224;          ///< image pixels the network sees (resized to its input)
-  int network_size = 224;
+  int crop_size = 224;          ///< image pixels the network sees (resized to its input size)
   RectangleMetric metric;
 };
 

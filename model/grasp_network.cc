@@ -251,11 +251,14 @@ void ArchSpec::Validate() const {
   if (channels < 8 || channels > 256 || channels % 8 != 0) {
     throw std::invalid_argument("channels must be a multiple of 8 in 8..256, got " + std::to_string(channels));
   }
+  if (input_size < 32 || input_size > 1024 || input_size % 8 != 0) {
+    throw std::invalid_argument("input size must be a multiple of 8 in 32..1024, got " + std::to_string(input_size));
+  }
 }
 
 std::string ArchSpec::Serialize() const {
   return "arch=" + arch + ";input=" + input + ";rsc=" + RscVariantName(rsc) +
-         ";channels=" + std::to_string(channels);
+         ";channels=" + std::to_string(channels) + (input_size != 224 ? ";size=" + std::to_string(input_size) : "");
 }
 
 ArchSpec ArchSpec::Parse(const std::string& text) {
@@ -274,8 +277,10 @@ ArchSpec ArchSpec::Parse(const std::string& text) {
       spec.rsc = ParseRscVariant(value);
     } else if (key == "channels") {
       spec.channels = std::stoi(value);
+    } else if (key == "size") {
+      spec.input_size = std::stoi(value);
     } else {
-      throw std::invalid_argument("unknown architecture field '" + key + "' (valid: arch, input, rsc, channels)");
+      throw std::invalid_argument("unknown architecture field '" + key + "' (valid: arch, input, rsc, channels, size)");
     }
   }
   spec.Validate();

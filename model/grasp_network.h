@@ -20,10 +20,11 @@ struct ArchSpec {
   std::string input = "rgbd";              ///< rgbd (4 channels: depth, r, g, b), depth, rgb
   RscVariant rsc = RscVariant::kFull;
   int channels = 32;                       ///< initial channels of the searched network
+  int input_size = 224;                    ///< side of the square input the network was trained on [px]
 
   int input_channels() const;
   bool is_genome() const { return arch != "ggcnn" && arch != "grconvnet"; }
-  /// "arch=B,H,SE,L,A,H,SE,K;input=rgbd;rsc=full;channels=32"
+  /// "arch=B,H,SE,L,A,H,SE,K;input=rgbd;rsc=full;channels=32", then ";size=N" when N != 224
   std::string Serialize() const;
   /// @throws std::invalid_argument naming the field and the valid values.
   static ArchSpec Parse(const std::string& text);

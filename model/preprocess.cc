@@ -50,7 +50,7 @@ torch::Tensor PrepareInput(const cv::Mat& rgb, const cv::Mat& depth, const ArchS
       throw std::invalid_argument(std::string("crop leaves the ") + what + " image");
     }
   };
-  const int n = config.network_size;
+  const int n = spec.input_size;
   std::vector<torch::Tensor> channels;  // each [1,1,n,n]
   if (want_depth) {
     check(depth, CV_32FC1, "depth");

@@ -17,14 +17,13 @@ struct CropBox {
 };
 
 struct PreprocessConfig {
-  int network_size = 224;  ///< side of the network input [px]
   bool inpaint_depth = true;
 };
 
 /// A crop of side `size` centred on (u, v), moved inside the image when it would leave it.
 CropBox CropAround(int image_width, int image_height, double u, double v, int size);
 
-/// The network input for the crop. rgb: CV_8UC3 in RGB order; depth: CV_32FC1 metres (0, NaN or
+/// The network input for the crop, resized to spec.input_size. rgb: CV_8UC3 in RGB order; depth: CV_32FC1 metres (0, NaN or
 /// negative = hole). Either may be empty when the architecture does not use it.
 /// @throws std::invalid_argument when an image the architecture needs is missing or of the
 ///   wrong type or size.

@@ -53,7 +53,7 @@ nlohmann::json ConfigJson(const TrainConfig& c) {
           {"gamma", c.gamma},
           {"seed", c.seed},
           {"crop_size", c.example.crop_size},
-          {"network_size", c.example.network_size},
+          {"network_size", c.arch.input_size},
           {"augment", {{"rotation_rad", c.example.augment.max_rotation_rad},
                        {"zoom", {c.example.augment.min_zoom, c.example.augment.max_zoom}},
                        {"shift_fraction", c.example.augment.max_shift_fraction}}},
@@ -62,15 +62,6 @@ nlohmann::json ConfigJson(const TrainConfig& c) {
           {"init_model", c.init_model}};
 }
 
-void WriteFileAtomically(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream file(tmp);
-    file << text;
-    if (!file) throw std::runtime_error(tmp.string() + ": write failed");
-  }
-  fs::rename(tmp, path);
-}
 
 void WriteLog(const fs::path& dir, const std::vector<EpochRecord>& history) {
   std::string csv = "epoch,loss,lr,val_accuracy,val_iou,seconds\n";
@@ -175,7 +166,7 @@ TrainResult Train(const TrainConfig& config) {
 
   fs::path dir;
   int start_epoch = 1;
-  double best_accuracy = -1.0;
+  double best_accuracy = -1.0, best_iou = -1.0;  // the best epoch: accuracy, then mean IoU on ties
   if (!config.out_dir.empty()) {
     dir = config.out_dir;
     fs::create_directories(dir);
@@ -198,6 +189,9 @@ TrainResult Train(const TrainConfig& config) {
       start_epoch = state.at("epoch").get<int>() + 1;
       best_accuracy = state.at("best_accuracy");
       result.best_epoch = state.at("best_epoch");
+      for (const auto& h : result.history) {
+        if (h.epoch == result.best_epoch) best_iou = h.val_iou;
+      }
     } else if (config.resume) {
       std::fprintf(stderr, "no checkpoint in %s: starting from scratch\n", dir.c_str());
     }
@@ -206,11 +200,9 @@ TrainResult Train(const TrainConfig& config) {
 
   ExampleConfig view = config.example;
   view.augment.enabled = true;
-  const int n = config.example.network_size;
-  // Validation sees what training sees: the same crop and network size.
+  // Validation sees what training sees: the same crop (and the network's input size).
   EvalConfig eval = config.eval;
   eval.crop_size = config.example.crop_size;
-  eval.network_size = n;
   const int steps_per_epoch = static_cast<int>((train.size() + config.batch - 1) / config.batch);
   int total_steps = 0;
   const auto t_start = std::chrono::steady_clock::now();
@@ -268,9 +260,10 @@ TrainResult Train(const TrainConfig& config) {
     record.val_iou = val.mean_iou;
     record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_epoch).count();
     result.history.push_back(record);
-    const bool best = val.accuracy > best_accuracy;
+    const bool best = val.accuracy > best_accuracy || (val.accuracy == best_accuracy && val.mean_iou > best_iou);
     if (best) {
       best_accuracy = val.accuracy;
+      best_iou = val.mean_iou;
       result.best_epoch = epoch;
       result.best_val = val;
     }

@@ -58,16 +58,14 @@ TrainingExample MakeExample(const GraspSample& sample, const ArchSpec& spec, con
     centre.u += config.augment.max_shift_fraction * config.crop_size * unit(*rng);
     centre.v += config.augment.max_shift_fraction * config.crop_size * unit(*rng);
   }
-  const int n = config.network_size;
+  const int n = spec.input_size;
   const cv::Mat M = ViewTransform(centre, view, n, rotation);
   cv::Mat rgb, depth;
   if (!sample.rgb.empty()) cv::warpAffine(sample.rgb, rgb, M, cv::Size(n, n), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
   // Nearest keeps holes as holes; PrepareInput fills them.
   if (!sample.depth.empty()) cv::warpAffine(sample.depth, depth, M, cv::Size(n, n), cv::INTER_NEAREST, cv::BORDER_REPLICATE);
   TrainingExample example;
-  PreprocessConfig pre;
-  pre.network_size = n;
-  example.input = PrepareInput(rgb, depth, spec, CropBox{0, 0, n}, pre).squeeze(0);
+  example.input = PrepareInput(rgb, depth, spec, CropBox{0, 0, n}).squeeze(0);
   const double scale = n / view;
   for (const auto& r : sample.positives) {
     GraspRectangle t = r;

@@ -22,8 +22,7 @@ struct AugmentConfig {
 };
 
 struct ExampleConfig {
-  int crop_size = 224;     ///< side of the image region the network sees [px]
-  int network_size = 224;
+  int crop_size = 224;     ///< side of the image region the network sees [px] (resized to spec.input_size)
   double width_scale_px = 150.0;  ///< width target = opening [network px] / this
   AugmentConfig augment;
 };

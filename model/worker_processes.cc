@@ -5,6 +5,8 @@
 
 #include <chrono>
 #include <exception>
+#include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -44,6 +46,16 @@ bool RunInWorkerProcesses(int workers, const std::function<void(int)>& work, con
     if (poll) poll();
   }
   return ok;
+}
+
+void WriteFileAtomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream file(tmp);
+    file << text;
+    if (!file) throw std::runtime_error(tmp + ": write failed");
+  }
+  std::filesystem::rename(tmp, path);
 }
 
 void AppendDurably(std::FILE* file, const std::string& line) {

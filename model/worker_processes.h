@@ -1,7 +1,8 @@
 #pragma once
 // Work spread over forked worker processes (each with its own worlds, renderers and networks),
 // with the parent polling progress: the one implementation behind the dataset generator, batch
-// experiments and the architecture search. Also appending a line durably, and "left 3m05s".
+// experiments and the architecture search. Also appending a line durably, replacing a file
+// atomically, and "left 3m05s".
 
 #include <cstdio>
 #include <functional>
@@ -18,6 +19,10 @@ bool RunInWorkerProcesses(int workers, const std::function<void(int)>& work,
 /// Appends `line` (with its newline) to an open file and forces it to disk: a kill at any moment
 /// leaves whole lines only (and at most one cut-off last line, which readers drop).
 void AppendDurably(std::FILE* file, const std::string& line);
+
+/// Writes `text` to path.tmp and renames it over `path`: readers see the old file or the new one.
+/// @throws std::runtime_error naming the file when it cannot be written.
+void WriteFileAtomically(const std::string& path, const std::string& text);
 
 /// "42m05s" or "1h07m".
 std::string FormatDuration(double seconds);

@@ -32,7 +32,7 @@ class NetworkDetector : public Detector {
     }
     for (const auto& g : ExtractGrasps(ToFloatImage(maps.quality), ToFloatImage(maps.cos2), ToFloatImage(maps.sin2),
                                        ToFloatImage(maps.width), post_)) {
-      d.grasps.push_back(CropToImage(g, d.crop, pre_.network_size));
+      d.grasps.push_back(CropToImage(g, d.crop, network_->spec.input_size));
     }
     d.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     if (want_cam && !network_->LayerNames().empty()) {

@@ -11,6 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -18,6 +19,7 @@
 #include "model/architecture_search.h"
 #include "model/grasp_dataset.h"
 #include "model/grasp_network.h"
+#include "model/model_file.h"
 
 namespace nasgrasp {
 namespace {
@@ -52,6 +54,7 @@ SearchConfig Tiny(const fs::path& data, const std::string& out, int workers) {
   c.second_iterations = 2;
   c.proxy_fraction = 1.0;
   c.proxy_epochs = 1;
+  c.proxy_size = 64;  // the proxy's smaller input: the finalists retrain at 224
   c.batch = 4;
   c.top_k = 4;
   c.final_top = 1;
@@ -65,7 +68,9 @@ SearchConfig Tiny(const fs::path& data, const std::string& out, int workers) {
 
 std::vector<std::string> GenomesAndScores(const SearchResult& r) {
   std::vector<std::string> out;
-  for (const auto& c : r.candidates) out.push_back(c.genome + " " + std::to_string(c.accuracy));
+  for (const auto& c : r.candidates) {
+    out.push_back(c.genome + " " + std::to_string(c.accuracy) + " " + std::to_string(c.iou));
+  }
   return out;
 }
 
@@ -78,6 +83,12 @@ TEST(ArchitectureSearchTest, WritesTablesAndIsIndependentOfWorkersAndKills) {
                            "final.md", "accuracy_vs_params.png"}) {
     EXPECT_TRUE(fs::exists(fs::path(one.out_dir) / file)) << file;
   }
+  ASSERT_EQ(a.final.size(), 1u);
+  std::string run = a.final[0].genome;
+  std::replace(run.begin(), run.end(), ',', '_');
+  EXPECT_TRUE(fs::exists(fs::path(one.out_dir) / "final" / run / "final_result.json"));
+  EXPECT_TRUE(fs::exists(fs::path(one.out_dir) / "final" / run / "model.pt"));
+  EXPECT_EQ(LoadModel((fs::path(one.out_dir) / "final" / run / "model.pt").string())->spec.input_size, 224);
   EXPECT_EQ(a.pruned.normal.size(), 4u);
   EXPECT_EQ(a.pruned.attention.size(), 3u);
   EXPECT_EQ(a.pruned.reduction.size(), 4u);

@@ -12,6 +12,7 @@
 #include "model/cells.h"
 #include "model/flops.h"
 #include "model/model_file.h"
+#include "model/preprocess.h"
 
 namespace nasgrasp {
 namespace {
@@ -151,6 +152,23 @@ TEST(ModelFileTest, SaveThenLoadGivesBitIdenticalOutputs) {
   const auto a = net->forward(x), b = loaded->forward(x);
   EXPECT_TRUE(torch::equal(a.quality, b.quality));
   EXPECT_TRUE(torch::equal(a.width, b.width));
+}
+
+TEST(ModelFileTest, TheInputSizeTravelsWithTheModel) {
+  ArchSpec small;
+  small.input_size = 112;
+  EXPECT_EQ(small.Serialize(), "arch=B,H,SE,L,A,H,SE,K;input=rgbd;rsc=full;channels=32;size=112");
+  EXPECT_EQ(ArchSpec::Parse(small.Serialize()).input_size, 112);
+  EXPECT_EQ(ArchSpec{}.Serialize().find("size="), std::string::npos);  // older files read as before
+  EXPECT_THAT(ErrorOf([] { ArchSpec::Parse("arch=ggcnn;input=depth;size=100"); }),
+              HasSubstr("input size must be a multiple of 8"));
+  const auto path = (std::filesystem::temp_directory_path() / "nasgrasp_model_size_test.pt").string();
+  SaveModel(path, *BuildNetwork(small));
+  EXPECT_EQ(LoadModel(path)->spec.input_size, 112);
+  const torch::Tensor input = PrepareInput(cv::Mat(300, 300, CV_8UC3, cv::Scalar(9, 9, 9)),
+                                           cv::Mat(300, 300, CV_32FC1, cv::Scalar(0.7f)), small, CropBox{10, 10, 224});
+  EXPECT_EQ(input.sizes(), (std::vector<int64_t>{1, 4, 112, 112}));
+  std::filesystem::remove(path);
 }
 
 TEST(ModelFileTest, WrongArchitectureTruncatedAndForeignFilesAreRejected) {
