@@ -234,13 +234,16 @@ std::vector<Candidate> Best(std::vector<Candidate> candidates, int k) {
   return candidates;
 }
 
-void WriteEffectiveness(const fs::path& dir, const std::vector<Candidate>& top, const CellPools& full) {
-  const auto eff = Effectiveness(top);
+// Each cell's share among the top K and, for scale, among all candidates of the stage: uniform
+// sampling does not draw every cell equally often in 100 candidates.
+void WriteEffectiveness(const fs::path& dir, const std::vector<Candidate>& top, const std::vector<Candidate>& all,
+                        const CellPools& full) {
+  const auto eff = Effectiveness(top), drawn = Effectiveness(all);
   const char* types[8] = {"normal", "normal", "attention", "reduction", "normal", "normal", "attention", "reduction"};
   std::ofstream md(dir / "effectiveness.md"), csv(dir / "effectiveness.csv");
   md << "Effectiveness probabilities: each cell's share at each position among the top " << top.size()
-     << " candidates (paper table 2).\n\n| position | type |";
-  csv << "position,type,cell,probability\n";
+     << " candidates (paper table 2), in brackets its share among all " << all.size() << ".\n\n| position | type |";
+  csv << "position,type,cell,probability,share_all\n";
   std::vector<std::string> all_cells = full.normal;
   all_cells.insert(all_cells.end(), full.attention.begin(), full.attention.end());
   all_cells.insert(all_cells.end(), full.reduction.begin(), full.reduction.end());
@@ -253,10 +256,11 @@ void WriteEffectiveness(const fs::path& dir, const std::vector<Candidate>& top, 
     });
     md << "| " << p + 1 << " | " << types[p] << " |";
     for (const auto& [share, cell] : ranked) {
-      char text[48];
-      std::snprintf(text, sizeof(text), " %s %.2f", cell.c_str(), share);
+      const double base = drawn[p].count(cell) ? drawn[p].at(cell) : 0.0;
+      char text[64];
+      std::snprintf(text, sizeof(text), " %s %.2f (%.2f)", cell.c_str(), share, base);
       md << text;
-      csv << p + 1 << "," << types[p] << "," << cell << "," << share << "\n";
+      csv << p + 1 << "," << types[p] << "," << cell << "," << share << "," << base << "\n";
     }
     md << " |\n";
   }
@@ -356,7 +360,7 @@ SearchResult RunSearch(const SearchConfig& config) {
     if (second > 0) RunStage(config, 2, second, result.pruned, dir);
     return result;
   }
-  WriteEffectiveness(dir, top, full);
+  WriteEffectiveness(dir, top, stage1, full);
   std::ofstream(dir / "pruned_space.json") << nlohmann::json{{"normal", result.pruned.normal},
                                                               {"attention", result.pruned.attention},
                                                               {"reduction", result.pruned.reduction}}.dump(2) << "\n";
