@@ -423,7 +423,8 @@ SearchResult RunSearch(const SearchConfig& config) {
   {
     std::ofstream md(dir / "final.md"), csv(dir / "final.csv");
     md << "The best structures retrained for " << config.final_epochs
-       << " epochs on the full training split at 224 px (paper table 3); `reference` was not searched.\n\n"
+       << " epochs on the full training split at 224 px (paper table 3)"
+       << (config.reference.empty() ? "" : "; `reference` was not searched") << ".\n\n"
           "| genome | proxy score | accuracy | parameters | frames/s |\n|---|---|---|---|---|\n";
     csv << "genome,stage,proxy_score,accuracy,params,fps\n";
     for (const auto& f : result.final) {

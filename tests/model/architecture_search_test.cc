@@ -83,8 +83,15 @@ TEST(ArchitectureSearchTest, WritesTablesAndIsIndependentOfWorkersAndKills) {
                            "final.md", "accuracy_vs_params.png"}) {
     EXPECT_TRUE(fs::exists(fs::path(one.out_dir) / file)) << file;
   }
-  ASSERT_EQ(a.final.size(), 1u);
-  std::string run = a.final[0].genome;
+  // The best structure and model II (the reference, stage 0), both retrained.
+  ASSERT_EQ(a.final.size(), 2u);
+  const auto searched = std::find_if(a.final.begin(), a.final.end(), [](const Candidate& c) { return c.stage != 0; });
+  const auto reference = std::find_if(a.final.begin(), a.final.end(), [](const Candidate& c) { return c.stage == 0; });
+  ASSERT_NE(searched, a.final.end());
+  ASSERT_NE(reference, a.final.end());
+  EXPECT_EQ(reference->genome, kModelTwo);
+  EXPECT_GT(reference->params, 0);
+  std::string run = searched->genome;
   std::replace(run.begin(), run.end(), ',', '_');
   EXPECT_TRUE(fs::exists(fs::path(one.out_dir) / "final" / run / "final_result.json"));
   EXPECT_TRUE(fs::exists(fs::path(one.out_dir) / "final" / run / "model.pt"));
