@@ -145,15 +145,17 @@ Candidate Evaluate(const SearchConfig& config, int stage, int index, const CellP
 // workers) and appends its log line to `file`. The child's exit returns all its memory: the
 // allocator keeps freed pages for speed (app/main.cc), and in one long-lived process training
 // one architecture after another those pages piled up to 10 GB within five candidates.
+void InChildProcess(const std::function<void()>& work, const std::string& failure) {
+  if (!RunInWorkerProcesses(1, [&](int) { work(); }, nullptr, 100)) throw std::runtime_error(failure);
+}
+
 void EvaluateInChild(const SearchConfig& config, int stage, int index, const CellPools& pools, std::FILE* file) {
-  const bool ok = RunInWorkerProcesses(
-      1,
-      [&](int) {
+  InChildProcess(
+      [&] {
         torch::set_num_threads(1);
         AppendDurably(file, CandidateJson(Evaluate(config, stage, index, pools)).dump() + "\n");
       },
-      nullptr, 100);
-  if (!ok) throw std::runtime_error("candidate " + std::to_string(index) + " of stage " + std::to_string(stage) + " failed");
+      "candidate " + std::to_string(index) + " of stage " + std::to_string(stage) + " failed");
 }
 
 // Runs the candidates of one stage that are not in `done`, over worker processes.
@@ -392,9 +394,8 @@ SearchResult RunSearch(const SearchConfig& config) {
     const fs::path outcome = run / "final_result.json";
     if (!fs::exists(outcome)) {
       // In a child process, as the candidates (see EvaluateInChild); resumable through its run folder.
-      const bool ok = RunInWorkerProcesses(
-          1,
-          [&](int) {
+      InChildProcess(
+          [&] {
             TrainConfig train = CandidateTraining(config, f.genome, f.seed);
             train.epochs = config.final_epochs;
             train.out_dir = run.string();
@@ -406,8 +407,7 @@ SearchResult RunSearch(const SearchConfig& config) {
                                                                  {"params", CountParameters(*r.network)}}
                                                       .dump() + "\n");
           },
-          nullptr, 200);
-      if (!ok) throw std::runtime_error("retraining " + f.genome + " failed; rerun with --resume");
+          "retraining " + f.genome + " failed; rerun with --resume");
     }
     nlohmann::json r;
     std::ifstream(outcome) >> r;

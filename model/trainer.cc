@@ -40,7 +40,6 @@ GraspSample PreCrop(const GraspSample& s, int side) {
   return out;
 }
 
-
 nlohmann::json ConfigJson(const TrainConfig& c) {
   return {{"arch", c.arch.Serialize()},
           {"data", c.data},
@@ -61,7 +60,6 @@ nlohmann::json ConfigJson(const TrainConfig& c) {
           {"val_limit", c.val_limit},
           {"init_model", c.init_model}};
 }
-
 
 void WriteLog(const fs::path& dir, const std::vector<EpochRecord>& history) {
   std::string csv = "epoch,loss,lr,val_accuracy,val_iou,seconds\n";

@@ -19,13 +19,20 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using nasgrasp::testing::RunNasgrasp;
 
-TEST(RunCommandTest, RunThenCheckAgainstBaselines) {
-  const fs::path dir = fs::temp_directory_path() / "nasgrasp_cli_run";
+// A fresh temporary folder holding exp.yaml: `count` random box poses for the antipodal baseline.
+fs::path ExperimentFolder(const std::string& folder, const std::string& name, int seed, int count,
+                          const std::string& strips) {
+  const fs::path dir = fs::temp_directory_path() / folder;
   fs::remove_all(dir);
   fs::create_directories(dir);
-  std::ofstream(dir / "exp.yaml") << "name: cli\nseed: 3\ndetector: {baseline: antipodal}\n"
-                                     "objects:\n  - {name: box, poses: random, count: 4}\n"
-                                     "outputs: {strips: all}\n";
+  std::ofstream(dir / "exp.yaml") << "name: " << name << "\nseed: " << seed << "\ndetector: {baseline: antipodal}\n"
+                                  << "objects:\n  - {name: box, poses: random, count: " << count << "}\n"
+                                  << "outputs: {strips: " << strips << "}\n";
+  return dir;
+}
+
+TEST(RunCommandTest, RunThenCheckAgainstBaselines) {
+  const fs::path dir = ExperimentFolder("nasgrasp_cli_run", "cli", 3, 4, "all");
   const auto run = RunNasgrasp("run " + (dir / "exp.yaml").string() + " --out " + (dir / "out").string() + " --jobs 2");
   ASSERT_EQ(run.exit_code, 0) << run.text;
   EXPECT_THAT(run.text, HasSubstr("cli: "));
@@ -64,12 +71,7 @@ TEST(RunCommandTest, RunThenCheckAgainstBaselines) {
 
 TEST(RunCommandTest, MpiRanksGiveTheSameRowsAsOneProcess) {
   if (std::system("command -v mpirun > /dev/null 2>&1") != 0) GTEST_SKIP() << "no mpirun";
-  const fs::path dir = fs::temp_directory_path() / "nasgrasp_cli_mpi";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  std::ofstream(dir / "exp.yaml") << "name: mpi\nseed: 9\ndetector: {baseline: antipodal}\n"
-                                     "objects:\n  - {name: box, poses: random, count: 3}\n"
-                                     "outputs: {strips: none}\n";
+  const fs::path dir = ExperimentFolder("nasgrasp_cli_mpi", "mpi", 9, 3, "none");
   ASSERT_EQ(RunNasgrasp("run " + (dir / "exp.yaml").string() + " --out " + (dir / "one").string()).exit_code, 0);
   const std::string mpirun = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 " +
                              std::string(NASGRASP_BINARY_DIR) + "/nasgrasp run " + (dir / "exp.yaml").string() +
