@@ -23,7 +23,7 @@ namespace nasgrasp::app {
 namespace {
 
 struct DetectFlags {
-  std::string model, rgb, depth, camera, out, center, cam_layer, mask;
+  std::string model, rgb, depth, camera, out, center, cam_layer, mask, depth_scaling;
   int object_id = -1;
   int crop = 224;
   int top_k = 5;
@@ -59,6 +59,22 @@ CameraConfig ReadCamera(const std::string& path) {
   }
 }
 
+// What the network saw and said: its depth input (first channel, grey, [0, 1]) and its quality
+// map (JET, 0..1), both at the network's input size, beside each other in network_view.png.
+void WriteNetworkView(const std::string& out_dir, const torch::Tensor& input, const GraspMaps& maps) {
+  auto to8 = [](const torch::Tensor& t) {
+    const auto c = t.squeeze().clamp(0.0, 1.0).mul(255.0).to(torch::kUInt8).contiguous();
+    return cv::Mat(static_cast<int>(c.size(0)), static_cast<int>(c.size(1)), CV_8UC1, c.data_ptr<std::uint8_t>()).clone();
+  };
+  cv::Mat first = to8(input.select(1, 0)), quality = to8(maps.quality), first_bgr, quality_bgr, view;
+  if (input.size(1) == 3) first = to8(input.select(1, 0) + 0.5);  // RGB only: the red channel
+  cv::cvtColor(first, first_bgr, cv::COLOR_GRAY2BGR);
+  cv::applyColorMap(quality, quality_bgr, cv::COLORMAP_JET);
+  cv::hconcat(first_bgr, quality_bgr, view);
+  std::filesystem::create_directories(out_dir);
+  cv::imwrite(out_dir + "/network_view.png", view);
+}
+
 void Run(const DetectFlags& flags) {
   const bool antipodal = flags.model == "antipodal";
   std::shared_ptr<GraspNetworkImpl> network;
@@ -68,6 +84,10 @@ void Run(const DetectFlags& flags) {
     spec.input = "depth";
   } else {
     network = LoadModel(flags.model);
+    if (!flags.depth_scaling.empty()) {
+      network->spec.depth_scaling = flags.depth_scaling;
+      network->spec.Validate();
+    }
     spec = network->spec;
   }
   cv::Mat rgb, depth;
@@ -118,6 +138,7 @@ void Run(const DetectFlags& flags) {
       torch::NoGradGuard no_grad;
       maps = network->Predict(input);
     }
+    WriteNetworkView(flags.out, input, maps);
     PostprocessConfig post;
     post.top_k = flags.top_k;
     for (const auto& g : ExtractGrasps(ToFloatImage(maps.quality), ToFloatImage(maps.cos2),
@@ -188,7 +209,7 @@ void Run(const DetectFlags& flags) {
     std::cout << out.dump(2) << "\n";
   } else {
     std::cout << grasps.size() << " grasps; wrote grasps.json, overlay.png"
-              << (out.contains("cam_layer") ? ", cam.png" : "") << " to " << flags.out << "\n";
+              << (antipodal ? "" : ", network_view.png") << (out.contains("cam_layer") ? ", cam.png" : "") << " to " << flags.out << "\n";
   }
 }
 
@@ -204,12 +225,13 @@ void RegisterDetectCommand(CLI::App* app) {
   cmd->add_option("--camera", flags->camera, "camera.json (as written by `nasgrasp render`): adds grasps in W");
   cmd->add_option("--out", flags->out, "Output folder")->required();
   cmd->add_option("--center", flags->center, "Crop centre U,V [px] (default: the image centre)");
-  cmd->add_option("--crop", flags->crop, "Crop side in the image [px], resized to 224")->capture_default_str();
+  cmd->add_option("--crop", flags->crop, "Crop side in the image [px], resized to the network input")->capture_default_str();
   cmd->add_option("--top", flags->top_k, "Grasps to keep")->capture_default_str();
   cmd->add_option("--cam-layer", flags->cam_layer, "Layer for the CAM (default: the last RSC block)");
   cmd->add_option("--mask", flags->mask,
                   "Instance mask (mask.png of `nasgrasp render`): reports the CAM's share on the object");
   cmd->add_option("--object-id", flags->object_id, "Mask id of the object (default: every id > 1)");
+  cmd->add_option("--depth-scaling", flags->depth_scaling, "Override the model's depth scaling: crop or support");
   cmd->add_flag("--json", flags->json, "Print grasps.json");
   cmd->callback([flags] { Run(*flags); });
 }

@@ -19,7 +19,7 @@ namespace nasgrasp::app {
 namespace {
 
 struct EvalFlags {
-  std::string models, against, data, split, crop = "center", depth, per_sample;
+  std::string models, against, data, split, crop = "center", depth, per_sample, depth_scaling;
   int crop_size = 224;
   std::uint64_t seed = 0;
   bool json = false;
@@ -65,6 +65,10 @@ void Run(const EvalFlags& f) {
   auto evaluate_all = [&](const std::string& list, nlohmann::json* out, std::vector<double>* accuracies) {
     for (const auto& path : SplitCommas(list)) {
       auto network = LoadModel(path);
+      if (!f.depth_scaling.empty()) {
+        network->spec.depth_scaling = f.depth_scaling;
+        network->spec.Validate();
+      }
       const EvalResult r = Evaluate(*network, samples, config);
       out->push_back(ResultJson(path, r));
       accuracies->push_back(r.accuracy);
@@ -79,6 +83,7 @@ void Run(const EvalFlags& f) {
   };
   nlohmann::json j{{"data", f.data}, {"split", f.split.empty() ? "all" : f.split}, {"crop", f.crop},
                    {"crop_size", f.crop_size}, {"samples_without_grasps", unlabelled}};
+  if (!f.depth_scaling.empty()) j["depth_scaling_override"] = f.depth_scaling;
   j["models"] = nlohmann::json::array();
   std::vector<double> a, b;
   evaluate_all(f.models, &j["models"], &a);
@@ -133,6 +138,9 @@ void RegisterEvalCommand(CLI::App* app) {
       ->capture_default_str();
   cmd->add_option("--crop-size", f->crop_size, "Image pixels the network sees")->capture_default_str();
   cmd->add_option("--depth", f->depth, "Jacquard/sim depth: perfect or stereo");
+  cmd->add_option("--depth-scaling", f->depth_scaling,
+                  "Override the model's depth scaling (crop or support), e.g. to see what it does to a model "
+                  "trained with the other");
   cmd->add_option("--per-sample", f->per_sample, "Append one CSV row per sample to this file");
   cmd->add_flag("--json", f->json, "Print JSON");
   cmd->callback([f] { Run(*f); });

@@ -13,7 +13,8 @@ namespace nasgrasp::app {
 namespace {
 
 struct TrainFlags {
-  std::string arch = kModelTwo, input, rsc = "full", split = "image:5:0", out, milestones, crop = "center", init;
+  std::string arch = kModelTwo, input, rsc = "full", split = "image:5:0", out, milestones, crop = "center", init,
+              depth_scaling = "crop";
   std::vector<std::string> data;
   int epochs = 10, batch = 16, max_steps = 0, crop_size = 224, network_size = 224, threads = 0;
   double lr = 1e-3, gamma = 0.1, fraction = 1.0;
@@ -28,6 +29,7 @@ void Run(const TrainFlags& f) {
   config.arch.input = f.input.empty() ? (f.arch == "ggcnn" ? "depth" : "rgbd") : f.input;
   config.arch.rsc = ParseRscVariant(f.rsc);
   config.arch.input_size = f.network_size;
+  config.arch.depth_scaling = f.depth_scaling;
   config.data = f.data;
   config.split = SplitSpec::Parse(f.split);
   config.split.seed = f.split_seed;  // not the training seed: runs of several seeds share one split
@@ -78,6 +80,9 @@ void RegisterTrainCommand(CLI::App* app) {
   cmd->add_option("--crop-size", f->crop_size, "Side of the image region the network sees [px]")->capture_default_str();
   cmd->add_option("--network-size", f->network_size,
                   "Side of the network input the region is resized to [px] (kept in the model file)")
+      ->capture_default_str();
+  cmd->add_option("--depth-scaling", f->depth_scaling,
+                  "crop (depth min..max over the crop) or support (height above the fitted table; kept in the model file)")
       ->capture_default_str();
   cmd->add_option("--eval-crop", f->crop, "Validation crop: center or gt")->capture_default_str();
   cmd->add_option("--max-steps", f->max_steps, "Stop after this many steps (smoke runs)")->capture_default_str();

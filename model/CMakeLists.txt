@@ -16,6 +16,7 @@ add_library(nasgrasp_model
   line_plot.cc
   model_file.cc
   preprocess.cc
+  support_surface.cc
   rsc_block.cc
   statistics.cc
   trainer.cc

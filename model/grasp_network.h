@@ -21,10 +21,15 @@ struct ArchSpec {
   RscVariant rsc = RscVariant::kFull;
   int channels = 32;                       ///< initial channels of the searched network
   int input_size = 224;                    ///< side of the square input the network was trained on [px]
+  /// How depth becomes [0, 1] (model/preprocess.h): "crop" (min..max over the crop) or
+  /// "support" (height above the fitted support surface, so a tilted camera sees what a
+  /// straight-down one does).
+  std::string depth_scaling = "crop";
 
   int input_channels() const;
   bool is_genome() const { return arch != "ggcnn" && arch != "grconvnet"; }
   /// "arch=B,H,SE,L,A,H,SE,K;input=rgbd;rsc=full;channels=32", then ";size=N" when N != 224
+  /// and ";depth=support" when depth_scaling is not "crop"
   std::string Serialize() const;
   /// @throws std::invalid_argument naming the field and the valid values.
   static ArchSpec Parse(const std::string& text);

@@ -1,5 +1,7 @@
 #include "model/preprocess.h"
 
+#include "model/support_surface.h"
+
 #include <opencv2/imgproc.hpp>
 #include <opencv2/photo.hpp>
 
@@ -57,8 +59,15 @@ torch::Tensor PrepareInput(const cv::Mat& rgb, const cv::Mat& depth, const ArchS
     cv::Mat d = CleanDepth(depth(box), config.inpaint_depth);
     cv::resize(d, d, cv::Size(n, n), 0, 0, cv::INTER_LINEAR);
     double lo, hi;
-    cv::minMaxLoc(d, &lo, &hi);
-    d = (d - lo) / std::max(1e-6, hi - lo);  // [0, 1] over the crop; near = small
+    if (spec.depth_scaling == "support") {
+      // Height relative to the support surface, nothing behind it: the surface 0, objects negative.
+      d = cv::min(d - FitSupportSurface(d), 0.0);
+      cv::minMaxLoc(d, &lo, &hi);
+      d = 1.0 + d / std::max(kMinSupportRangeM, -lo);  // surface 1, highest point 0
+    } else {
+      cv::minMaxLoc(d, &lo, &hi);
+      d = (d - lo) / std::max(1e-6, hi - lo);  // [0, 1] over the crop; near = small
+    }
     channels.push_back(torch::from_blob(d.ptr<float>(), {1, 1, n, n}, torch::kFloat32).clone());
   }
   if (want_rgb) {

@@ -2,6 +2,11 @@
 // From camera images to the network's input and back: a square crop (resized to the network
 // size), depth holes filled by inpainting, depth scaled to [0, 1] over the crop, RGB to [0, 1]
 // minus 0.5. Channel order of RGB-D input: depth, r, g, b.
+// Depth scaling (ArchSpec::depth_scaling): "crop" maps the crop's nearest point to 0 and its
+// farthest to 1; "support" first subtracts the fitted support surface (model/support_surface.h)
+// and clips what lies behind it, then maps the highest point to 0 and the surface to 1, over at
+// least kMinSupportRangeM so that a crop of bare table stays near 1 instead of amplifying noise.
+// On a straight-down view of a flat table the two agree.
 
 #include <opencv2/core.hpp>
 #include <torch/torch.h>
@@ -10,6 +15,8 @@
 #include "model/grasp_postprocess.h"
 
 namespace nasgrasp {
+
+inline constexpr double kMinSupportRangeM = 0.005;
 
 struct CropBox {
   int u0 = 0, v0 = 0;  ///< top-left corner in the image [px]
