@@ -14,6 +14,7 @@ add_library(nasgrasp_model
   grasp_postprocess.cc
   grasp_rectangle.cc
   line_plot.cc
+  memory_release.cc
   model_file.cc
   preprocess.cc
   support_surface.cc

@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "model/line_plot.h"
+#include "model/memory_release.h"
 #include "model/model_file.h"
 #include "model/worker_processes.h"
 
@@ -254,6 +255,7 @@ TrainResult Train(const TrainConfig& config) {
     record.loss = loss_sum / std::max(1, batches);
     record.lr = lr;
     const EvalResult val = Evaluate(*network, val_samples, eval);
+    ReleaseFreedMemory();  // bounds the allocator's growth to one epoch (model/memory_release.h)
     record.val_accuracy = val.accuracy;
     record.val_iou = val.mean_iou;
     record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_epoch).count();
