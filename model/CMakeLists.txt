@@ -17,9 +17,9 @@ add_library(nasgrasp_model
   memory_release.cc
   model_file.cc
   preprocess.cc
-  support_surface.cc
   rsc_block.cc
   statistics.cc
+  support_surface.cc
   trainer.cc
   training_example.cc
   worker_processes.cc
