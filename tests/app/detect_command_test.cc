@@ -36,7 +36,7 @@ TEST(DetectCommandTest, RendersDetectsAndWritesGraspsOverlayAndCam) {
                                     scene + "/depth.tiff --camera " + scene + "/camera.json --mask " +
                                     scene + "/mask.png --out " + out);
   ASSERT_EQ(detect.exit_code, 0) << detect.text;
-  for (const char* name : {"grasps.json", "overlay.png", "cam.png"}) {
+  for (const char* name : {"grasps.json", "overlay.png", "network_view.png", "cam.png"}) {
     EXPECT_TRUE(std::filesystem::exists(out + "/" + name)) << name;
   }
   std::ifstream file(out + "/grasps.json");
@@ -62,6 +62,15 @@ TEST(DetectCommandTest, RendersDetectsAndWritesGraspsOverlayAndCam) {
   EXPECT_NEAR(w["x"].get<double>(), 0.5, 0.02);
   EXPECT_NEAR(w["y"].get<double>(), 0.0, 0.02);
   EXPECT_NEAR(w["width_m"].get<double>(), 0.066 + 0.01, 0.015);  // can diameter + jaw margins
+  // The depth scaling can be overridden, and an unknown one is named.
+  const Output support = RunNasgrasp("detect --model " + model + " --rgb " + scene + "/rgb.png --depth " + scene +
+                                     "/depth.tiff --depth-scaling support --json --out " + out);
+  ASSERT_EQ(support.exit_code, 0) << support.text;
+  EXPECT_THAT(support.text, HasSubstr("depth=support"));
+  const Output unknown = RunNasgrasp("detect --model " + model + " --rgb " + scene + "/rgb.png --depth " + scene +
+                                     "/depth.tiff --depth-scaling plane --out " + out);
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_THAT(unknown.text, HasSubstr("unknown depth scaling 'plane' (valid: crop, support)"));
   std::filesystem::remove_all(dir);
 }
 
