@@ -1,13 +1,13 @@
 #include "model/preprocess.h"
 
-#include "model/support_surface.h"
-
 #include <opencv2/imgproc.hpp>
 #include <opencv2/photo.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+
+#include "model/support_surface.h"
 
 namespace nasgrasp {
 
