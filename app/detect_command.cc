@@ -84,10 +84,7 @@ void Run(const DetectFlags& flags) {
     spec.input = "depth";
   } else {
     network = LoadModel(flags.model);
-    if (!flags.depth_scaling.empty()) {
-      network->spec.depth_scaling = flags.depth_scaling;
-      network->spec.Validate();
-    }
+    OverrideDepthScaling(flags.depth_scaling, network.get());
     spec = network->spec;
   }
   cv::Mat rgb, depth;

@@ -65,10 +65,7 @@ void Run(const EvalFlags& f) {
   auto evaluate_all = [&](const std::string& list, nlohmann::json* out, std::vector<double>* accuracies) {
     for (const auto& path : SplitCommas(list)) {
       auto network = LoadModel(path);
-      if (!f.depth_scaling.empty()) {
-        network->spec.depth_scaling = f.depth_scaling;
-        network->spec.Validate();
-      }
+      OverrideDepthScaling(f.depth_scaling, network.get());
       const EvalResult r = Evaluate(*network, samples, config);
       out->push_back(ResultJson(path, r));
       accuracies->push_back(r.accuracy);

@@ -29,7 +29,7 @@ void Run(const TrainFlags& f) {
   config.arch.input = f.input.empty() ? (f.arch == "ggcnn" ? "depth" : "rgbd") : f.input;
   config.arch.rsc = ParseRscVariant(f.rsc);
   config.arch.input_size = f.network_size;
-  config.arch.depth_scaling = f.depth_scaling;
+  config.arch.depth_scaling = ParseDepthScaling(f.depth_scaling);
   config.data = f.data;
   config.split = SplitSpec::Parse(f.split);
   config.split.seed = f.split_seed;  // not the training seed: runs of several seeds share one split

@@ -254,15 +254,20 @@ void ArchSpec::Validate() const {
   if (input_size < 32 || input_size > 1024 || input_size % 8 != 0) {
     throw std::invalid_argument("input size must be a multiple of 8 in 32..1024, got " + std::to_string(input_size));
   }
-  if (depth_scaling != "crop" && depth_scaling != "support") {
-    throw std::invalid_argument("unknown depth scaling '" + depth_scaling + "' (valid: crop, support)");
-  }
 }
+
+DepthScaling ParseDepthScaling(const std::string& text) {
+  if (text == "crop") return DepthScaling::kCrop;
+  if (text == "support") return DepthScaling::kSupport;
+  throw std::invalid_argument("unknown depth scaling '" + text + "' (valid: crop, support)");
+}
+
+std::string DepthScalingName(DepthScaling scaling) { return scaling == DepthScaling::kSupport ? "support" : "crop"; }
 
 std::string ArchSpec::Serialize() const {
   return "arch=" + arch + ";input=" + input + ";rsc=" + RscVariantName(rsc) +
          ";channels=" + std::to_string(channels) + (input_size != 224 ? ";size=" + std::to_string(input_size) : "") +
-         (depth_scaling != "crop" ? ";depth=" + depth_scaling : "");
+         (depth_scaling != DepthScaling::kCrop ? ";depth=" + DepthScalingName(depth_scaling) : "");
 }
 
 ArchSpec ArchSpec::Parse(const std::string& text) {
@@ -284,7 +289,7 @@ ArchSpec ArchSpec::Parse(const std::string& text) {
     } else if (key == "size") {
       spec.input_size = std::stoi(value);
     } else if (key == "depth") {
-      spec.depth_scaling = value;
+      spec.depth_scaling = ParseDepthScaling(value);
     } else {
       throw std::invalid_argument("unknown architecture field '" + key +
                                   "' (valid: arch, input, rsc, channels, size, depth)");

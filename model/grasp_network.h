@@ -14,6 +14,14 @@
 
 namespace nasgrasp {
 
+/// How depth becomes [0, 1] (model/preprocess.h): kCrop, "crop", min..max over the crop;
+/// kSupport, "support", height above the fitted support surface, so that a tilted camera sees
+/// what a straight-down one does.
+enum class DepthScaling { kCrop, kSupport };
+/// @throws std::invalid_argument naming the text and the valid names.
+DepthScaling ParseDepthScaling(const std::string& text);
+std::string DepthScalingName(DepthScaling scaling);
+
 /// Which network, with which input, as stored in model files.
 struct ArchSpec {
   std::string arch = "B,H,SE,L,A,H,SE,K";  ///< a genome, "ggcnn" or "grconvnet"
@@ -21,15 +29,12 @@ struct ArchSpec {
   RscVariant rsc = RscVariant::kFull;
   int channels = 32;                       ///< initial channels of the searched network
   int input_size = 224;                    ///< side of the square input the network was trained on [px]
-  /// How depth becomes [0, 1] (model/preprocess.h): "crop" (min..max over the crop) or
-  /// "support" (height above the fitted support surface, so a tilted camera sees what a
-  /// straight-down one does).
-  std::string depth_scaling = "crop";
+  DepthScaling depth_scaling = DepthScaling::kCrop;
 
   int input_channels() const;
   bool is_genome() const { return arch != "ggcnn" && arch != "grconvnet"; }
   /// "arch=B,H,SE,L,A,H,SE,K;input=rgbd;rsc=full;channels=32", then ";size=N" when N != 224
-  /// and ";depth=support" when depth_scaling is not "crop"
+  /// and ";depth=support" when depth_scaling is kSupport
   std::string Serialize() const;
   /// @throws std::invalid_argument naming the field and the valid values.
   static ArchSpec Parse(const std::string& text);

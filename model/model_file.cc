@@ -65,4 +65,8 @@ std::shared_ptr<GraspNetworkImpl> LoadModel(const std::string& path,
   return network;
 }
 
+void OverrideDepthScaling(const std::string& name, GraspNetworkImpl* network) {
+  if (!name.empty()) network->spec.depth_scaling = ParseDepthScaling(name);
+}
+
 }  // namespace nasgrasp

@@ -20,4 +20,9 @@ void SaveModel(const std::string& path, GraspNetworkImpl& network);
 std::shared_ptr<GraspNetworkImpl> LoadModel(const std::string& path,
                                             const std::optional<ArchSpec>& expected = std::nullopt);
 
+/// A command's --depth-scaling override: replaces the network's depth scaling with the named
+/// one (crop or support); an empty name keeps the model file's.
+/// @throws std::invalid_argument naming an unknown scaling.
+void OverrideDepthScaling(const std::string& name, GraspNetworkImpl* network);
+
 }  // namespace nasgrasp

@@ -59,7 +59,7 @@ torch::Tensor PrepareInput(const cv::Mat& rgb, const cv::Mat& depth, const ArchS
     cv::Mat d = CleanDepth(depth(box), config.inpaint_depth);
     cv::resize(d, d, cv::Size(n, n), 0, 0, cv::INTER_LINEAR);
     double lo, hi;
-    if (spec.depth_scaling == "support") {
+    if (spec.depth_scaling == DepthScaling::kSupport) {
       // Height relative to the support surface, nothing behind it: the surface 0, objects negative.
       d = cv::min(d - FitSupportSurface(d), 0.0);
       cv::minMaxLoc(d, &lo, &hi);

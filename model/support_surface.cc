@@ -19,6 +19,13 @@ void Terms(double x, double y, double* t) {
   t[5] = y * y;
 }
 
+// The fitted inverse depth at terms t, turned back into depth.
+double SurfaceDepth(const cv::Mat& coef, const double* t) {
+  double inverse = 0.0;
+  for (int a = 0; a < kTerms; ++a) inverse += coef.at<double>(a) * t[a];
+  return 1.0 / std::max(inverse, 1e-6);
+}
+
 double Median(std::vector<double> values) {
   const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
   std::nth_element(values.begin(), mid, values.end());
@@ -63,9 +70,7 @@ cv::Mat FitSupportSurface(const cv::Mat& depth, const SupportSurfaceConfig& conf
     cv::solve(normal, rhs, coef, cv::DECOMP_SVD);
     std::vector<double> residual(samples.size());
     for (std::size_t i = 0; i < samples.size(); ++i) {
-      double fit = 0.0;
-      for (int a = 0; a < kTerms; ++a) fit += coef.at<double>(a) * samples[i].t[a];
-      residual[i] = samples[i].z - 1.0 / std::max(fit, 1e-6);
+      residual[i] = samples[i].z - SurfaceDepth(coef, samples[i].t);
     }
     std::vector<double> kept;
     for (std::size_t i = 0; i < samples.size(); ++i) {
@@ -81,9 +86,7 @@ cv::Mat FitSupportSurface(const cv::Mat& depth, const SupportSurfaceConfig& conf
   for (int v = 0; v < depth.rows; ++v) {
     for (int u = 0; u < depth.cols; ++u) {
       Terms(u * sx - 1.0, v * sy - 1.0, t);
-      double fit = 0.0;
-      for (int a = 0; a < kTerms; ++a) fit += coef.at<double>(a) * t[a];
-      surface.at<float>(v, u) = static_cast<float>(1.0 / std::max(fit, 1e-6));
+      surface.at<float>(v, u) = static_cast<float>(SurfaceDepth(coef, t));
     }
   }
   return surface;

@@ -59,9 +59,9 @@ TEST(SupportSurfaceTest, SupportScalingMakesATiltedViewLookLikeAStraightDownOne)
   spec.input = "depth";
   const CropBox crop{0, 0, kSide};
   auto input = [&](const cv::Mat& depth) { return PrepareInput(cv::Mat(), depth, spec, crop); };
-  spec.depth_scaling = "crop";
+  spec.depth_scaling = DepthScaling::kCrop;
   const torch::Tensor flat_crop = input(TableWithBox(0.7, 0.0)), tilted_crop = input(TableWithBox(1.1, 0.7));
-  spec.depth_scaling = "support";
+  spec.depth_scaling = DepthScaling::kSupport;
   const torch::Tensor flat_support = input(TableWithBox(0.7, 0.0)), tilted_support = input(TableWithBox(1.1, 0.7));
   // Straight down, the two scalings agree (the table at 1, the box top at 0).
   EXPECT_LT((flat_crop - flat_support).abs().max().item<float>(), 0.01);
@@ -81,16 +81,16 @@ TEST(SupportSurfaceTest, BareTableIsNotStretchedIntoNoise) {
   depth += noise;
   ArchSpec spec;
   spec.input = "depth";
-  spec.depth_scaling = "support";
+  spec.depth_scaling = DepthScaling::kSupport;
   const torch::Tensor x = PrepareInput(cv::Mat(), depth, spec, CropBox{0, 0, kSide});
   EXPECT_GT(x.min().item<float>(), 0.5);  // crop scaling would spread the noise over 0..1
 }
 
 TEST(SupportSurfaceTest, UnknownScalingIsRejectedAndTheSpecRoundTrips) {
   ArchSpec spec;
-  spec.depth_scaling = "support";
-  EXPECT_EQ(ArchSpec::Parse(spec.Serialize()).depth_scaling, "support");
-  EXPECT_EQ(ArchSpec::Parse("arch=B,H,SE,L,A,H,SE,K;input=rgbd;rsc=full;channels=32").depth_scaling, "crop");
+  spec.depth_scaling = DepthScaling::kSupport;
+  EXPECT_EQ(ArchSpec::Parse(spec.Serialize()).depth_scaling, DepthScaling::kSupport);
+  EXPECT_EQ(ArchSpec::Parse("arch=B,H,SE,L,A,H,SE,K;input=rgbd;rsc=full;channels=32").depth_scaling, DepthScaling::kCrop);
   EXPECT_THROW(ArchSpec::Parse("arch=B,H,SE,L,A,H,SE,K;input=rgbd;rsc=full;channels=32;depth=plane"),
                std::invalid_argument);
 }
