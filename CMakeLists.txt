@@ -35,6 +35,7 @@ endforeach()
 
 include(cmake/nasgrasp_helpers.cmake)
 
+add_subdirectory(common)
 add_subdirectory(sim)
 add_subdirectory(objects)
 add_subdirectory(model)

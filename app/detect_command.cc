@@ -13,10 +13,13 @@
 #include "app/arg_parsing.h"
 #include "app/commands.h"
 #include "model/antipodal_detector.h"
+#include "model/detect_in_crop.h"
 #include "model/cam.h"
 #include "model/grasp_drawing.h"
 #include "model/model_file.h"
 #include "model/preprocess.h"
+#include "runner/detector.h"
+#include "runner/pixel_grasp_command.h"
 #include "sim/camera.h"
 
 namespace nasgrasp::app {
@@ -104,44 +107,45 @@ void Run(const DetectFlags& flags) {
   if (!rgb.empty() && !depth.empty() && rgb.size() != depth.size()) {
     throw std::invalid_argument("--rgb and --depth differ in size");
   }
+  std::optional<CameraConfig> camera;
+  if (!flags.camera.empty()) camera = ReadCamera(flags.camera);
+  RgbdFrame frame;  // the depth as the trials see it
+  if (!depth.empty()) {
+    frame.width = depth.cols;
+    frame.height = depth.rows;
+    frame.depth.assign(depth.begin<float>(), depth.end<float>());
+  }
   double cu = (any.cols - 1) / 2.0, cv_ = (any.rows - 1) / 2.0;
-  if (!flags.center.empty()) {
-    const auto c = ParseNumberList("--center", flags.center, 2, "U,V (pixels)");
+  if (flags.center == "object") {  // as the trials crop: around what stands out of the table
+    if (!camera || depth.empty()) throw std::invalid_argument("--center object needs --camera and --depth");
+    const Point2 c = ObjectCentre(frame, *camera);
+    cu = c.u;
+    cv_ = c.v;
+  } else if (!flags.center.empty()) {
+    const auto c = ParseNumberList("--center", flags.center, 2, "U,V (pixels) or `object`");
     cu = c[0];
     cv_ = c[1];
   }
   const CropBox crop = CropAround(any.cols, any.rows, cu, cv_, flags.crop);
   PreprocessConfig pre;
-  std::optional<CameraConfig> camera;
-  if (!flags.camera.empty()) camera = ReadCamera(flags.camera);
   std::vector<PixelGrasp> grasps;  // in image pixels
+  const GripperConfig gripper;     // the trials' default gripper
   torch::Tensor input;
   if (antipodal) {
     if (depth.empty()) throw std::invalid_argument("the antipodal detector needs --depth");
     FloatImage d{depth.cols, depth.rows, std::vector<float>(depth.begin<float>(), depth.end<float>())};
     AntipodalConfig config;
     config.top_k = flags.top_k;
-    if (camera) {
-      // The 85 mm stroke in pixels at the median scene depth.
-      std::vector<float> z(d.data);
-      std::nth_element(z.begin(), z.begin() + z.size() / 2, z.end());
-      if (z[z.size() / 2] > 0) config.max_opening_px = 0.085 * camera->intrinsics.fx / z[z.size() / 2];
-    }
-    grasps = DetectAntipodalGrasps(d, config);
+    // Without a camera the stroke in pixels is unknown: the config's default.
+    grasps = camera ? DetectAntipodalGraspsForStroke(d, camera->intrinsics.fx, gripper.stroke_m, config)
+                    : DetectAntipodalGrasps(d, config);
   } else {
-    input = PrepareInput(rgb, depth, spec, crop, pre);
-    GraspMaps maps;
-    {
-      torch::NoGradGuard no_grad;
-      maps = network->Predict(input);
-    }
-    WriteNetworkView(flags.out, input, maps);
     PostprocessConfig post;
     post.top_k = flags.top_k;
-    for (const auto& g : ExtractGrasps(ToFloatImage(maps.quality), ToFloatImage(maps.cos2),
-                                       ToFloatImage(maps.sin2), ToFloatImage(maps.width), post)) {
-      grasps.push_back(CropToImage(g, crop, network->spec.input_size));
-    }
+    const CropDetection found = DetectInCrop(*network, rgb, depth, crop, pre, post);
+    input = found.input;
+    WriteNetworkView(flags.out, input, found.maps);
+    grasps = found.grasps;
   }
 
   std::filesystem::create_directories(flags.out);
@@ -164,11 +168,9 @@ void Run(const DetectFlags& flags) {
     nlohmann::json j{{"u", g.u}, {"v", g.v}, {"angle_rad", g.angle_rad}, {"opening_px", g.opening_px},
                      {"jaw_px", g.jaw_px}, {"quality", g.quality}};
     if (camera && !depth.empty()) {
-      const float z = depth.at<float>(static_cast<int>(std::lround(g.v)), static_cast<int>(std::lround(g.u)));
-      if (z > 0) {
-        const TopDownGrasp w = ImageGraspToTopDown(*camera, g.u, g.v, g.angle_rad, g.opening_px, z, 0.015, 0.015);
-        j["world"] = {{"x", w.p_WT.x()}, {"y", w.p_WT.y()}, {"z", w.p_WT.z()}, {"yaw", w.yaw}, {"width_m", w.width_m}};
-      }
+      // The command `nasgrasp run` would execute for this grasp (default trial settings).
+      const auto w = CommandFromPixelGrasp(*camera, frame, g, PixelGraspConfig{}, gripper.stroke_m);
+      if (w) j["world"] = {{"x", w->p_WT.x()}, {"y", w->p_WT.y()}, {"z", w->p_WT.z()}, {"yaw", w->yaw}, {"width_m", w->width_m}};
     }
     out["grasps"].push_back(j);
     DrawGraspRectangle(&overlay, GraspRectangle::FromPixelGrasp(g),
@@ -221,7 +223,9 @@ void RegisterDetectCommand(CLI::App* app) {
   cmd->add_option("--depth", flags->depth, "Depth image (float32 TIFF, metres)");
   cmd->add_option("--camera", flags->camera, "camera.json (as written by `nasgrasp render`): adds grasps in W");
   cmd->add_option("--out", flags->out, "Output folder")->required();
-  cmd->add_option("--center", flags->center, "Crop centre U,V [px] (default: the image centre)");
+  cmd->add_option("--center", flags->center,
+                  "Crop centre U,V [px], or `object` (what stands out of the table, as the trials crop; needs "
+                  "--camera); default: the image centre");
   cmd->add_option("--crop", flags->crop, "Crop side in the image [px], resized to the network input")->capture_default_str();
   cmd->add_option("--top", flags->top_k, "Grasps to keep")->capture_default_str();
   cmd->add_option("--cam-layer", flags->cam_layer, "Layer for the CAM (default: the last RSC block)");

@@ -12,7 +12,7 @@
 #include "app/commands.h"
 #include "model/evaluation.h"
 #include "model/model_file.h"
-#include "model/statistics.h"
+#include "common/statistics.h"
 #include "model/trainer.h"
 
 namespace nasgrasp::app {

@@ -2,5 +2,5 @@
 find_package(yaml-cpp REQUIRED)
 add_library(nasgrasp_experiments experiment_file.cc)
 target_include_directories(nasgrasp_experiments PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(nasgrasp_experiments PUBLIC nasgrasp_objects PRIVATE yaml-cpp)
+target_link_libraries(nasgrasp_experiments PUBLIC nasgrasp_objects nasgrasp_common PRIVATE yaml-cpp)
 target_compile_options(nasgrasp_experiments PRIVATE -Wall -Wextra)

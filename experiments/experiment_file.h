@@ -1,13 +1,19 @@
 #pragma once
 // Experiment files (YAML): which detectors, which objects at which poses, the camera and the
-// trial settings. Every field, unit and default is in docs/experiments.md. Reading is strict:
-// unknown fields, bad values, unknown objects or detectors and missing model files are all
-// reported at once, naming the file and the field, before any trial runs.
+// trial settings. Every field, unit and default is in docs/experiments.md. Each struct below has
+// one field table (Serialize, see common/config_fields.h) that reads the file, writes the
+// resolved experiment.yaml of a run folder and compares two experiments field by field, so what
+// a run writes reads back to the same experiment. Reading is strict: unknown fields, bad values,
+// unknown objects or detectors and missing model files are all reported at once, naming the file
+// and the field, before any trial runs.
 
+#include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "common/field_checks.h"
 #include "sim/camera.h"
 #include "sim/depth_sensor.h"
 #include "sim/single_trial.h"
@@ -15,46 +21,122 @@
 namespace nasgrasp {
 
 struct DetectorSpec {
-  std::string name;   ///< label in the results
-  std::string model;  ///< a model file (resolved path), empty for a baseline
+  std::string name;      ///< label in the results (default: the model's file stem or the baseline)
+  std::string model;     ///< a model file (resolved path), empty for a baseline
   std::string baseline;  ///< antipodal | hint (the catalogue's hand-picked grasp; an upper bound)
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("name", &name);
+    a->Visit("model", &model);
+    a->Visit("baseline", &baseline);
+  }
 };
 
 struct ObjectPose {
   double x = 0.5, y = 0.0, yaw = 0.0;  ///< [m, m, rad]
 };
 
+/// `poses: random`: `count` poses drawn uniformly from the ranges with the experiment's seed.
+struct PoseDraw {
+  int count = 10;
+  std::vector<double> x{0.45, 0.55}, y{-0.05, 0.05};  ///< [m]
+  std::vector<double> yaw{-M_PI, M_PI};  ///< [rad]
+};
+
+/// A list of poses, or `random` (then `draw` says how; loading replaces it by the drawn list).
+struct PoseList {
+  std::vector<ObjectPose> list;
+  std::optional<PoseDraw> draw;
+};
+
 struct ExperimentObject {
   std::string name;  ///< catalogue name, primitive or mesh path (resolved)
   double scale = 0.0, mass_kg = 0.0;  ///< 0 = the object's default
-  std::vector<ObjectPose> poses;
+  PoseList poses;
+
+  template <typename Archive>
+  void Serialize(Archive* a);
 };
 
 struct ExperimentOutputs {
   std::string strips = "failures";  ///< all, failures, none
-  int max_strips = 200;
+  int max_strips = 200;             ///< strips shown in report.html (all are written)
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("strips", &strips, OneOfText{{"all", "failures", "none"}});
+    a->Visit("max_strips", &max_strips, AtLeast{0});
+  }
+};
+
+/// The eye-to-hand camera: where it is, what it looks at, its intrinsics and its depth noise.
+struct ExperimentCamera {
+  Eigen::Vector3d position = CameraConfig::DefaultCameraPose().translation();  ///< p_WC [m]
+  Eigen::Vector3d target{position.x(), position.y(), 0.0};  ///< the point it looks at, in W [m]
+  CameraIntrinsics intrinsics;
+  DepthSensorConfig noise;
+
+  /// Intrinsics and X_WC (image up along +X of W when looking straight down, else along +Z).
+  CameraConfig Config() const;
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("position", &position);
+    a->Visit("target", &target);
+    a->Require((target - position).norm() >= 0.05, "target", "must be at least 5 cm from camera.position");
+    a->Visit("intrinsics", &intrinsics);
+    a->Visit("noise", &noise);
+  }
+};
+
+/// The `trial:` block: the trial settings an experiment may change (the others keep the
+/// defaults of TrialConfig and PixelGraspConfig).
+struct TrialFields {
+  TrialConfig* trial;
+  PixelGraspConfig* pixel_grasp;
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    auto& s = trial->sequence;
+    a->Visit("force_limit_n", &trial->robot.gripper.force_limit_n, InRange{0.0, 250.0, true, false});
+    a->Visit("lift_height_m", &s.lift_height_m, Positive{});
+    a->Visit("hold_time_s", &s.hold_time_s, AtLeast{0.0});
+    a->Visit("shake_amplitude_m", &s.shake_amplitude_m, AtLeast{0.0});
+    a->Visit("shake_frequency_hz", &s.shake_frequency_hz, Positive{});
+    a->Visit("approach_height_m", &s.approach_height_m, Positive{});
+    a->Visit("settle_time_s", &trial->settle_time_s, AtLeast{0.0});
+    a->Visit("descend_m", &pixel_grasp->descend_m, InRange{0.0, 0.1});
+  }
 };
 
 struct Experiment {
-  std::string path;  ///< the file it was read from
-  std::string name;
+  std::string path;  ///< the file it was read from (not a field)
+  std::string name;  ///< default: the file's stem
   std::uint64_t seed = 0;
   std::vector<DetectorSpec> detectors;
-  CameraConfig camera;
-  DepthSensorConfig sensor;
+  ExperimentCamera camera;
   TrialConfig trial;
+  PixelGraspConfig pixel_grasp;
   std::vector<ExperimentObject> objects;
   ExperimentOutputs outputs;
   int crop_size = 224;  ///< image pixels the network sees, centred on what stands on the table
 
   /// Trials in index order: for each object, each pose, each detector.
   int TrialCount() const;
+
+  template <typename Archive>
+  void Serialize(Archive* a);
 };
 
 /// @throws std::runtime_error with every problem found, each naming the file and the field.
 Experiment LoadExperiment(const std::string& path);
 
-/// The experiment as YAML with every default filled in (written to the run folder).
+/// The experiment as YAML with every field written (the run folder's experiment.yaml):
+/// LoadExperiment of it gives the same experiment.
 std::string ResolvedYaml(const Experiment& experiment);
+
+/// The fields in which two experiments differ, each "field: a -> b" (empty when the same).
+std::vector<std::string> ExperimentDifferences(const Experiment& a, const Experiment& b);
 
 }  // namespace nasgrasp

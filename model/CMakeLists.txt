@@ -6,6 +6,7 @@ add_library(nasgrasp_model
   cam.cc
   cells.cc
   dataset_split.cc
+  detect_in_crop.cc
   evaluation.cc
   flops.cc
   grasp_dataset.cc
@@ -18,13 +19,11 @@ add_library(nasgrasp_model
   model_file.cc
   preprocess.cc
   rsc_block.cc
-  statistics.cc
   support_surface.cc
   trainer.cc
   training_example.cc
-  worker_processes.cc
 )
 target_include_directories(nasgrasp_model PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(nasgrasp_model PUBLIC ${TORCH_LIBRARIES} ${OpenCV_LIBS} PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(nasgrasp_model PUBLIC nasgrasp_common ${TORCH_LIBRARIES} ${OpenCV_LIBS} PRIVATE nlohmann_json::nlohmann_json)
 target_include_directories(nasgrasp_model SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_compile_options(nasgrasp_model PRIVATE -Wall -Wextra -Wno-unused-parameter)

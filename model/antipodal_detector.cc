@@ -101,4 +101,22 @@ std::vector<PixelGrasp> DetectAntipodalGrasps(const FloatImage& raw_depth, const
   return KeepBestSeparated(std::move(candidates), config.top_k, config.min_distance_px);
 }
 
+double MedianValidDepth(const FloatImage& depth) {
+  std::vector<float> valid;
+  valid.reserve(depth.data.size());
+  for (float d : depth.data) {
+    if (d > 0 && std::isfinite(d)) valid.push_back(d);
+  }
+  if (valid.empty()) return 0.0;
+  std::nth_element(valid.begin(), valid.begin() + valid.size() / 2, valid.end());
+  return valid[valid.size() / 2];
+}
+
+std::vector<PixelGrasp> DetectAntipodalGraspsForStroke(const FloatImage& depth, double fx_px, double stroke_m,
+                                                       AntipodalConfig config) {
+  const double z = MedianValidDepth(depth);
+  if (z > 0) config.max_opening_px = stroke_m * fx_px / z;
+  return DetectAntipodalGrasps(depth, config);
+}
+
 }  // namespace nasgrasp

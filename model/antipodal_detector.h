@@ -30,4 +30,13 @@ struct AntipodalConfig {
 std::vector<PixelGrasp> DetectAntipodalGrasps(const FloatImage& depth,
                                               const AntipodalConfig& config = {});
 
+/// The median of the valid depths [m] (holes, 0 or not finite, do not count; 0 when none).
+double MedianValidDepth(const FloatImage& depth);
+
+/// DetectAntipodalGrasps with max_opening_px set to the gripper's stroke [m] as seen at the
+/// median valid depth with focal length fx [px] (config's value kept when there is no depth):
+/// the one way trials, `nasgrasp detect` and the dataset generator size the heuristic.
+std::vector<PixelGrasp> DetectAntipodalGraspsForStroke(const FloatImage& depth, double fx_px, double stroke_m,
+                                                       AntipodalConfig config = {});
+
 }  // namespace nasgrasp

@@ -16,7 +16,9 @@
 #include "model/grasp_network.h"
 #include "model/line_plot.h"
 #include "model/trainer.h"
-#include "model/worker_processes.h"
+#include "common/atomic_file.h"
+#include "common/seeding.h"
+#include "common/worker_processes.h"
 
 namespace nasgrasp {
 namespace fs = std::filesystem;
@@ -25,13 +27,6 @@ namespace {
 constexpr int kNormalPositions[] = {0, 1, 4, 5};
 constexpr int kAttentionPositions[] = {2, 6};
 constexpr int kReductionPositions[] = {3, 7};
-
-std::uint64_t Mix(std::uint64_t a, std::uint64_t b, std::uint64_t c) {
-  std::uint64_t z = a * 0x9E3779B97F4A7C15ULL + b * 0xBF58476D1CE4E5B9ULL + c * 0x94D049BB133111EBULL + 1;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}
 
 std::vector<std::string> Cells(const std::string& genome) { return ParseGenome(genome); }
 
@@ -61,22 +56,14 @@ Candidate CandidateFrom(const nlohmann::json& j) {
 std::map<std::pair<int, int>, Candidate> ReadCandidates(const fs::path& dir) {
   std::map<std::pair<int, int>, Candidate> out;
   auto read = [&](const fs::path& path) {
-    std::ifstream file(path);
-    std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-    std::size_t start = 0;
-    while (true) {
-      const std::size_t end = text.find('\n', start);
-      if (end == std::string::npos) break;  // a line cut off by a kill
-      const std::string line = text.substr(start, end - start);
-      start = end + 1;
-      if (line.empty()) continue;
+    ForEachCompleteLine(path.string(), [&](const std::string& line, int line_number) {
       try {
         const Candidate c = CandidateFrom(nlohmann::json::parse(line));
         out.emplace(std::make_pair(c.stage, c.index), c);
       } catch (const std::exception& e) {
-        throw std::runtime_error(path.string() + ": malformed log line: " + e.what());
+        throw std::runtime_error(path.string() + ":" + std::to_string(line_number) + ": malformed log line: " + e.what());
       }
-    }
+    });
   };
   if (fs::exists(dir / "search_log.jsonl")) read(dir / "search_log.jsonl");
   if (fs::is_directory(dir / "parts")) {
@@ -119,7 +106,7 @@ Candidate Evaluate(const SearchConfig& config, int stage, int index, const CellP
   Candidate c;
   c.stage = stage;
   c.index = index;
-  c.seed = Mix(config.seed, stage, index);
+  c.seed = ItemSeed(config.seed, index, stage);
   std::mt19937_64 rng(c.seed);
   c.genome = SampleGenome(pools, &rng);
   const auto t0 = std::chrono::steady_clock::now();
@@ -153,7 +140,7 @@ void EvaluateInChild(const SearchConfig& config, int stage, int index, const Cel
   InChildProcess(
       [&] {
         torch::set_num_threads(1);
-        AppendDurably(file, CandidateJson(Evaluate(config, stage, index, pools)).dump() + "\n");
+        AppendDurably(file, CandidateJson(Evaluate(config, stage, index, pools)).dump() + "\n", "search log part");
       },
       "candidate " + std::to_string(index) + " of stage " + std::to_string(stage) + " failed");
 }
@@ -218,12 +205,9 @@ void RunStage(const SearchConfig& config, int stage, int count, const CellPools&
 }
 
 void WriteLog(const fs::path& dir, const std::vector<Candidate>& all) {
-  const fs::path tmp = dir / "search_log.jsonl.tmp";
-  {
-    std::ofstream file(tmp);
-    for (const auto& c : all) file << CandidateJson(c).dump() << "\n";
-  }
-  fs::rename(tmp, dir / "search_log.jsonl");
+  std::string text;
+  for (const auto& c : all) text += CandidateJson(c).dump() + "\n";
+  WriteFileAtomically((dir / "search_log.jsonl").string(), text);
   fs::remove_all(dir / "parts");
 }
 
@@ -382,7 +366,7 @@ SearchResult RunSearch(const SearchConfig& config) {
     Candidate ref;
     ref.stage = 0;
     ref.genome = config.reference;
-    ref.seed = Mix(config.seed, 0, 0);
+    ref.seed = ItemSeed(config.seed, 0, 0);
     finalists.push_back(ref);  // its parameters come from the retraining (torch stays out of this process)
   }
   for (auto& f : finalists) {

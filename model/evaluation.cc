@@ -1,5 +1,7 @@
 #include "model/evaluation.h"
 
+#include "model/detect_in_crop.h"
+
 #include <chrono>
 #include <stdexcept>
 
@@ -25,17 +27,13 @@ EvalResult Evaluate(GraspNetworkImpl& network, const std::vector<GraspSample>& s
     Point2 centre{(any.cols - 1) / 2.0, (any.rows - 1) / 2.0};
     if (config.crop == "gt") centre = GroundTruthCentre(s);
     const CropBox crop = CropAround(any.cols, any.rows, centre.u, centre.v, config.crop_size);
-    const torch::Tensor input = PrepareInput(s.rgb, s.depth, network.spec, crop);
-    const auto t0 = std::chrono::steady_clock::now();
-    const GraspMaps maps = network.Predict(input);
-    const auto grasps = ExtractGrasps(ToFloatImage(maps.quality), ToFloatImage(maps.cos2),
-                                      ToFloatImage(maps.sin2), ToFloatImage(maps.width), post);
-    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const CropDetection detection = DetectInCrop(network, s.rgb, s.depth, crop, {}, post);
+    seconds += detection.seconds;
     SampleScore score;
     score.id = s.ref.id;
-    if (!grasps.empty()) {
+    if (!detection.grasps.empty()) {
       score.predicted = true;
-      score.top = GraspRectangle::FromPixelGrasp(CropToImage(grasps.front(), crop, network.spec.input_size));
+      score.top = GraspRectangle::FromPixelGrasp(detection.grasps.front());
       score.correct = MatchesAny(score.top, s.positives, config.metric, &score.iou);
     }
     result.correct += score.correct;

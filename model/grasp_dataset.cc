@@ -39,7 +39,7 @@ std::map<std::string, std::string> CornellObjects(const fs::path& dir) {
 std::vector<GraspSampleRef> IndexCornell(const fs::path& dir) {
   const auto objects = CornellObjects(dir);
   std::vector<GraspSampleRef> refs;
-  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+  for (const auto& entry : fs::recursive_directory_iterator(dir, fs::directory_options::follow_directory_symlink)) {
     const std::string name = entry.path().filename().string();
     if (!EndsWith(name, "cpos.txt")) continue;
     const std::string id = name.substr(0, name.size() - 8);
@@ -63,7 +63,7 @@ std::vector<GraspSampleRef> IndexCornell(const fs::path& dir) {
 std::vector<GraspSampleRef> IndexJacquard(const fs::path& dir, const std::string& format,
                                           const std::string& depth_kind) {
   std::vector<GraspSampleRef> refs;
-  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+  for (const auto& entry : fs::recursive_directory_iterator(dir, fs::directory_options::follow_directory_symlink)) {
     const std::string name = entry.path().filename().string();
     if (!EndsWith(name, "_grasps.txt")) continue;
     const std::string stem = name.substr(0, name.size() - 11);  // <scene>_<object>

@@ -1,6 +1,8 @@
 #include "model/model_file.h"
 
 #include <filesystem>
+
+#include "common/atomic_file.h"
 #include <stdexcept>
 
 namespace nasgrasp {
@@ -13,17 +15,18 @@ constexpr int64_t kFormat = 1;
 }  // namespace
 
 void SaveModel(const std::string& path, GraspNetworkImpl& network) {
-  const std::string tmp = path + ".tmp";
-  try {
-    torch::serialize::OutputArchive archive;
-    archive.write(kFormatKey, c10::IValue(kFormat));
-    archive.write(kArchKey, c10::IValue(network.spec.Serialize()));
-    network.save(archive);
-    archive.save_to(tmp);
-  } catch (const c10::Error& e) {
-    throw std::runtime_error(path + ": cannot write model file: " + e.what_without_backtrace());
-  }
-  std::filesystem::rename(tmp, path);
+  WriteAtomically(path, [&](const std::string& tmp) {
+    try {
+      torch::serialize::OutputArchive archive;
+      archive.write(kFormatKey, c10::IValue(kFormat));
+      archive.write(kArchKey, c10::IValue(network.spec.Serialize()));
+      network.save(archive);
+      archive.save_to(tmp);
+    } catch (const c10::Error& e) {
+      throw std::runtime_error(std::string("cannot write model file: ") + e.what_without_backtrace());
+    }
+    return true;
+  });
 }
 
 std::shared_ptr<GraspNetworkImpl> LoadModel(const std::string& path,

@@ -16,11 +16,16 @@
 #include "model/line_plot.h"
 #include "model/memory_release.h"
 #include "model/model_file.h"
-#include "model/worker_processes.h"
+#include "common/atomic_file.h"
+#include "common/seeding.h"
+#include "common/worker_processes.h"
 
 namespace nasgrasp {
 namespace fs = std::filesystem;
 namespace {
+
+// Salts of the trainer's random streams (common/seeding.h).
+constexpr std::uint64_t kSubsetSalt = 1, kShuffleSalt = 2, kAugmentSalt = 3;
 
 // Keeps only a square around the ground-truth centre, large enough for every augmented view.
 GraspSample PreCrop(const GraspSample& s, int side) {
@@ -76,7 +81,7 @@ void WriteLog(const fs::path& dir, const std::vector<EpochRecord>& history) {
     acc.x.push_back(h.epoch);
     acc.y.push_back(h.val_accuracy);
   }
-  WriteFileAtomically(dir / "log.csv", csv);
+  WriteFileAtomically((dir / "log.csv").string(), csv);
   if (history.empty()) return;
   PlotConfig plot;
   plot.title = "training loss";
@@ -130,7 +135,7 @@ TrainResult Train(const TrainConfig& config) {
   const Split split = MakeSplit(refs, config.split);
   std::vector<int> train_indices = split.train;
   if (config.train_fraction < 1.0) {
-    std::mt19937_64 rng(config.seed ^ 0x9e3779b97f4a7c15ULL);
+    std::mt19937_64 rng(ItemSeed(config.seed, 0, kSubsetSalt));
     std::shuffle(train_indices.begin(), train_indices.end(), rng);
     train_indices.resize(std::max<std::size_t>(1, std::lround(train_indices.size() * config.train_fraction)));
     std::sort(train_indices.begin(), train_indices.end());
@@ -194,7 +199,7 @@ TrainResult Train(const TrainConfig& config) {
     } else if (config.resume) {
       std::fprintf(stderr, "no checkpoint in %s: starting from scratch\n", dir.c_str());
     }
-    WriteFileAtomically(dir / "config.json", ConfigJson(config).dump(2) + "\n");
+    WriteFileAtomically((dir / "config.json").string(), ConfigJson(config).dump(2) + "\n");
   }
 
   ExampleConfig view = config.example;
@@ -212,7 +217,7 @@ TrainResult Train(const TrainConfig& config) {
     network->train();
     std::vector<int> order(train.size());
     std::iota(order.begin(), order.end(), 0);
-    std::mt19937_64 shuffle_rng(config.seed * 1000003ULL + epoch);
+    std::mt19937_64 shuffle_rng(ItemSeed(config.seed, epoch, kShuffleSalt));
     std::shuffle(order.begin(), order.end(), shuffle_rng);
     const auto t_epoch = std::chrono::steady_clock::now();
     double loss_sum = 0.0;
@@ -220,7 +225,7 @@ TrainResult Train(const TrainConfig& config) {
     for (int b = 0; b < steps_per_epoch; ++b) {
       std::vector<torch::Tensor> inputs, targets;
       for (int k = b * config.batch; k < std::min<int>((b + 1) * config.batch, order.size()); ++k) {
-        std::mt19937_64 rng(config.seed * 7919ULL + epoch * 1000003ULL + order[k]);
+        std::mt19937_64 rng(ItemSeed(ItemSeed(config.seed, epoch, kAugmentSalt), order[k]));
         const TrainingExample ex = MakeExample(train[order[k]], config.arch, view, &rng);
         inputs.push_back(ex.input);
         targets.push_back(ex.target);
@@ -273,12 +278,16 @@ TrainResult Train(const TrainConfig& config) {
     }
     if (!dir.empty()) {
       if (best) SaveModel((dir / "model.pt").string(), *network);
-      torch::serialize::OutputArchive archive;
-      network->save(archive);
-      archive.save_to((dir / "checkpoint.pt.tmp").string());
-      fs::rename(dir / "checkpoint.pt.tmp", dir / "checkpoint.pt");
-      torch::save(optimizer, (dir / "optimizer.pt.tmp").string());
-      fs::rename(dir / "optimizer.pt.tmp", dir / "optimizer.pt");
+      WriteAtomically((dir / "checkpoint.pt").string(), [&](const std::string& tmp) {
+        torch::serialize::OutputArchive archive;
+        network->save(archive);
+        archive.save_to(tmp);
+        return true;
+      });
+      WriteAtomically((dir / "optimizer.pt").string(), [&](const std::string& tmp) {
+        torch::save(optimizer, tmp);
+        return true;
+      });
       nlohmann::json history = nlohmann::json::array();
       for (const auto& h : result.history) {
         history.push_back({{"epoch", h.epoch}, {"loss", h.loss}, {"lr", h.lr}, {"val_accuracy", h.val_accuracy},
@@ -286,7 +295,7 @@ TrainResult Train(const TrainConfig& config) {
       }
       const nlohmann::json state{{"config", ConfigJson(config)}, {"epoch", epoch}, {"best_accuracy", best_accuracy},
                                  {"best_epoch", result.best_epoch}, {"history", history}};
-      WriteFileAtomically(dir / "state.json", state.dump(2) + "\n");
+      WriteFileAtomically((dir / "state.json").string(), state.dump(2) + "\n");
       WriteLog(dir, result.history);
     }
     if (config.max_steps > 0 && total_steps >= config.max_steps) break;

@@ -6,6 +6,7 @@ add_library(nasgrasp_runner
   experiment_run.cc
   pixel_grasp_command.cc
   report.cc
+  trial_record.cc
   trial_runner.cc
 )
 target_include_directories(nasgrasp_runner PUBLIC ${PROJECT_SOURCE_DIR})

@@ -5,6 +5,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -14,9 +16,10 @@
 
 #include "model/antipodal_detector.h"
 #include "model/grasp_dataset.h"
-#include "model/worker_processes.h"
+#include "common/atomic_file.h"
+#include "common/worker_processes.h"
 #include "objects/catalogue.h"
-#include "runner/seeding.h"
+#include "common/seeding.h"
 
 namespace nasgrasp {
 namespace fs = std::filesystem;
@@ -74,19 +77,30 @@ fs::path DoneMarker(const DatasetGeneratorConfig& config, int index) {
 }
 
 void WriteImage(const fs::path& path, const cv::Mat& image) {
-  const fs::path tmp = path.parent_path() / (".tmp_" + path.filename().string());
-  if (!cv::imwrite(tmp.string(), image)) throw std::runtime_error(tmp.string() + ": cannot write image");
-  fs::rename(tmp, path);
+  WriteAtomically(path.string(), [&](const std::string& tmp) { return cv::imwrite(tmp, image); });
 }
 
-void WriteText(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.parent_path() / (".tmp_" + path.filename().string());
-  {
-    std::ofstream file(tmp);
-    file << text;
-    if (!file) throw std::runtime_error(tmp.string() + ": write failed");
-  }
-  fs::rename(tmp, path);
+void WriteText(const fs::path& path, const std::string& text) { WriteFileAtomically(path.string(), text); }
+
+// What a blow-up leaves behind: a NaN in the object's pose; the next step must report it.
+std::optional<std::string> InjectNan(World* world, int object_id) {
+  Eigen::Isometry3d X_WO = world->RigidBodyPose(object_id);
+  X_WO.translation().x() = std::numeric_limits<double>::quiet_NaN();
+  world->SetRigidBodyPose(object_id, X_WO);
+  const auto problem = world->Step();
+  return problem ? problem : std::optional<std::string>("injected NaN was not detected");
+}
+
+// A scene whose physics went wrong is recorded as done with its reason (kFailedPrefix in the
+// marker), so a resume does not try it again and again.
+constexpr const char* kFailedPrefix = "failed: ";
+
+SceneSummary FailedScene(const DatasetGeneratorConfig& config, SceneSummary summary, const std::string& reason) {
+  fs::create_directories(fs::path(config.out_dir) / "_done");
+  WriteText(DoneMarker(config, summary.index), kFailedPrefix + reason + "\n");
+  summary.failed = true;
+  summary.failure = reason;
+  return summary;
 }
 
 
@@ -100,6 +114,17 @@ DatasetGeneratorConfig::DatasetGeneratorConfig() {
 }
 
 bool SceneDone(const DatasetGeneratorConfig& config, int index) { return fs::exists(DoneMarker(config, index)); }
+
+std::vector<std::pair<int, std::string>> FailedScenes(const DatasetGeneratorConfig& config) {
+  std::vector<std::pair<int, std::string>> out;
+  for (int i = 0; i < config.scenes; ++i) {
+    const std::string text = ReadWholeFile(DoneMarker(config, i).string());
+    if (text.rfind(kFailedPrefix, 0) == 0) {
+      out.emplace_back(i, text.substr(std::string(kFailedPrefix).size(), text.find('\n') - std::string(kFailedPrefix).size()));
+    }
+  }
+  return out;
+}
 
 SceneSummary GenerateScene(const DatasetGeneratorConfig& config, int index, Renderer* renderer) {
   SceneSummary summary;
@@ -136,8 +161,9 @@ SceneSummary GenerateScene(const DatasetGeneratorConfig& config, int index, Rend
   const std::uint64_t candidate_seed = ItemSeed(config.seed, static_cast<std::uint64_t>(index), 2);
 
   TrialScene scene = SetUpTrialScene(config.trial, object.spec, placement);
-  if (scene.problem) throw std::runtime_error("scene " + std::to_string(index) + ": " + *scene.problem);
   const int object_id = scene.placed.body_ids.front();
+  if (!scene.problem && config.inject_nan_scenes.count(index)) scene.problem = InjectNan(scene.world.get(), object_id);
+  if (scene.problem) return FailedScene(config, summary, *scene.problem);
   // The table's colour varies from dark to white (real benchmark tables are often white).
   const float shade = static_cast<float>(0.25 + 0.7 * unit(rng));
   const Eigen::Vector4f tint(static_cast<float>(0.85 + 0.15 * unit(rng)), static_cast<float>(0.8 + 0.2 * unit(rng)),
@@ -150,12 +176,14 @@ SceneSummary GenerateScene(const DatasetGeneratorConfig& config, int index, Rend
   // Candidates: antipodal ones on the noise-free depth, then random ones on the object.
   const int w = frame.width, h = frame.height;
   FloatImage depth{w, h, frame.depth};
-  const double median = MedianDepth(frame);
+  const double median = MedianValidDepth(depth);
+  const double stroke_px = median > 0 ? config.trial.robot.gripper.stroke_m * camera.intrinsics.fx / median
+                                      : AntipodalConfig{}.max_opening_px;
   AntipodalConfig antipodal;
-  antipodal.max_opening_px = median > 0 ? 0.085 * camera.intrinsics.fx / median : antipodal.max_opening_px;
   antipodal.top_k = static_cast<int>(std::lround(config.candidates * config.antipodal_fraction));
   antipodal.min_distance_px = 6;
-  std::vector<PixelGrasp> candidates = DetectAntipodalGrasps(depth, antipodal);
+  std::vector<PixelGrasp> candidates =
+      DetectAntipodalGraspsForStroke(depth, camera.intrinsics.fx, config.trial.robot.gripper.stroke_m, antipodal);
   std::vector<int> object_pixels;
   for (int i = 0; i < w * h; ++i) {
     if (frame.mask[i] == object_id) object_pixels.push_back(i);
@@ -168,14 +196,14 @@ SceneSummary GenerateScene(const DatasetGeneratorConfig& config, int index, Rend
     g.u = pixel % w;
     g.v = pixel / w;
     g.angle_rad = M_PI * (cu(candidate_rng) - 0.5);
-    g.opening_px = 0.9 * antipodal.max_opening_px;
+    g.opening_px = 0.9 * stroke_px;
     candidates.push_back(g);
   }
 
   std::vector<GraspRectangle> positives;
   std::string attempts = "u,v,angle_rad,opening_px,jaw_px,outcome,reason,lift_m,detail\n";
   for (PixelGrasp g : candidates) {
-    const auto command = CommandFromPixelGrasp(camera, frame, g, config.pixel_grasp);
+    const auto command = CommandFromPixelGrasp(camera, frame, g, config.pixel_grasp, config.trial.robot.gripper.stroke_m);
     const double z = frame.depth_at(std::clamp(static_cast<int>(std::lround(g.u)), 0, w - 1),
                                     std::clamp(static_cast<int>(std::lround(g.v)), 0, h - 1));
     g.jaw_px = 0.022 * camera.intrinsics.fx / (z > 0 ? z : median);
@@ -229,8 +257,10 @@ SceneSummary GenerateScene(const DatasetGeneratorConfig& config, int index, Rend
   WriteText(folder / (stem + "_camera.json"), camera_json.dump(2) + "\n");
   WriteText(folder / (stem + "_attempts.csv"), attempts);
   const fs::path grasps = folder / (stem + "_grasps.txt");
-  WriteJacquardGrasps((folder / (".tmp_" + stem + "_grasps.txt")).string(), positives);
-  fs::rename(folder / (".tmp_" + stem + "_grasps.txt"), grasps);
+  WriteAtomically(grasps.string(), [&](const std::string& tmp) {
+    WriteJacquardGrasps(tmp, positives);
+    return true;
+  });
   WriteText(DoneMarker(config, index), stem + "\n");
   return summary;
 }
@@ -260,6 +290,9 @@ int GenerateDataset(const DatasetGeneratorConfig& config, int jobs) {
   const bool failed = !RunInWorkerProcesses(jobs, work, poll);
   std::fprintf(stderr, "\n");
   if (failed) throw std::runtime_error("a dataset worker failed (see above); rerun to resume");
+  for (const auto& [index, reason] : FailedScenes(config)) {
+    std::fprintf(stderr, "scene %d failed (recorded, not retried): %s\n", index, reason.c_str());
+  }
   return done_count();
 }
 

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <set>
 #include <string>
 
 #include "runner/pixel_grasp_command.h"
@@ -33,6 +34,9 @@ struct DatasetGeneratorConfig {
   int image_size_px = 0;            ///< 0: the camera's 640 x 480
   DepthSensorConfig sensor;         ///< for stereo_depth.tiff (enabled by the generator)
   PixelGraspConfig pixel_grasp;
+  /// Fault injection for tests: these scenes get a NaN in the object's pose after settling, as a
+  /// physics blow-up would leave it.
+  std::set<int> inject_nan_scenes;
   TrialConfig trial;                ///< labelling trials (shorter approach, lift and hold)
   DatasetGeneratorConfig();
 };
@@ -42,6 +46,8 @@ struct SceneSummary {
   std::string object;
   int attempts = 0, successes = 0;
   bool skipped = false;  ///< already on disk (resume)
+  bool failed = false;   ///< the physics went wrong: recorded as done with `failure`, not retried
+  std::string failure;
 };
 
 /// Generates scene `index` (deterministic in config.seed and index) unless its grasps.txt exists.
@@ -49,7 +55,10 @@ struct SceneSummary {
 /// @throws std::runtime_error when the output cannot be written.
 SceneSummary GenerateScene(const DatasetGeneratorConfig& config, int index, Renderer* renderer);
 
-/// Whether scene `index` is complete on disk.
+/// Scenes recorded as failed (physics blow-ups), with their reasons.
+std::vector<std::pair<int, std::string>> FailedScenes(const DatasetGeneratorConfig& config);
+
+/// Whether scene `index` is complete on disk (generated, or recorded as failed).
 bool SceneDone(const DatasetGeneratorConfig& config, int index);
 
 /// All scenes with `jobs` worker processes (scene i goes to worker i % jobs), resuming whatever is

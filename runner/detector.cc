@@ -7,6 +7,7 @@
 
 #include "model/antipodal_detector.h"
 #include "model/cam.h"
+#include "model/detect_in_crop.h"
 #include "model/model_file.h"
 #include "runner/pixel_grasp_command.h"
 
@@ -24,19 +25,11 @@ class NetworkDetector : public Detector {
     const auto t0 = Clock::now();
     const Point2 c = ObjectCentre(frame, camera);
     d.crop = CropAround(frame.width, frame.height, c.u, c.v, crop_size_);
-    const torch::Tensor input = PrepareInput(FrameRgb(frame), FrameDepth(frame), network_->spec, d.crop, pre_);
-    GraspMaps maps;
-    {
-      torch::NoGradGuard no_grad;
-      maps = network_->Predict(input);
-    }
-    for (const auto& g : ExtractGrasps(ToFloatImage(maps.quality), ToFloatImage(maps.cos2), ToFloatImage(maps.sin2),
-                                       ToFloatImage(maps.width), post_)) {
-      d.grasps.push_back(CropToImage(g, d.crop, network_->spec.input_size));
-    }
+    const CropDetection found = DetectInCrop(*network_, FrameRgb(frame), FrameDepth(frame), d.crop, pre_, post_);
+    d.grasps = found.grasps;
     d.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     if (want_cam && !network_->LayerNames().empty()) {
-      const FloatImage cam = GradCam(*network_, input, network_->LayerNames().back());
+      const FloatImage cam = GradCam(*network_, found.input, network_->LayerNames().back());
       d.cam = cv::Mat(cam.height, cam.width, CV_32FC1, const_cast<float*>(cam.data.data())).clone();
     }
     return d;
@@ -51,17 +44,20 @@ class NetworkDetector : public Detector {
 
 class AntipodalBaseline : public Detector {
  public:
+  explicit AntipodalBaseline(double stroke_m) : stroke_m_(stroke_m) {}
+
   Detection Detect(const RgbdFrame& frame, const CameraConfig& camera, bool) override {
     Detection d;
     const auto t0 = Clock::now();
     d.crop = CropBox{0, 0, std::min(frame.width, frame.height)};
-    AntipodalConfig config;
-    const double z = MedianDepth(frame);
-    if (z > 0) config.max_opening_px = 0.085 * camera.intrinsics.fx / z;
-    d.grasps = DetectAntipodalGrasps(FloatImage{frame.width, frame.height, frame.depth}, config);
+    d.grasps = DetectAntipodalGraspsForStroke(FloatImage{frame.width, frame.height, frame.depth},
+                                              camera.intrinsics.fx, stroke_m_);
     d.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     return d;
   }
+
+ private:
+  double stroke_m_;
 };
 
 }  // namespace
@@ -92,9 +88,9 @@ Point2 ObjectCentre(const RgbdFrame& frame, const CameraConfig& camera, double h
   return {su / n, sv / n};
 }
 
-std::unique_ptr<Detector> MakeDetector(const DetectorSpec& spec, int crop_size) {
+std::unique_ptr<Detector> MakeDetector(const DetectorSpec& spec, int crop_size, double stroke_m) {
   if (!spec.model.empty()) return std::make_unique<NetworkDetector>(spec.model, crop_size);
-  if (spec.baseline == "antipodal") return std::make_unique<AntipodalBaseline>();
+  if (spec.baseline == "antipodal") return std::make_unique<AntipodalBaseline>(stroke_m);
   throw std::invalid_argument("detector '" + spec.name + "': no image detector for baseline '" + spec.baseline + "'");
 }
 

@@ -5,8 +5,25 @@
 
 namespace nasgrasp {
 
+GraspCommand ImageGraspToCommand(const CameraConfig& camera, const PixelGrasp& grasp, double surface_depth_m,
+                                 const PixelGraspConfig& config, double stroke_m) {
+  const auto& k = camera.intrinsics;
+  const double u = grasp.u, v = grasp.v;
+  GraspCommand command;
+  command.p_WT = BackProjectToWorld(camera, u, v, surface_depth_m) - Eigen::Vector3d(0, 0, config.descend_m);
+  command.p_WT.z() = std::max(command.p_WT.z(), config.min_tcp_z_m);
+  // The closing line in the image (v grows downwards), projected onto the table plane.
+  const double du = std::cos(grasp.angle_rad), dv = -std::sin(grasp.angle_rad);
+  const Eigen::Vector3d a = BackProjectToWorld(camera, u - 10 * du, v - 10 * dv, surface_depth_m);
+  const Eigen::Vector3d b = BackProjectToWorld(camera, u + 10 * du, v + 10 * dv, surface_depth_m);
+  command.yaw = std::atan2(b.y() - a.y(), b.x() - a.x());
+  command.width_m = std::clamp(grasp.opening_px * surface_depth_m / (0.5 * (k.fx + k.fy)), 0.0, stroke_m);
+  return command;
+}
+
 std::optional<GraspCommand> CommandFromPixelGrasp(const CameraConfig& camera, const RgbdFrame& frame,
-                                                  const PixelGrasp& grasp, const PixelGraspConfig& config) {
+                                                  const PixelGrasp& grasp, const PixelGraspConfig& config,
+                                                  double stroke_m) {
   const int u0 = static_cast<int>(std::lround(grasp.u)), v0 = static_cast<int>(std::lround(grasp.v));
   double surface = 0.0;
   for (int v = v0 - config.window_px; v <= v0 + config.window_px; ++v) {
@@ -17,24 +34,7 @@ std::optional<GraspCommand> CommandFromPixelGrasp(const CameraConfig& camera, co
     }
   }
   if (surface <= 0.0) return std::nullopt;
-  const TopDownGrasp g = ImageGraspToTopDown(camera, grasp.u, grasp.v, grasp.angle_rad, grasp.opening_px, surface,
-                                             config.descend_m, config.min_tcp_z_m);
-  GraspCommand command;
-  command.p_WT = g.p_WT;
-  command.yaw = g.yaw;
-  command.width_m = std::clamp(g.width_m, 0.0, 0.085);
-  return command;
-}
-
-double MedianDepth(const RgbdFrame& frame) {
-  std::vector<float> valid;
-  valid.reserve(frame.depth.size());
-  for (float d : frame.depth) {
-    if (d > 0 && std::isfinite(d)) valid.push_back(d);
-  }
-  if (valid.empty()) return 0.0;
-  std::nth_element(valid.begin(), valid.begin() + valid.size() / 2, valid.end());
-  return valid[valid.size() / 2];
+  return ImageGraspToCommand(camera, grasp, surface, config, stroke_m);
 }
 
 }  // namespace nasgrasp

@@ -7,7 +7,9 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
 
+#include "common/atomic_file.h"
 #include "sim/grasp_outcome.h"
 
 namespace nasgrasp {
@@ -27,8 +29,6 @@ std::vector<std::string> OutcomeColumns() {
   }
   return columns;
 }
-
-double LogChoose(int n, int k) { return std::lgamma(n + 1.0) - std::lgamma(k + 1.0) - std::lgamma(n - k + 1.0); }
 
 std::vector<std::string> Detectors(const std::vector<TrialRecord>& records) {
   std::vector<std::string> names;
@@ -59,7 +59,7 @@ nlohmann::json CountsJson(const Counts& c) {
 void Add(Counts* c, const TrialRecord& r) {
   ++c->trials;
   c->successes += r.success;
-  if (!r.success) ++c->reasons[r.reason];
+  if (!r.success) ++c->reasons[ReasonName(r.reason)];
 }
 
 void WriteConfusion(const fs::path& dir, const std::string& stem, const std::vector<TrialRecord>& records,
@@ -68,7 +68,7 @@ void WriteConfusion(const fs::path& dir, const std::string& stem, const std::vec
   const auto columns = OutcomeColumns();
   std::map<std::string, Counts> by_object;
   for (const auto& r : records) Add(&by_object[r.object], r);
-  std::ofstream csv(dir / (stem + ".csv"));
+  std::ostringstream csv;
   csv << "object,trials";
   for (const auto& c : columns) csv << "," << c;
   csv << ",success_rate\n";
@@ -81,6 +81,7 @@ void WriteConfusion(const fs::path& dir, const std::string& stem, const std::vec
     }
     csv << "," << (c.trials ? static_cast<double>(c.successes) / c.trials : 0.0) << "\n";
   }
+  WriteFileAtomically((dir / (stem + ".csv")).string(), csv.str());
   // PNG: objects x outcomes, cells shaded by their share of the row, with counts.
   const int cell_w = 78, cell_h = 30, left = 150, top = 70;
   const int W = left + cell_w * static_cast<int>(columns.size()) + 100, H = top + cell_h * static_cast<int>(objects.size()) + 20;
@@ -113,7 +114,8 @@ void WriteConfusion(const fs::path& dir, const std::string& stem, const std::vec
                 {left + static_cast<int>(columns.size()) * cell_w + 10, y + 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, black,
                 1, cv::LINE_AA);
   }
-  cv::imwrite((dir / (stem + ".png")).string(), img);
+  const std::string png = (dir / (stem + ".png")).string();
+  WriteAtomically(png, [&](const std::string& tmp) { return cv::imwrite(tmp, img); });
 }
 
 std::string Percent(double rate) {
@@ -123,25 +125,6 @@ std::string Percent(double rate) {
 }
 
 }  // namespace
-
-Wilson WilsonInterval(int k, int n, double z) {
-  if (n <= 0) return {0.0, 1.0};
-  const double p = static_cast<double>(k) / n, z2 = z * z;
-  const double centre = (p + z2 / (2 * n)) / (1 + z2 / n);
-  const double half = z * std::sqrt(p * (1 - p) / n + z2 / (4.0 * n * n)) / (1 + z2 / n);
-  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
-}
-
-double FisherLowerTail(int k1, int n1, int k2, int n2) {
-  // Hypergeometric: of K = k1 + k2 successes among N = n1 + n2 trials, how many fall in sample 1.
-  const int K = k1 + k2, N = n1 + n2;
-  const double log_total = LogChoose(N, K);
-  double p = 0.0;
-  for (int x = std::max(0, K - n2); x <= std::min(k1, K); ++x) {
-    p += std::exp(LogChoose(n1, x) + LogChoose(n2, K - x) - log_total);
-  }
-  return std::min(1.0, p);
-}
 
 nlohmann::json Summarize(const std::vector<TrialRecord>& records, const std::string& name) {
   Counts all;
@@ -171,10 +154,11 @@ nlohmann::json Summarize(const std::vector<TrialRecord>& records, const std::str
   return j;
 }
 
-void WriteRunOutputs(const std::string& dir_text, const std::vector<TrialRecord>& records, const std::string& name) {
+void WriteRunOutputs(const std::string& dir_text, const std::vector<TrialRecord>& records, const std::string& name,
+                     int max_strips) {
   const fs::path dir = dir_text;
   const nlohmann::json summary = Summarize(records, name);
-  std::ofstream(dir / "summary.json") << summary.dump(2) << "\n";
+  WriteFileAtomically((dir / "summary.json").string(), summary.dump(2) + "\n");
   const auto detectors = Detectors(records);
   std::vector<std::string> confusion_files;
   if (detectors.size() <= 1) {
@@ -190,7 +174,7 @@ void WriteRunOutputs(const std::string& dir_text, const std::vector<TrialRecord>
       confusion_files.push_back("confusion_" + d + ".png");
     }
     // Side by side, as the paper's tables 6 and 7.
-    std::ofstream md(dir / "comparison.md");
+    std::ostringstream md;
     md << "| object |";
     for (const auto& d : detectors) md << " " << d << " |";
     md << "\n|---|";
@@ -211,9 +195,10 @@ void WriteRunOutputs(const std::string& dir_text, const std::vector<TrialRecord>
          << Percent(c["rate"].get<double>()) << ") |";
     }
     md << "\n";
+    WriteFileAtomically((dir / "comparison.md").string(), md.str());
   }
   // report.html: the summary, the confusion matrices and the strips.
-  std::ofstream html(dir / "report.html");
+  std::ostringstream html;
   html << "<!doctype html><html><head><meta charset=\"utf-8\"><title>" << name
        << "</title><style>body{font-family:sans-serif;margin:2em}td,th{padding:2px 10px;text-align:right}"
           "img{max-width:100%}</style></head><body>\n";
@@ -234,11 +219,12 @@ void WriteRunOutputs(const std::string& dir_text, const std::vector<TrialRecord>
     for (const auto& e : fs::directory_iterator(dir / "strips")) strips.push_back(e.path().filename().string());
     std::sort(strips.begin(), strips.end());
     html << "<h2>Trials (RGB | depth | predicted grasp | CAM)</h2>\n";
-    for (std::size_t i = 0; i < strips.size() && i < 200; ++i) {
+    for (std::size_t i = 0; i < strips.size() && static_cast<int>(i) < max_strips; ++i) {
       html << "<p><img src=\"strips/" << strips[i] << "\" loading=\"lazy\"></p>\n";
     }
   }
   html << "<p>Files: trials.csv, summary.json, experiment.yaml, log.txt.</p></body></html>\n";
+  WriteFileAtomically((dir / "report.html").string(), html.str());
 }
 
 CheckResult CheckAgainstBaseline(const nlohmann::json& summary, const nlohmann::json& baseline, double alpha) {

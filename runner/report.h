@@ -8,25 +8,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/statistics.h"
 #include "runner/trial_runner.h"
 
 namespace nasgrasp {
 
-struct Wilson {
-  double low = 0.0, high = 0.0;
-};
-/// The Wilson score interval of k successes in n trials at z (1.96 = 95 %).
-Wilson WilsonInterval(int k, int n, double z = 1.96);
-
-/// One-sided Fisher exact test: the probability of seeing k1 or fewer successes in n1 trials when
-/// both samples (k1 of n1, k2 of n2) share one success rate. Small = sample 1 is worse.
-double FisherLowerTail(int k1, int n1, int k2, int n2);
-
 nlohmann::json Summarize(const std::vector<TrialRecord>& records, const std::string& name);
 
 /// summary.json, confusion.csv/.png (one pair per detector when there are several:
-/// confusion_<detector>.*), comparison.md (several detectors) and report.html.
-void WriteRunOutputs(const std::string& dir, const std::vector<TrialRecord>& records, const std::string& name);
+/// confusion_<detector>.*), comparison.md (several detectors) and report.html (showing the first
+/// `max_strips` strips). @throws std::runtime_error naming the file that cannot be written.
+void WriteRunOutputs(const std::string& dir, const std::vector<TrialRecord>& records, const std::string& name,
+                     int max_strips = 200);
 
 struct CheckResult {
   bool regressed = false;

@@ -11,26 +11,14 @@
 
 #include "model/grasp_drawing.h"
 #include "objects/catalogue.h"
-#include "runner/seeding.h"
+#include "common/atomic_file.h"
+#include "common/seeding.h"
 #include "sim/depth_sensor.h"
 
 namespace nasgrasp {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-std::vector<std::string> SplitCsv(const std::string& line, std::size_t fields) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (out.size() + 1 < fields) {
-    const std::size_t comma = line.find(',', start);
-    if (comma == std::string::npos) break;
-    out.push_back(line.substr(start, comma - start));
-    start = comma + 1;
-  }
-  out.push_back(line.substr(start));
-  return out;
-}
 
 // RGB | depth | predicted grasp | CAM overlay, each 320 x 240.
 void WriteStrip(const std::string& path, const RgbdFrame& frame, const Detection& detection,
@@ -66,10 +54,10 @@ void WriteStrip(const std::string& path, const RgbdFrame& frame, const Detection
   cv::Mat strip;
   cv::hconcat(tiles, strip);
   const std::string label = "#" + std::to_string(record.index) + " " + record.detector + " / " + record.object + ": " +
-                            (record.success ? "success" : record.reason);
+                            (record.success ? "success" : ReasonName(record.reason));
   cv::putText(strip, label, {8, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.55, cv::Scalar(255, 255, 255), 2, cv::LINE_AA);
   cv::putText(strip, label, {8, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.55, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-  cv::imwrite(path, strip);
+  WriteAtomically(path, [&](const std::string& tmp) { return cv::imwrite(tmp, strip); });
 }
 
 }  // namespace
@@ -77,7 +65,7 @@ void WriteStrip(const std::string& path, const RgbdFrame& frame, const Detection
 std::vector<TrialSpec> PlanTrials(const Experiment& experiment) {
   std::vector<TrialSpec> plan;
   for (int o = 0; o < static_cast<int>(experiment.objects.size()); ++o) {
-    for (int p = 0; p < static_cast<int>(experiment.objects[o].poses.size()); ++p) {
+    for (int p = 0; p < static_cast<int>(experiment.objects[o].poses.list.size()); ++p) {
       for (int d = 0; d < static_cast<int>(experiment.detectors.size()); ++d) {
         TrialSpec t;
         t.index = static_cast<int>(plan.size());
@@ -94,62 +82,10 @@ std::vector<TrialSpec> PlanTrials(const Experiment& experiment) {
   return plan;
 }
 
-std::string TrialCsvHeader() {
-  return "index,seed,detector,object,x,y,yaw,detected,u,v,angle_rad,opening_px,grasp_x,grasp_y,grasp_z,grasp_yaw,"
-         "width_m,outcome,reason,lift_m,peak_force_n,detect_s,trial_s,detail";
-}
-
-std::string TrialCsvRow(const TrialRecord& r) {
-  std::string detail = r.detail;
-  for (char& c : detail) {
-    if (c == ',' || c == '\n' || c == '\r') c = ';';
-  }
-  char line[1024];
-  std::snprintf(line, sizeof(line),
-                "%d,%llu,%s,%s,%.4f,%.4f,%.4f,%d,%.2f,%.2f,%.4f,%.2f,%.4f,%.4f,%.4f,%.4f,%.4f,%s,%s,%.4f,%.2f,%.4f,%.3f,%s",
-                r.index, static_cast<unsigned long long>(r.seed), r.detector.c_str(), r.object.c_str(), r.pose.x,
-                r.pose.y, r.pose.yaw, r.detected ? 1 : 0, r.grasp.u, r.grasp.v, r.grasp.angle_rad, r.grasp.opening_px,
-                r.command.p_WT.x(), r.command.p_WT.y(), r.command.p_WT.z(), r.command.yaw, r.command.width_m,
-                r.success ? "success" : "failure", r.reason.c_str(), r.lift_m, r.peak_force_n, r.detect_s, r.trial_s,
-                detail.c_str());
-  return line;
-}
-
-TrialRecord ParseTrialCsvRow(const std::string& line, const std::string& where) {
-  const auto f = SplitCsv(line, 24);
-  if (f.size() != 24) throw std::runtime_error(where + ": expected 24 fields, got " + std::to_string(f.size()));
-  TrialRecord r;
-  try {
-    r.index = std::stoi(f[0]);
-    r.seed = std::stoull(f[1]);
-    r.detector = f[2];
-    r.object = f[3];
-    r.pose = {std::stod(f[4]), std::stod(f[5]), std::stod(f[6])};
-    r.detected = f[7] == "1";
-    r.grasp.u = std::stod(f[8]);
-    r.grasp.v = std::stod(f[9]);
-    r.grasp.angle_rad = std::stod(f[10]);
-    r.grasp.opening_px = std::stod(f[11]);
-    r.command.p_WT = {std::stod(f[12]), std::stod(f[13]), std::stod(f[14])};
-    r.command.yaw = std::stod(f[15]);
-    r.command.width_m = std::stod(f[16]);
-    r.success = f[17] == "success";
-    r.reason = f[18];
-    r.lift_m = std::stod(f[19]);
-    r.peak_force_n = std::stod(f[20]);
-    r.detect_s = std::stod(f[21]);
-    r.trial_s = std::stod(f[22]);
-    r.detail = f[23];
-  } catch (const std::exception& e) {
-    throw std::runtime_error(where + ": malformed trial row (" + e.what() + ")");
-  }
-  return r;
-}
-
-TrialWorker::TrialWorker(const Experiment& experiment) : experiment_(experiment) {
-  renderer_ = std::make_unique<Renderer>(experiment.camera.intrinsics);
+TrialWorker::TrialWorker(const Experiment& experiment) : experiment_(experiment), camera_(experiment.camera.Config()) {
+  renderer_ = std::make_unique<Renderer>(camera_.intrinsics);
   for (const auto& d : experiment.detectors) {
-    detectors_.push_back(d.baseline == "hint" ? nullptr : MakeDetector(d, experiment.crop_size));
+    detectors_.push_back(d.baseline == "hint" ? nullptr : MakeDetector(d, experiment.crop_size, experiment.trial.robot.gripper.stroke_m));
   }
 }
 
@@ -163,12 +99,15 @@ TrialRecord TrialWorker::Run(const TrialSpec& spec, const std::string& strip_dir
   r.seed = spec.seed;
   r.detector = experiment_.detectors[spec.detector].name;
   r.object = std::filesystem::path(object.name).stem().string();
-  r.pose = object.poses[spec.pose];
+  const ObjectPose& pose = object.poses.list[spec.pose];
+  r.x = pose.x;
+  r.y = pose.y;
+  r.yaw = pose.yaw;
   const ObjectSpec object_spec = ResolveObject(object.name, object.scale, object.mass_kg);
   ObjectPlacement placement;
-  placement.x = r.pose.x;
-  placement.y = r.pose.y;
-  placement.yaw = r.pose.yaw;
+  placement.x = pose.x;
+  placement.y = pose.y;
+  placement.yaw = pose.yaw;
   placement.seed = spec.seed;
   TrialScene scene = SetUpTrialScene(experiment_.trial, object_spec, placement);
   RgbdFrame frame;
@@ -184,7 +123,7 @@ TrialRecord TrialWorker::Run(const TrialSpec& spec, const std::string& strip_dir
     return r;
   };
   if (scene.problem) {
-    r.reason = ReasonName(FailureReason::kUnstable);
+    r.reason = FailureReason::kUnstable;
     r.detail = *scene.problem;
     return finish();
   }
@@ -192,24 +131,25 @@ TrialRecord TrialWorker::Run(const TrialSpec& spec, const std::string& strip_dir
   for (const auto& body : scene.world->bodies()) {
     if (body.transparent) transparent.insert(body.id);
   }
-  renderer_->RenderInto(*scene.world, experiment_.camera.X_WC, &frame);
-  ApplyDepthSensor(experiment_.sensor, ItemSeed(spec.seed, 0, 1), transparent, &frame);
+  renderer_->RenderInto(*scene.world, camera_.X_WC, &frame);
+  ApplyDepthSensor(experiment_.camera.noise, ItemSeed(spec.seed, 0, 1), transparent, &frame);
 
   std::optional<GraspCommand> command;
   Detector* detector = detectors_[spec.detector].get();
   if (detector == nullptr) {  // hint: the catalogue's hand-picked grasp (an upper bound)
-    if (object_spec.grasp_hint) command = HintedGrasp(*object_spec.grasp_hint, scene.X_WO_rest);
+    if (object_spec.grasp_hint) command = HintedGrasp(*object_spec.grasp_hint, scene.X_WO_rest, experiment_.trial.robot.gripper.stroke_m);
     else r.detail = "the object has no hand-picked grasp";
   } else {
     try {
       const bool want_cam = experiment_.outputs.strips != "none" && !strip_dir.empty();
-      detection = detector->Detect(frame, experiment_.camera, want_cam);
+      detection = detector->Detect(frame, camera_, want_cam);
       r.detect_s = detection.seconds;
       if (detection.grasps.empty()) {
         r.detail = "the detector found no grasp";
       } else {
         r.grasp = detection.grasps.front();
-        command = CommandFromPixelGrasp(experiment_.camera, frame, r.grasp, pixel_grasp_);
+        command = CommandFromPixelGrasp(camera_, frame, r.grasp, experiment_.pixel_grasp,
+                                        experiment_.trial.robot.gripper.stroke_m);
         if (!command) r.detail = "no depth under the detected grasp";
       }
     } catch (const std::exception& e) {
@@ -217,7 +157,7 @@ TrialRecord TrialWorker::Run(const TrialSpec& spec, const std::string& strip_dir
     }
   }
   if (!command) {
-    r.reason = ReasonName(FailureReason::kNoGrasp);
+    r.reason = FailureReason::kNoGrasp;
     return finish();
   }
   r.detected = true;
@@ -225,12 +165,12 @@ TrialRecord TrialWorker::Run(const TrialSpec& spec, const std::string& strip_dir
   try {
     const TrialResult result = GraspInScene(experiment_.trial, &scene, *command);
     r.success = result.grasp.success;
-    r.reason = ReasonName(result.grasp.reason);
+    r.reason = result.grasp.reason;
     r.detail = result.grasp.detail;
     r.lift_m = result.grasp.lift_height_m;
     r.peak_force_n = result.grasp.max_grip_force_n;
   } catch (const std::exception& e) {
-    r.reason = ReasonName(FailureReason::kUnstable);
+    r.reason = FailureReason::kUnstable;
     r.detail = std::string("trial failed: ") + e.what();
   }
   return finish();

@@ -12,6 +12,7 @@
 #include "experiments/experiment_file.h"
 #include "runner/detector.h"
 #include "runner/pixel_grasp_command.h"
+#include "runner/trial_record.h"
 
 namespace nasgrasp {
 
@@ -24,41 +25,21 @@ struct TrialSpec {
 /// Every trial in index order: for each object, each pose, each detector.
 std::vector<TrialSpec> PlanTrials(const Experiment& experiment);
 
-struct TrialRecord {
-  int index = 0;
-  std::uint64_t seed = 0;
-  std::string detector, object;
-  ObjectPose pose;
-  bool detected = false;
-  PixelGrasp grasp;         ///< the executed grasp in image pixels (when detected)
-  GraspCommand command;     ///< ... and in W
-  bool success = false;
-  std::string reason = "none", detail;
-  double lift_m = 0.0, peak_force_n = 0.0;
-  double detect_s = 0.0, trial_s = 0.0;  ///< wall times (not part of the outcome)
-};
-
-/// The CSV header and one row (the detail is last; commas in it become semicolons).
-std::string TrialCsvHeader();
-std::string TrialCsvRow(const TrialRecord& record);
-/// @throws std::runtime_error naming `where` for a malformed row.
-TrialRecord ParseTrialCsvRow(const std::string& line, const std::string& where);
-
 /// Per-process state a worker reuses across trials: its renderer and detectors.
 class TrialWorker {
  public:
   explicit TrialWorker(const Experiment& experiment);
   ~TrialWorker();
   /// Never throws for a failure inside the physics or the detector: those become the record's
-  /// reason. `strip_dir`: the folder for the trial's image strip ("" = none); written when the
+  /// reason. @throws std::runtime_error when the strip cannot be written (a full disk). `strip_dir`: the folder for the trial's image strip ("" = none); written when the
   /// experiment's outputs ask for it.
   TrialRecord Run(const TrialSpec& spec, const std::string& strip_dir);
 
  private:
   const Experiment& experiment_;
+  CameraConfig camera_;  ///< the experiment's camera, its pose resolved
   std::unique_ptr<Renderer> renderer_;
   std::vector<std::unique_ptr<Detector>> detectors_;  ///< null for `hint`
-  PixelGraspConfig pixel_grasp_;
 };
 
 }  // namespace nasgrasp

@@ -29,7 +29,7 @@ add_library(nasgrasp_sim
 )
 target_include_directories(nasgrasp_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nasgrasp_sim
-  PUBLIC Eigen3::Eigen nasgrasp_bullet
+  PUBLIC Eigen3::Eigen nasgrasp_bullet nasgrasp_common
   PRIVATE urdfdom::urdfdom_model assimp::assimp OpenGL::OpenGL OpenGL::EGL ${OpenCV_LIBS}
           nlohmann_json::nlohmann_json)
 target_include_directories(nasgrasp_sim SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -55,21 +55,4 @@ Eigen::Vector3d BackProjectToWorld(const CameraConfig& camera, double u, double 
   return camera.X_WC * BackProject(camera.intrinsics, u, v, depth_m);
 }
 
-TopDownGrasp ImageGraspToTopDown(const CameraConfig& camera, double u, double v, double angle_rad,
-                                 double opening_px, double depth_m, double descend_m,
-                                 double min_tcp_z_m) {
-  const auto& k = camera.intrinsics;
-  TopDownGrasp grasp;
-  const Eigen::Vector3d surface = BackProjectToWorld(camera, u, v, depth_m);
-  grasp.p_WT = surface - Eigen::Vector3d(0, 0, descend_m);
-  grasp.p_WT.z() = std::max(grasp.p_WT.z(), min_tcp_z_m);
-  // The closing line in the image (v grows downwards), projected onto the table plane.
-  const double du = std::cos(angle_rad), dv = -std::sin(angle_rad);
-  const Eigen::Vector3d a = BackProjectToWorld(camera, u - 10 * du, v - 10 * dv, depth_m);
-  const Eigen::Vector3d b = BackProjectToWorld(camera, u + 10 * du, v + 10 * dv, depth_m);
-  grasp.yaw = std::atan2(b.y() - a.y(), b.x() - a.x());
-  grasp.width_m = opening_px * depth_m / (0.5 * (k.fx + k.fy));
-  return grasp;
-}
-
 }  // namespace nasgrasp

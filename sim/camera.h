@@ -8,6 +8,8 @@
 #include <Eigen/Geometry>
 #include <string>
 
+#include "common/field_checks.h"
+
 namespace nasgrasp {
 
 struct CameraIntrinsics {
@@ -15,10 +17,24 @@ struct CameraIntrinsics {
   int height = 480;      ///< [px]
   double fx = 615.0;     ///< focal length [px]
   double fy = 615.0;
-  double cx = 319.5;     ///< principal point [px]
+  double cx = 319.5;     ///< principal point [px]; default: the image centre
   double cy = 239.5;
   double near_m = 0.05;  ///< clipping planes [m]
   double far_m = 4.0;
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("width", &width, AtLeast{1});
+    a->Visit("height", &height, AtLeast{1});
+    if (!a->Has("cx")) cx = (width - 1) / 2.0;
+    if (!a->Has("cy")) cy = (height - 1) / 2.0;
+    a->Visit("fx", &fx, Positive{});
+    a->Visit("fy", &fy, Positive{});
+    a->Visit("cx", &cx);
+    a->Visit("cy", &cy);
+    a->Visit("near", &near_m, Positive{});
+    a->Visit("far", &far_m, Positive{});
+  }
 };
 
 struct CameraConfig {
@@ -42,18 +58,12 @@ Eigen::Vector3d BackProject(const CameraIntrinsics& k, double u, double v, doubl
 /// The same point in W.
 Eigen::Vector3d BackProjectToWorld(const CameraConfig& camera, double u, double v, double depth_m);
 
-/// A grasp the detector found in the image, turned into a top-down grasp in W.
-struct TopDownGrasp {
-  Eigen::Vector3d p_WT = Eigen::Vector3d::Zero();  ///< TCP [m]
-  double yaw = 0.0;                                 ///< closing direction from X of W [rad]
-  double width_m = 0.0;                             ///< opening between the jaws [m]
+/// How a grasp found in an image becomes a top-down grasp (runner/pixel_grasp_command.h): the
+/// TCP height from the depth seen at the grasp centre.
+struct PixelGraspConfig {
+  double descend_m = 0.02;     ///< TCP below the surface seen at the grasp centre [m]
+  double min_tcp_z_m = 0.017;  ///< never lower (the fingertips stop 15 mm below the TCP) [m]
+  int window_px = 2;           ///< half-size of the window the surface depth is read from [px]
 };
-
-/// An image grasp at pixel (u, v) with closing-line angle `angle_rad` (from +u towards -v, see
-/// model/grasp_postprocess.h) and `opening_px`, on a surface at `depth_m`, as a top-down grasp:
-/// the TCP `descend_m` below the back-projected surface point but not below `min_tcp_z_m`.
-TopDownGrasp ImageGraspToTopDown(const CameraConfig& camera, double u, double v, double angle_rad,
-                                 double opening_px, double depth_m, double descend_m,
-                                 double min_tcp_z_m);
 
 }  // namespace nasgrasp

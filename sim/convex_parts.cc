@@ -6,7 +6,10 @@
 #include <fstream>
 #include <map>
 #include <functional>
+#include <sstream>
 #include <stdexcept>
+
+#include "common/atomic_file.h"
 
 namespace nasgrasp {
 namespace {
@@ -237,9 +240,8 @@ TriangleMesh ConvexHullMesh(const std::vector<Eigen::Vector3f>& points) {
 }
 
 void WriteObjParts(const std::string& path, const std::vector<TriangleMesh>& parts) {
-  const std::string tmp = path + ".tmp";
+  std::ostringstream out;
   {
-    std::ofstream out(tmp);
     out << "# nasgrasp procedural mesh: one convex part per object group, metres, Z up\n";
     std::size_t base = 1;
     for (std::size_t p = 0; p < parts.size(); ++p) {
@@ -251,11 +253,8 @@ void WriteObjParts(const std::string& path, const std::vector<TriangleMesh>& par
       }
       base += parts[p].vertices.size();
     }
-    if (!out) throw std::runtime_error(path + ": cannot write OBJ file");
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    throw std::runtime_error(path + ": cannot write OBJ file");
-  }
+  WriteFileAtomically(path, out.str());
 }
 
 std::vector<TriangleMesh> MakeShapeParts(const std::string& name) {

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <set>
 
+#include "common/field_checks.h"
 #include "sim/renderer.h"
 
 namespace nasgrasp {
@@ -18,6 +19,17 @@ struct DepthSensorConfig {
   double invalid_fraction = 0.002;   ///< chance that any pixel returns nothing
   enum class Transparent { kBehind, kHoles };
   Transparent transparent = Transparent::kHoles;  ///< what a transparent surface returns
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("enabled", &enabled);
+    a->Visit("sigma_base_m", &sigma_base_m, AtLeast{0.0});
+    a->Visit("sigma_per_m2", &sigma_per_m2, AtLeast{0.0});
+    a->Visit("edge_jump_m", &edge_jump_m, Positive{});
+    a->Visit("edge_hole_probability", &edge_hole_probability, InRange{0.0, 1.0});
+    a->Visit("invalid_fraction", &invalid_fraction, InRange{0.0, 1.0});
+    a->VisitEnum("transparent", &transparent, {{Transparent::kHoles, "holes"}, {Transparent::kBehind, "behind"}});
+  }
 };
 
 /// Applies the model to `frame` in place; draws its randomness from `seed` only. Pixels whose mask

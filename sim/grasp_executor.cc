@@ -279,7 +279,7 @@ class Sequence {
     FollowJointMove(q_above, Phase::kApproach);
     FollowJointMove(q_pre, Phase::kApproach);
     if (config_.preshape_to_width) {
-      const double target = std::min(0.085, command_.width_m + config_.preshape_margin_m);
+      const double target = std::min(g.stroke_m, command_.width_m + config_.preshape_margin_m);
       gripper_speed_ = -g.close_speed_mps;
       const double dt = world_->time_step_s();
       for (int k = 0; k < static_cast<int>(1.0 / dt) && robot_->Opening() > target; ++k) {

@@ -19,7 +19,7 @@ namespace nasgrasp {
 struct GraspCommand {
   Eigen::Vector3d p_WT = Eigen::Vector3d::Zero();
   double yaw = 0.0;
-  double width_m = 0.085;
+  double width_m = GripperConfig{}.stroke_m;  ///< default: fully open
 };
 
 /// Every constant of the sequence [SI units].

@@ -7,26 +7,16 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "common/atomic_file.h"
+
 namespace nasgrasp {
 namespace {
 
 void WriteImage(const std::filesystem::path& path, const cv::Mat& image) {
-  const std::filesystem::path tmp = path.string() + ".tmp" + path.extension().string();
-  if (!cv::imwrite(tmp.string(), image)) {
-    throw std::runtime_error(path.string() + ": cannot write image");
-  }
-  std::filesystem::rename(tmp, path);
+  WriteAtomically(path.string(), [&](const std::string& tmp) { return cv::imwrite(tmp, image); });
 }
 
-void WriteText(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << text;
-    if (!out) throw std::runtime_error(path.string() + ": cannot write file");
-  }
-  std::filesystem::rename(tmp, path);
-}
+void WriteText(const std::filesystem::path& path, const std::string& text) { WriteFileAtomically(path.string(), text); }
 
 }  // namespace
 

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "sim/mass_properties.h"
+#include "sim/robot.h"
 
 namespace nasgrasp {
 namespace {
@@ -37,7 +38,7 @@ RigidObjectSpec LoadRigidObject(const std::string& path, double scale, double ma
   for (TriangleMesh& part : LoadTriangleMeshParts(path, Eigen::Vector3f::Constant(s))) {
     spec.parts.push_back(std::make_shared<TriangleMesh>(std::move(part)));
   }
-  ValidateRigidObject(spec);
+  ValidateRigidObject(spec, GripperConfig{}.stroke_m);
   return spec;
 }
 

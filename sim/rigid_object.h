@@ -31,7 +31,7 @@ RigidObjectSpec LoadRigidObject(const std::string& path, double scale, double ma
 /// fits between the open fingers: every part's narrowest horizontal width exceeds
 /// `max_opening_m` (for a one-part mesh: its footprint), so no top-down grasp can hold them.
 /// @throws std::runtime_error naming spec.source and what is wrong.
-void ValidateRigidObject(const RigidObjectSpec& spec, double max_opening_m = 0.085);
+void ValidateRigidObject(const RigidObjectSpec& spec, double max_opening_m);
 
 /// The narrowest width [m] of the object's footprint on the table over all horizontal directions.
 double NarrowestHorizontalWidth(const RigidObjectSpec& spec);

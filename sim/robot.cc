@@ -97,6 +97,11 @@ Robot::Robot(World* world, const RobotConfig& config, const JointVector& q_initi
   // Start: arm at q_initial, gripper fully open.
   for (int i = 0; i < 6; ++i) mb->setJointPos(arm_links_[i], static_cast<btScalar>(q_initial[i]));
   const double open = handle_->joint_upper[left_link_];
+  if (std::abs(handle_->joint_upper[left_link_] + handle_->joint_upper[right_link_] - config.gripper.stroke_m) > 1e-6) {
+    throw std::runtime_error("the gripper URDF's finger limits open " +
+                             std::to_string(handle_->joint_upper[left_link_] + handle_->joint_upper[right_link_]) +
+                             " m, but gripper.stroke_m is " + std::to_string(config.gripper.stroke_m) + " m");
+  }
   mb->setJointPos(left_link_, static_cast<btScalar>(open));
   mb->setJointPos(right_link_, static_cast<btScalar>(open));
   btAlignedObjectArray<btQuaternion> scratch_q;

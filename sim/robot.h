@@ -23,6 +23,9 @@ struct ArmControlConfig {
 };
 
 struct GripperConfig {
+  /// The widest opening between the pads [m] (a Robotiq 2F-85's 85 mm); the URDF's finger limits
+  /// must give the same (checked when the robot is built).
+  double stroke_m = 0.085;
   double force_limit_n = 40.0;       ///< grip force per pad [N], (0, 250]
   double close_speed_mps = 0.08;     ///< finger speed while closing [m/s], (0, 0.15]
   double open_speed_mps = 0.1;       ///< finger speed while opening [m/s], (0, 0.15]
@@ -67,7 +70,7 @@ class Robot {
   /// limited so each pad pushes with at most `force_limit_n`.
   void CommandGripper(double speed_mps, double force_limit_n);
 
-  /// Distance between the pads [m], 0 .. 0.085.
+  /// Distance between the pads [m], 0 .. GripperConfig::stroke_m.
   double Opening() const;
   /// Rate of change of the opening [m/s].
   double OpeningRate() const;

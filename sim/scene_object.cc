@@ -106,12 +106,12 @@ PlacedObject PlaceObject(World* world, const ObjectSpec& spec, double x, double 
   return placed;
 }
 
-GraspCommand HintedGrasp(const ObjectGraspHint& hint, const Eigen::Isometry3d& X_WO) {
+GraspCommand HintedGrasp(const ObjectGraspHint& hint, const Eigen::Isometry3d& X_WO, double stroke_m) {
   GraspCommand command;
   command.p_WT = X_WO * hint.p_OT;
   const Eigen::Vector3d x_O = X_WO.linear().col(0);
   command.yaw = std::atan2(x_O.y(), x_O.x()) + hint.yaw;
-  command.width_m = 0.085;
+  command.width_m = stroke_m;
   return command;
 }
 

@@ -44,6 +44,6 @@ WorldConfig WorldConfigFor(const ObjectSpec& spec, WorldConfig base);
 PlacedObject PlaceObject(World* world, const ObjectSpec& spec, double x, double y, double yaw);
 
 /// The catalogue's hand-picked grasp for an object standing at X_WO, as a command in W.
-GraspCommand HintedGrasp(const ObjectGraspHint& hint, const Eigen::Isometry3d& X_WO);
+GraspCommand HintedGrasp(const ObjectGraspHint& hint, const Eigen::Isometry3d& X_WO, double stroke_m);
 
 }  // namespace nasgrasp

@@ -68,7 +68,7 @@ TrialResult RunTrial(const TrialConfig& config, const ObjectSpec& object,
     if (!object.grasp_hint) {
       throw std::invalid_argument("object '" + object.name + "' has no hand-picked grasp: give one");
     }
-    command = HintedGrasp(*object.grasp_hint, scene.X_WO_rest);
+    command = HintedGrasp(*object.grasp_hint, scene.X_WO_rest, config.robot.gripper.stroke_m);
   }
   return GraspInScene(config, &scene, *command);
 }

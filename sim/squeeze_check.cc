@@ -29,7 +29,7 @@ SqueezeReport SqueezeSoftObject(const ObjectSpec& object, double force_limit_n,
     robot.CommandArm(q_home, JointVector::Zero());
     step();
   }
-  const GraspCommand command = HintedGrasp(*object.grasp_hint, placed.X_WO());
+  const GraspCommand command = HintedGrasp(*object.grasp_hint, placed.X_WO(), robot.config().gripper.stroke_m);
   const Eigen::Vector3d closing(std::cos(command.yaw), std::sin(command.yaw), 0.0);
   report.rest_width_m = world.SoftBodyExtent(id, closing);
   report.rest_stretch = world.SoftBodyMaxLinkStretch(id);

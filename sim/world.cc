@@ -277,10 +277,12 @@ std::optional<std::string> World::Step() {
     const btRigidBody& body = *impl_->rigid_bodies[i];
     const double speed = body.getLinearVelocity().length();
     const double spin = body.getAngularVelocity().length();
-    if (!std::isfinite(speed) || !std::isfinite(spin) || !std::isfinite(body.getWorldTransform().getOrigin().length()) ||
-        speed > limit) {
-      return "body '" + FindBody(impl_->rigid_body_ids[i])->name + "' speed " +
-             std::to_string(speed) + " m/s";
+    const std::string name = FindBody(impl_->rigid_body_ids[i])->name;
+    if (!std::isfinite(body.getWorldTransform().getOrigin().length())) {
+      return "body '" + name + "' position is not finite (NaN or infinite)";
+    }
+    if (!std::isfinite(speed) || !std::isfinite(spin) || speed > limit) {
+      return "body '" + name + "' speed " + std::to_string(speed) + " m/s, spin " + std::to_string(spin) + " rad/s";
     }
   }
   return std::nullopt;

@@ -34,11 +34,11 @@ trial: {force_limit_n: 20}
 )");
   const Experiment a = LoadExperiment(path), b = LoadExperiment(path);
   ASSERT_EQ(a.objects.size(), 2u);
-  ASSERT_EQ(a.objects[0].poses.size(), 5u);
+  ASSERT_EQ(a.objects[0].poses.list.size(), 5u);
   for (std::size_t k = 0; k < 5; ++k) {
-    EXPECT_EQ(a.objects[0].poses[k].x, b.objects[0].poses[k].x);
-    EXPECT_GE(a.objects[0].poses[k].x, 0.45);
-    EXPECT_LE(a.objects[0].poses[k].yaw, 1.0);
+    EXPECT_EQ(a.objects[0].poses.list[k].x, b.objects[0].poses.list[k].x);
+    EXPECT_GE(a.objects[0].poses.list[k].x, 0.45);
+    EXPECT_LE(a.objects[0].poses.list[k].yaw, 1.0);
   }
   EXPECT_EQ(a.TrialCount(), 7);
   EXPECT_EQ(a.trial.robot.gripper.force_limit_n, 20.0);
@@ -62,8 +62,8 @@ trial: {force_limit_n: -1, lift: 0.2}
   EXPECT_THAT(message, HasSubstr("detectors[1].baseline: unknown baseline 'oracle' (valid: antipodal, hint)"));
   EXPECT_THAT(message, HasSubstr("objects[0].name: unknown object 'teapot' (valid: box, cylinder, sphere, carton"));
   EXPECT_THAT(message, HasSubstr("objects[1].poses[0]: impossible pose"));
-  EXPECT_THAT(message, HasSubstr("trial.force_limit_n: must be positive"));
-  EXPECT_THAT(message, HasSubstr("trial.lift: unknown field (valid: approach_height_m"));
+  EXPECT_THAT(message, HasSubstr("trial.force_limit_n: must be in (0, 250] (got -1)"));
+  EXPECT_THAT(message, HasSubstr("trial.lift: unknown field (valid: force_limit_n, lift_height_m"));
 }
 
 TEST(ExperimentFileTest, MalformedYamlNamesTheLine) {
@@ -77,6 +77,100 @@ TEST(ExperimentFileTest, ShippedExperimentsLoad) {
     EXPECT_EQ(ErrorOf([&] { LoadExperiment(path.string()); }), "") << name;
   }
   EXPECT_EQ(LoadExperiment((fs::path(NASGRASP_SOURCE_ROOT) / "experiments/deformables.yaml").string()).TrialCount(), 50);
+}
+
+}  // namespace
+}  // namespace nasgrasp
+
+namespace nasgrasp {
+namespace {
+
+// Every field away from its default, the ones the old writer dropped among them.
+Experiment Unusual() {
+  const std::string path = Write("exp_unusual.yaml", R"(name: unusual
+seed: 12345678901234
+crop_size: 200
+detectors:
+  - {name: a, baseline: antipodal}
+  - {baseline: hint}
+camera:
+  position: [0.45, 0.05, 0.8]
+  target: [0.5, 0.0, 0.01]
+  intrinsics: {width: 320, height: 240, fx: 300.5, fy: 301.25, near: 0.07, far: 3.5}
+  noise: {enabled: true, sigma_base_m: 0.0015, sigma_per_m2: 0.003, edge_jump_m: 0.02, edge_hole_probability: 0.25,
+          invalid_fraction: 0.01, transparent: behind}
+trial: {force_limit_n: 25.5, lift_height_m: 0.15, hold_time_s: 0.5, shake_amplitude_m: 0.01, shake_frequency_hz: 3,
+        approach_height_m: 0.2, settle_time_s: 0.3, descend_m: 0.03}
+objects:
+  - {name: box, scale: 1.2, mass_kg: 0.2, poses: random, count: 3, x: [0.45, 0.5], y: [0.0, 0.02], yaw: [0, 0.1]}
+  - {name: mug, poses: [[0.5, 0.0, 0.3]]}
+outputs: {strips: all, max_strips: 7}
+)");
+  return LoadExperiment(path);
+}
+
+TEST(ExperimentFileTest, WhatARunWritesReadsBackToTheSameExperiment) {
+  const Experiment a = Unusual();
+  // The fields the old writer dropped or renamed are read as given...
+  EXPECT_EQ(a.camera.noise.edge_jump_m, 0.02);
+  EXPECT_EQ(a.camera.noise.edge_hole_probability, 0.25);
+  EXPECT_EQ(a.camera.noise.transparent, DepthSensorConfig::Transparent::kBehind);
+  EXPECT_EQ(a.camera.intrinsics.near_m, 0.07);
+  EXPECT_EQ(a.camera.intrinsics.far_m, 3.5);
+  EXPECT_EQ(a.camera.intrinsics.cx, 159.5);  // the default follows the width
+  EXPECT_EQ(a.pixel_grasp.descend_m, 0.03);
+  EXPECT_EQ(a.outputs.max_strips, 7);
+  // ... and survive a write and a read, exactly.
+  const std::string written = Write("exp_unusual_written.yaml", ResolvedYaml(a));
+  const Experiment b = LoadExperiment(written);
+  EXPECT_THAT(ExperimentDifferences(a, b), ::testing::IsEmpty());
+  EXPECT_EQ(ResolvedYaml(b), ResolvedYaml(a));
+  EXPECT_EQ(b.camera.noise.edge_jump_m, 0.02);
+  EXPECT_EQ(b.camera.noise.transparent, DepthSensorConfig::Transparent::kBehind);
+  EXPECT_EQ(b.camera.intrinsics.far_m, 3.5);
+  EXPECT_EQ(b.pixel_grasp.descend_m, 0.03);
+  EXPECT_EQ(b.trial.sequence.shake_frequency_hz, 3.0);
+  ASSERT_EQ(b.objects[0].poses.list.size(), 3u);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(b.objects[0].poses.list[k].yaw, a.objects[0].poses.list[k].yaw);
+  EXPECT_TRUE(b.camera.Config().X_WC.isApprox(a.camera.Config().X_WC, 0.0));
+  EXPECT_EQ(b.detectors[1].name, "hint");
+}
+
+TEST(ExperimentFileTest, DifferencesNameEveryChangedField) {
+  const Experiment a = Unusual();
+  Experiment b = a;
+  b.camera.noise.edge_jump_m = 0.05;
+  b.trial.robot.gripper.force_limit_n = 30;
+  b.objects[1].poses.list[0].x = 0.51;
+  const auto d = ExperimentDifferences(a, b);
+  ASSERT_EQ(d.size(), 3u);
+  EXPECT_THAT(d, ::testing::Contains(HasSubstr("camera.noise.edge_jump_m: 0.02 -> 0.05")));
+  EXPECT_THAT(d, ::testing::Contains(HasSubstr("trial.force_limit_n: 25.5 -> 30")));
+  EXPECT_THAT(d, ::testing::Contains(HasSubstr("objects[1].poses[0][0]: 0.5 -> 0.51")));
+}
+
+TEST(ExperimentFileTest, ShippedExperimentsRoundTrip) {
+  for (const char* name : {"targets", "distractors", "deformables", "unseen", "compare"}) {
+    const Experiment a = LoadExperiment((fs::path(NASGRASP_SOURCE_ROOT) / "experiments" / (std::string(name) + ".yaml")).string());
+    const Experiment b = LoadExperiment(Write(std::string("exp_rt_") + name + ".yaml", ResolvedYaml(a)));
+    EXPECT_THAT(ExperimentDifferences(a, b), ::testing::IsEmpty()) << name;
+  }
+}
+
+TEST(ExperimentFileTest, BadFieldValuesAreNamed) {
+  const std::string path = Write("exp_bad_values.yaml", R"(detector: {baseline: antipodal}
+camera: {noise: {transparent: glassy, edge_hole_probability: 2}, intrinsics: {width: wide}}
+objects:
+  - {name: box, poses: [[0.5, 0.0]], count: 2}
+outputs: {strips: some}
+)");
+  const std::string message = ErrorOf([&] { LoadExperiment(path); });
+  EXPECT_THAT(message, HasSubstr("camera.noise.transparent: must be one of holes, behind (got 'glassy')"));
+  EXPECT_THAT(message, HasSubstr("camera.noise.edge_hole_probability: must be in [0, 1] (got 2)"));
+  EXPECT_THAT(message, HasSubstr("camera.intrinsics.width: bad value 'wide' (expected a whole number)"));
+  EXPECT_THAT(message, HasSubstr("objects[0].poses[0]: bad value a list (expected 3 numbers)"));
+  EXPECT_THAT(message, HasSubstr("objects[0].count: unknown field"));
+  EXPECT_THAT(message, HasSubstr("outputs.strips: must be one of all, failures, none (got 'some')"));
 }
 
 }  // namespace

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "model/grasp_rectangle.h"
-#include "model/statistics.h"
+#include "common/statistics.h"
 
 namespace nasgrasp {
 namespace {

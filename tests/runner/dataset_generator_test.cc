@@ -64,5 +64,42 @@ TEST(DatasetGeneratorTest, ScenesReadBackWithGraspsOnTheObject) {
   EXPECT_EQ(fs::last_write_time(refs[0].grasps_path), before);
 }
 
+TEST(DatasetGeneratorTest, APhysicsBlowUpFailsOnlyItsSceneAndIsNotRetried) {
+  const fs::path dir = fs::temp_directory_path() / "nasgrasp_gen_nan";
+  fs::remove_all(dir);
+  DatasetGeneratorConfig config = Small(dir);
+  config.scenes = 3;
+  config.inject_nan_scenes = {1};
+  EXPECT_EQ(GenerateDataset(config, 2), 3);  // all three are done: two written, one failed
+  const auto failed = FailedScenes(config);
+  ASSERT_EQ(failed.size(), 1u);
+  EXPECT_EQ(failed[0].first, 1);
+  EXPECT_NE(failed[0].second.find("not finite"), std::string::npos) << failed[0].second;
+  EXPECT_EQ(IndexDataset("sim:" + dir.string()).size(), 2u);
+  // A resume does not try the failed scene again.
+  const SceneSummary again = GenerateScene(config, 1, nullptr);
+  EXPECT_TRUE(again.skipped);
+}
+
+TEST(DatasetGeneratorTest, ADatasetReachedThroughSymbolicLinksLoads) {
+  const fs::path real = fs::temp_directory_path() / "nasgrasp_gen_real";
+  const fs::path linked = fs::temp_directory_path() / "nasgrasp_gen_linked";
+  fs::remove_all(real);
+  fs::remove_all(linked);
+  EXPECT_EQ(GenerateDataset(Small(real), 2), 2);
+  // The layout people make by hand: a folder of links to object folders elsewhere.
+  fs::create_directories(linked);
+  for (const auto& e : fs::directory_iterator(real)) {
+    if (e.is_directory() && e.path().filename().string()[0] != '_') {
+      fs::create_directory_symlink(e.path(), linked / e.path().filename());
+    }
+  }
+  EXPECT_EQ(IndexDataset("sim:" + linked.string()).size(), 2u);
+  fs::remove_all(linked);
+  fs::create_directory_symlink(real, linked);  // and the dataset folder itself a link
+  EXPECT_EQ(IndexDataset("sim:" + linked.string()).size(), 2u);
+  EXPECT_EQ(IndexDataset("jacquard:" + linked.string()).size(), 2u);
+}
+
 }  // namespace
 }  // namespace nasgrasp

@@ -73,7 +73,7 @@ TEST(ExperimentRunTest, SameOutcomesWhateverTheWorkersAndShards) {
   EXPECT_EQ(Outcomes(merged), Outcomes(a));
   // Each detector faced the same scene: same object pose, same seed.
   EXPECT_EQ(a[0].seed, a[1].seed);
-  EXPECT_EQ(a[0].pose.x, a[1].pose.x);
+  EXPECT_EQ(a[0].x, a[1].x);
 }
 
 TEST(ExperimentRunTest, KilledRunResumesWithEveryTrialOnce) {
@@ -112,7 +112,7 @@ TEST(ReportTest, CheckFlagsAMuchBetterBaselineOnly) {
     r.detector = "d";
     r.object = i < 20 ? "a" : "b";
     r.success = i % 2 == 0;  // 50 %
-    r.reason = r.success ? "none" : "missed";
+    r.reason = r.success ? FailureReason::kNone : FailureReason::kMissed;
     records.push_back(r);
   }
   const nlohmann::json now = Summarize(records, "now");
@@ -120,7 +120,7 @@ TEST(ReportTest, CheckFlagsAMuchBetterBaselineOnly) {
   std::vector<TrialRecord> better = records;
   for (auto& r : better) {
     r.success = true;
-    r.reason = "none";
+    r.reason = FailureReason::kNone;
   }
   const CheckResult check = CheckAgainstBaseline(now, Summarize(better, "baseline"));
   EXPECT_TRUE(check.regressed);

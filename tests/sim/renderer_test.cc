@@ -187,26 +187,3 @@ TEST(GlProjectionTest, MetricDepthInvertsTheDepthBuffer) {
 
 }  // namespace
 }  // namespace nasgrasp
-
-namespace nasgrasp {
-namespace {
-
-TEST(ImageGraspTest, ImageGraspBecomesTheTopDownGraspOfTheRenderedCube) {
-  // The default camera looks down with image up = +X of W, so image right = -Y of W.
-  const CameraConfig camera;
-  const Eigen::Vector2d px = Project(camera.intrinsics, camera.X_WC.inverse() * Eigen::Vector3d(0.52, 0.03, 0.05));
-  // A closing line along the image's u axis is along -Y (or +Y) of W: yaw +-pi/2.
-  const TopDownGrasp g = ImageGraspToTopDown(camera, px.x(), px.y(), 0.0, 0.05 * 615 / 0.65, 0.65, 0.02, 0.015);
-  EXPECT_NEAR(g.p_WT.x(), 0.52, 1e-6);
-  EXPECT_NEAR(g.p_WT.y(), 0.03, 1e-6);
-  EXPECT_NEAR(g.p_WT.z(), 0.03, 1e-6);
-  EXPECT_NEAR(std::abs(g.yaw), M_PI / 2, 1e-6);
-  EXPECT_NEAR(g.width_m, 0.05, 1e-6);
-  // Image angle +90 degrees (closing line pointing up in the image) is along +X of W.
-  EXPECT_NEAR(ImageGraspToTopDown(camera, px.x(), px.y(), M_PI / 2, 30, 0.65, 0.02, 0.015).yaw, 0.0, 1e-6);
-  // Never below the minimum TCP height.
-  EXPECT_NEAR(ImageGraspToTopDown(camera, px.x(), px.y(), 0, 30, 0.69, 0.05, 0.015).p_WT.z(), 0.015, 1e-9);
-}
-
-}  // namespace
-}  // namespace nasgrasp

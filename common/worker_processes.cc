@@ -1,12 +1,13 @@
-#include "model/worker_processes.h"
+#include "common/worker_processes.h"
 
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
+#include <cstdio>
 #include <exception>
-#include <filesystem>
-#include <fstream>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -16,10 +17,15 @@ namespace nasgrasp {
 bool RunInWorkerProcesses(int workers, const std::function<void(int)>& work, const std::function<void()>& poll,
                           int poll_ms) {
   std::vector<pid_t> children;
+  const pid_t parent = getpid();
   for (int k = 0; k < workers; ++k) {
     const pid_t pid = fork();
     if (pid < 0) throw std::runtime_error("fork failed");
     if (pid == 0) {
+      // A killed parent takes its workers with it: no orphan goes on appending to the run's files
+      // (or holding its lock) while a resumed run starts.
+      prctl(PR_SET_PDEATHSIG, SIGKILL);
+      if (getppid() != parent) _exit(1);
       try {
         work(k);
         std::fflush(nullptr);
@@ -46,22 +52,6 @@ bool RunInWorkerProcesses(int workers, const std::function<void(int)>& work, con
     if (poll) poll();
   }
   return ok;
-}
-
-void WriteFileAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream file(tmp);
-    file << text;
-    if (!file) throw std::runtime_error(tmp + ": write failed");
-  }
-  std::filesystem::rename(tmp, path);
-}
-
-void AppendDurably(std::FILE* file, const std::string& line) {
-  std::fputs(line.c_str(), file);
-  std::fflush(file);
-  fsync(fileno(file));
 }
 
 std::string FormatDuration(double seconds) {

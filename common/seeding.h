@@ -1,6 +1,7 @@
 #pragma once
-// Per-item random streams: every scene or trial draws from its own generator, seeded from
-// (run seed, item index), so results never depend on which worker ran which item.
+// Per-item random streams: every scene, trial, pose draw, search candidate or training epoch draws
+// from its own generator, seeded from (run seed, item index, salt), so results never depend on
+// which worker ran which item. The one seed mixer of the project.
 
 #include <cstdint>
 

@@ -1,11 +1,14 @@
-#include "model/statistics.h"
+#include "common/statistics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
 namespace nasgrasp {
 namespace {
+
+double LogChoose(int n, int k) { return std::lgamma(n + 1.0) - std::lgamma(k + 1.0) - std::lgamma(n - k + 1.0); }
 
 // Continued fraction of the incomplete beta function (modified Lentz).
 double BetaContinuedFraction(double x, double a, double b) {
@@ -83,6 +86,25 @@ TTestResult PairedTTest(const std::vector<double>& a, const std::vector<double>&
   r.t = m.mean / (m.std / std::sqrt(static_cast<double>(m.n)));
   r.p_two_sided = 2.0 * (1.0 - StudentTCdf(std::abs(r.t), r.dof));
   return r;
+}
+
+Wilson WilsonInterval(int k, int n, double z) {
+  if (n <= 0) return {0.0, 1.0};
+  const double p = static_cast<double>(k) / n, z2 = z * z;
+  const double centre = (p + z2 / (2 * n)) / (1 + z2 / n);
+  const double half = z * std::sqrt(p * (1 - p) / n + z2 / (4.0 * n * n)) / (1 + z2 / n);
+  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
+double FisherLowerTail(int k1, int n1, int k2, int n2) {
+  // Hypergeometric: of K = k1 + k2 successes among N = n1 + n2 trials, how many fall in sample 1.
+  const int K = k1 + k2, N = n1 + n2;
+  const double log_total = LogChoose(N, K);
+  double p = 0.0;
+  for (int x = std::max(0, K - n2); x <= std::min(k1, K); ++x) {
+    p += std::exp(LogChoose(n1, x) + LogChoose(n2, K - x) - log_total);
+  }
+  return std::min(1.0, p);
 }
 
 }  // namespace nasgrasp

@@ -1,6 +1,7 @@
 #pragma once
-// Small statistics for comparing runs: mean and sample standard deviation, the paired t-test,
-// and the Student t distribution it needs.
+// Small statistics for comparing runs: mean and sample standard deviation, the paired t-test and
+// the Student t distribution it needs, and for success counts the Wilson interval and the
+// one-sided Fisher exact test.
 
 #include <vector>
 
@@ -25,5 +26,15 @@ double StudentTCdf(double t, int dof);
 
 /// The regularised incomplete beta function I_x(a, b).
 double RegularizedIncompleteBeta(double x, double a, double b);
+
+struct Wilson {
+  double low = 0.0, high = 0.0;
+};
+/// The Wilson score interval of k successes in n trials at z (1.96 = 95 %).
+Wilson WilsonInterval(int k, int n, double z = 1.96);
+
+/// One-sided Fisher exact test: the probability of seeing k1 or fewer successes in n1 trials when
+/// both samples (k1 of n1, k2 of n2) share one success rate. Small = sample 1 is worse.
+double FisherLowerTail(int k1, int n1, int k2, int n2);
 
 }  // namespace nasgrasp

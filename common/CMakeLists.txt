@@ -1,0 +1,13 @@
+# Infrastructure every library shares (no torch, no Bullet): seeding, atomic files and logs, worker
+# processes, folder locks, statistics and the config field tables.
+find_package(yaml-cpp REQUIRED)
+add_library(nasgrasp_common
+  atomic_file.cc
+  config_fields.cc
+  file_lock.cc
+  statistics.cc
+  worker_processes.cc
+)
+target_include_directories(nasgrasp_common PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(nasgrasp_common PUBLIC yaml-cpp Eigen3::Eigen)
+target_compile_options(nasgrasp_common PRIVATE -Wall -Wextra)

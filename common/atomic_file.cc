@@ -1,0 +1,86 @@
+#include "common/atomic_file.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace nasgrasp {
+namespace fs = std::filesystem;
+namespace {
+
+// fsync by path: the data is on disk before the rename makes it visible.
+bool SyncFile(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0) return false;
+  const bool ok = ::fsync(fd) == 0;
+  ::close(fd);
+  return ok;
+}
+
+}  // namespace
+
+void WriteAtomically(const std::string& path, const std::function<bool(const std::string& tmp)>& write) {
+  const fs::path target(path);
+  const fs::path tmp = target.parent_path() / (".tmp_" + target.filename().string());
+  std::string error;
+  try {
+    if (!write(tmp.string())) error = "write failed";
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  std::error_code ec;
+  if (error.empty() && (!fs::exists(tmp, ec) || !SyncFile(tmp.string()))) error = "write failed (disk full?)";
+  if (error.empty()) {
+    fs::rename(tmp, target, ec);
+    if (ec) error = "cannot rename into place: " + ec.message();
+  }
+  if (!error.empty()) {
+    fs::remove(tmp, ec);
+    throw std::runtime_error(path + ": " + error);
+  }
+}
+
+void WriteFileAtomically(const std::string& path, const std::string& text) {
+  WriteAtomically(path, [&](const std::string& tmp) {
+    std::ofstream file(tmp, std::ios::binary);
+    file << text;
+    file.flush();
+    return static_cast<bool>(file);
+  });
+}
+
+void AppendDurably(std::FILE* file, const std::string& line, const std::string& what) {
+  const bool ok = std::fputs(line.c_str(), file) >= 0 && std::fflush(file) == 0 && ::fsync(fileno(file)) == 0;
+  if (!ok) throw std::runtime_error(what + ": cannot append (" + std::strerror(errno) + ")");
+}
+
+std::string ReadWholeFile(const std::string& path) {
+  if (!fs::exists(path)) return "";
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw std::runtime_error(path + ": cannot read");
+  std::stringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+void ForEachCompleteLine(const std::string& path, const std::function<void(const std::string&, int)>& f) {
+  const std::string text = ReadWholeFile(path);
+  std::size_t start = 0;
+  int line_number = 0;
+  while (true) {
+    const std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) break;  // a line cut off by a kill
+    ++line_number;
+    const std::string line = text.substr(start, end - start);
+    start = end + 1;
+    if (!line.empty()) f(line, line_number);
+  }
+}
+
+}  // namespace nasgrasp

@@ -1,0 +1,40 @@
+#pragma once
+// What one experiment trial records, and its one field table: the trials.csv header, the writer
+// and the parser all come from the same list of columns, so a column cannot be written and not
+// read, or read from the wrong place.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "model/grasp_postprocess.h"
+#include "sim/grasp_executor.h"
+#include "sim/grasp_outcome.h"
+
+namespace nasgrasp {
+
+struct TrialRecord {
+  int index = 0;
+  std::uint64_t seed = 0;
+  std::string detector, object;
+  double x = 0.5, y = 0.0, yaw = 0.0;  ///< the object's pose as planned [m, m, rad]
+  bool detected = false;
+  PixelGrasp grasp;         ///< the executed grasp in image pixels (when detected)
+  GraspCommand command;     ///< ... and in W
+  bool success = false;
+  FailureReason reason = FailureReason::kNone;
+  std::string detail;
+  double lift_m = 0.0, peak_force_n = 0.0;
+  double detect_s = 0.0, trial_s = 0.0;  ///< wall times (not part of the outcome)
+};
+
+/// The CSV header and one row (the detail is last; commas and newlines in it become semicolons).
+std::string TrialCsvHeader();
+std::string TrialCsvRow(const TrialRecord& record);
+/// @throws std::runtime_error naming `where` and the column for a malformed row.
+TrialRecord ParseTrialCsvRow(const std::string& line, const std::string& where);
+
+/// The names of the columns that are wall times (they differ between two runs of one trial).
+std::vector<std::string> TimingColumns();
+
+}  // namespace nasgrasp
