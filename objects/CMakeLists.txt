@@ -2,5 +2,5 @@
 find_package(yaml-cpp REQUIRED)
 add_library(nasgrasp_objects catalogue.cc)
 target_include_directories(nasgrasp_objects PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(nasgrasp_objects PUBLIC nasgrasp_sim PRIVATE yaml-cpp)
+target_link_libraries(nasgrasp_objects PUBLIC nasgrasp_sim nasgrasp_common PRIVATE yaml-cpp)
 target_compile_options(nasgrasp_objects PRIVATE -Wall -Wextra)

@@ -9,93 +9,84 @@
 #include <set>
 #include <stdexcept>
 
+#include "common/config_fields.h"
 #include "sim/source_root.h"
 
 namespace nasgrasp {
 namespace {
 
-const std::set<std::string> kCategories{"target", "distractor", "deformable", "unseen"};
-const std::set<std::string> kFields{"name",     "category",    "mesh",        "scale",
-                                    "mass_kg",  "friction",    "spinning_friction",
-                                    "rolling_friction", "restitution", "color", "transparent",
-                                    "grasp", "soft"};
-const std::set<std::string> kSoftFields{"model", "shape", "size", "cells", "youngs_modulus_pa",
-                                        "poisson_ratio", "damping", "spring_stiffness",
-                                        "bending_stiffness", "spring_damping", "margin",
-                                        "substeps", "damage"};
-const std::set<std::string> kDamageFields{"max_strain", "max_compression", "max_grip_force_n"};
+// The `soft.damage` block.
+struct DamageFields {
+  SoftObjectSpec* s;
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("max_strain", &s->max_principal_strain, AtLeast{0.0});
+    a->Visit("max_compression", &s->max_compression, InRange{0.0, 1.0});
+    a->Visit("max_grip_force_n", &s->max_grip_force_n, AtLeast{0.0});
+  }
+};
 
-std::string Join(const std::set<std::string>& names) {
-  std::string out;
-  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
+// The `soft:` block of a deformable entry.
+struct SoftFields {
+  SoftObjectSpec* s;
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    using Model = SoftObjectSpec::Model;
+    using Shape = SoftObjectSpec::Shape;
+    a->Require(a->Has("model"), "model", "missing (one of volume, cloth, shell)");
+    a->VisitEnum("model", &s->model, {{Model::kVolume, "volume"}, {Model::kCloth, "cloth"}, {Model::kShell, "shell"}});
+    a->VisitEnum("shape", &s->shape, {{Shape::kBox, "box"}, {Shape::kTube, "tube"}, {Shape::kPatch, "patch"}});
+    a->Visit("size", &s->size_m);
+    a->Visit("cells", &s->cells);
+    a->Visit("youngs_modulus_pa", &s->youngs_modulus_pa, Positive{});
+    a->Visit("poisson_ratio", &s->poisson_ratio, InRange{0.0, 0.5, false, true});
+    a->Visit("damping", &s->elastic_damping, AtLeast{0.0});
+    a->Visit("spring_stiffness", &s->spring_stiffness, Positive{});
+    a->Visit("bending_stiffness", &s->bending_stiffness, AtLeast{0.0});
+    a->Visit("spring_damping", &s->spring_damping, AtLeast{0.0});
+    a->Visit("margin", &s->margin_m, Positive{});
+    a->Visit("substeps", &s->substeps, InRange{1, 128});
+    DamageFields damage{s};
+    a->Visit("damage", &damage);
+    a->Require(s->max_principal_strain > 0 || s->max_compression > 0 || s->max_grip_force_n > 0, "damage",
+               "needs at least one of max_strain, max_compression, max_grip_force_n");
+  }
+};
+
+// The hand-picked grasp: TCP (x, y, z) in O [m], closing direction yaw from X of O [rad].
+struct GraspFields {
+  ObjectGraspHint* g;
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("x", &g->p_OT.x());
+    a->Visit("y", &g->p_OT.y());
+    a->Visit("z", &g->p_OT.z());
+    a->Visit("yaw", &g->yaw);
+  }
+};
+
+std::string ColorCheck(const std::vector<double>& c) {
+  bool in_range = c.size() == 3 || c.size() == 4;
+  for (double v : c) in_range = in_range && v >= 0 && v <= 1;
+  return in_range ? "" : "must be [r, g, b] or [r, g, b, a] in [0, 1]";
 }
 
-// The `soft:` block of a deformable entry; problems are appended with their field names.
-SoftObjectSpec ParseSoft(const YAML::Node& node, const CatalogueEntry& e,
-                         const std::function<void(const std::string&)>& fail) {
-  SoftObjectSpec s;
-  for (const auto& field : node) {
-    const auto key = field.first.as<std::string>();
-    if (!kSoftFields.count(key)) fail("unknown field 'soft." + key + "' (valid: " + Join(kSoftFields) + ")");
+// What the field table cannot see: one of mesh and soft, unique names, paths against the file.
+void CheckEntry(const std::filesystem::path& dir, const std::string& where, std::set<std::string>* names,
+                CatalogueEntry* e, std::vector<std::string>* problems) {
+  if (!e->name.empty() && !names->insert(e->name).second) problems->push_back(where + "name: duplicate name");
+  if (e->soft && !e->mesh_path.empty()) {
+    problems->push_back(where + "mesh: give either `mesh` or `soft`, not both");
+  } else if (!e->soft && e->mesh_path.empty()) {
+    problems->push_back(where + "mesh: missing (or `soft` for a deformable)");
+  } else if (!e->mesh_path.empty()) {
+    e->mesh_path = (dir / e->mesh_path).lexically_normal().string();
   }
-  const std::string model = node["model"].as<std::string>("");
-  if (model == "volume") {
-    s.model = SoftObjectSpec::Model::kVolume;
-  } else if (model == "cloth") {
-    s.model = SoftObjectSpec::Model::kCloth;
-  } else if (model == "shell") {
-    s.model = SoftObjectSpec::Model::kShell;
-  } else {
-    fail("`soft.model` must be one of volume, cloth, shell (got '" + model + "')");
+  if (e->soft) {
+    e->soft->mass_kg = e->mass_kg;
+    e->soft->friction = e->friction;
+    e->soft->rgba = e->rgba;
   }
-  const std::string shape = node["shape"].as<std::string>("box");
-  if (shape == "box") {
-    s.shape = SoftObjectSpec::Shape::kBox;
-  } else if (shape == "tube") {
-    s.shape = SoftObjectSpec::Shape::kTube;
-  } else if (shape == "patch") {
-    s.shape = SoftObjectSpec::Shape::kPatch;
-  } else {
-    fail("`soft.shape` must be one of box, tube, patch (got '" + shape + "')");
-  }
-  if (node["size"]) {
-    const auto v = node["size"].as<std::vector<double>>();
-    if (v.size() != 3) fail("`soft.size` must be [x, y, z] in m");
-    else s.size_m = Eigen::Vector3d(v[0], v[1], v[2]);
-  }
-  if (node["cells"]) {
-    const auto v = node["cells"].as<std::vector<int>>();
-    if (v.size() != 3) fail("`soft.cells` must be [nx, ny, nz]");
-    else s.cells = Eigen::Vector3i(v[0], v[1], v[2]);
-  }
-  s.mass_kg = e.mass_kg;
-  s.youngs_modulus_pa = node["youngs_modulus_pa"].as<double>(s.youngs_modulus_pa);
-  s.poisson_ratio = node["poisson_ratio"].as<double>(s.poisson_ratio);
-  s.elastic_damping = node["damping"].as<double>(s.elastic_damping);
-  s.spring_stiffness = node["spring_stiffness"].as<double>(s.spring_stiffness);
-  s.bending_stiffness = node["bending_stiffness"].as<double>(s.bending_stiffness);
-  s.spring_damping = node["spring_damping"].as<double>(s.spring_damping);
-  s.margin_m = node["margin"].as<double>(s.margin_m);
-  s.substeps = node["substeps"].as<int>(s.substeps);
-  s.friction = e.friction;
-  s.rgba = e.rgba;
-  if (!(s.substeps >= 1 && s.substeps <= 128)) fail("`soft.substeps` must be in 1..128");
-  if (const YAML::Node damage = node["damage"]) {
-    for (const auto& field : damage) {
-      const auto key = field.first.as<std::string>();
-      if (!kDamageFields.count(key)) {
-        fail("unknown field 'soft.damage." + key + "' (valid: " + Join(kDamageFields) + ")");
-      }
-    }
-    s.max_principal_strain = damage["max_strain"].as<double>(0.0);
-    s.max_compression = damage["max_compression"].as<double>(0.0);
-    s.max_grip_force_n = damage["max_grip_force_n"].as<double>(0.0);
-  }
-  if (!(s.max_principal_strain > 0 || s.max_compression > 0 || s.max_grip_force_n > 0)) {
-    fail("`soft.damage` needs at least one of " + Join(kDamageFields));
-  }
-  return s;
 }
 
 bool IsMeshPath(const std::string& text) {
@@ -106,17 +97,38 @@ bool IsMeshPath(const std::string& text) {
 
 }  // namespace
 
-Catalogue Catalogue::Load(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw std::runtime_error(path + ": cannot open the object catalogue");
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(path + ": malformed YAML at line " + std::to_string(e.mark.line + 1) +
-                             ": " + e.msg);
+template <typename Archive>
+void CatalogueEntry::Serialize(Archive* a) {
+  a->Visit("name", &name, NonEmpty{});
+  a->Visit("category", &category, OneOfText{{"target", "distractor", "deformable", "unseen"}});
+  if (Archive::kReading || !mesh_path.empty()) a->Visit("mesh", &mesh_path);
+  a->Visit("scale", &scale, Positive{});
+  a->Visit("mass_kg", &mass_kg, Positive{});
+  a->Visit("friction", &friction, InRange{0.0, 2.0});
+  a->Visit("spinning_friction", &spinning_friction, AtLeast{0.0});
+  a->Visit("rolling_friction", &rolling_friction, AtLeast{0.0});
+  a->Visit("restitution", &restitution, InRange{0.0, 1.0});
+  std::vector<double> color{rgba[0], rgba[1], rgba[2], rgba[3]};
+  a->Visit("color", &color, ColorCheck);
+  if (ColorCheck(color).empty()) rgba = Eigen::Vector4f(color[0], color[1], color[2], color.size() == 4 ? color[3] : 1.0);
+  a->Visit("transparent", &transparent);
+  GraspFields grasp_fields{&grasp};
+  a->Require(a->Has("grasp"), "grasp", "missing (a hand-picked good top-down grasp: {x, y, z, yaw})");
+  a->Visit("grasp", &grasp_fields);
+  if constexpr (Archive::kReading) {
+    SoftObjectSpec read;
+    SoftFields fields{&read};
+    a->Visit("soft", &fields);
+    if (a->Has("soft")) soft = read;
+  } else if (soft) {
+    SoftFields fields{&*soft};
+    a->Visit("soft", &fields);
   }
-  if (!root["objects"] || !root["objects"].IsSequence()) {
+}
+
+Catalogue Catalogue::Load(const std::string& path) {
+  const YAML::Node root = LoadYamlFile(path, "object catalogue");
+  if (!root.IsMap() || !root["objects"] || !root["objects"].IsSequence()) {
     throw std::runtime_error(path + ": expected a top-level list `objects:`");
   }
   Catalogue catalogue;
@@ -127,71 +139,29 @@ Catalogue Catalogue::Load(const std::string& path) {
   int index = 0;
   for (const YAML::Node& node : root["objects"]) {
     CatalogueEntry e;
-    const std::string where = "objects[" + std::to_string(index++) + "]";
-    auto fail = [&](const std::string& what) { problems.push_back(where + " (" + e.name + "): " + what); };
-    try {
-      e.name = node["name"] ? node["name"].as<std::string>() : "";
-      for (const auto& field : node) {
-        const auto key = field.first.as<std::string>();
-        if (!kFields.count(key)) {
-          std::string valid;
-          for (const auto& f : kFields) valid += (valid.empty() ? "" : ", ") + f;
-          fail("unknown field '" + key + "' (valid: " + valid + ")");
-        }
-      }
-      if (e.name.empty()) fail("missing `name`");
-      if (!names.insert(e.name).second) fail("duplicate name");
-      e.category = node["category"] ? node["category"].as<std::string>() : "";
-      if (!kCategories.count(e.category)) {
-        fail("`category` must be one of target, distractor, deformable, unseen (got '" +
-             e.category + "')");
-      }
-      if (node["soft"] && node["mesh"]) {
-        fail("give either `mesh` or `soft`, not both");
-      } else if (!node["mesh"] && !node["soft"]) {
-        fail("missing `mesh` (or `soft` for a deformable)");
-      } else if (node["mesh"]) {
-        e.mesh_path = (dir / node["mesh"].as<std::string>()).lexically_normal().string();
-      }
-      e.scale = node["scale"].as<double>(1.0);
-      e.mass_kg = node["mass_kg"].as<double>(0.0);
-      e.friction = node["friction"].as<double>(e.friction);
-      e.spinning_friction = node["spinning_friction"].as<double>(e.spinning_friction);
-      e.rolling_friction = node["rolling_friction"].as<double>(e.rolling_friction);
-      e.restitution = node["restitution"].as<double>(0.0);
-      e.transparent = node["transparent"].as<bool>(false);
-      if (!(e.scale > 0)) fail("`scale` must be positive");
-      if (!(e.mass_kg > 0)) fail("`mass_kg` must be positive (kg)");
-      if (!(e.friction >= 0 && e.friction <= 2)) fail("`friction` must be in [0, 2]");
-      if (!(e.restitution >= 0 && e.restitution <= 1)) fail("`restitution` must be in [0, 1]");
-      if (node["color"]) {
-        const auto c = node["color"].as<std::vector<double>>();
-        if (c.size() != 3 && c.size() != 4) {
-          fail("`color` must be [r, g, b] or [r, g, b, a] in [0, 1]");
-        } else {
-          e.rgba = Eigen::Vector4f(c[0], c[1], c[2], c.size() == 4 ? c[3] : 1.0);
-        }
-      }
-      if (node["soft"]) e.soft = ParseSoft(node["soft"], e, fail);
-      if (node["grasp"]) {
-        const YAML::Node g = node["grasp"];
-        e.grasp.p_OT = Eigen::Vector3d(g["x"].as<double>(0.0), g["y"].as<double>(0.0),
-                                       g["z"].as<double>(0.0));
-        e.grasp.yaw = g["yaw"].as<double>(0.0);
-      } else {
-        fail("missing `grasp` (a hand-picked good top-down grasp: {x, y, z, yaw})");
-      }
-    } catch (const YAML::Exception& ex) {
-      fail("bad value: " + ex.msg);
+    const YAML::Node name = node.IsMap() ? node["name"] : YAML::Node();
+    const std::string label = name && name.IsScalar() ? " (" + name.Scalar() + ")" : "";
+    const std::string where = "objects[" + std::to_string(index++) + "]" + label + ".";
+    if (!node.IsMap()) {
+      problems.push_back(where + ": expected a map");
+      continue;
     }
+    ReadFields(node, &e, &problems, where);
+    CheckEntry(dir, where, &names, &e, &problems);
     catalogue.entries_.push_back(e);
   }
-  if (!problems.empty()) {
-    std::string message = path + ": invalid object catalogue:";
-    for (const auto& p : problems) message += "\n  " + p;
-    throw std::runtime_error(message);
-  }
+  ThrowIfProblems(path, "object catalogue", problems);
   return catalogue;
+}
+
+std::string Catalogue::ToYaml() const {
+  YAML::Node root;
+  root["objects"] = WriteFields(entries_);
+  return EmitYaml(root);
+}
+
+std::vector<std::string> EntryDifferences(const CatalogueEntry& a, const CatalogueEntry& b) {
+  return DiffFields(a, b);
 }
 
 const Catalogue& Catalogue::Default() {

@@ -23,8 +23,13 @@ struct CatalogueEntry {
   Eigen::Vector4f rgba{0.7f, 0.7f, 0.7f, 1.0f};
   bool transparent = false;
   ObjectGraspHint grasp;
-  /// Deformables: the soft-body model instead of a mesh (`soft:` block).
+  /// Deformables: the soft-body model instead of a mesh (`soft:` block; its mass, friction and
+  /// colour are the entry's).
   std::optional<SoftObjectSpec> soft;
+
+  /// The entry's field table (common/config_fields.h), in catalogue.cc.
+  template <typename Archive>
+  void Serialize(Archive* a);
 };
 
 class Catalogue {
@@ -32,6 +37,9 @@ class Catalogue {
   /// @throws std::runtime_error naming the file, the entry and the field, listing valid values;
   ///   every problem found is reported in one message.
   static Catalogue Load(const std::string& path);
+  /// The catalogue as YAML, every field written (mesh paths resolved): Load of it gives the same
+  /// entries.
+  std::string ToYaml() const;
   /// objects/catalogue.yaml of the source tree.
   static const Catalogue& Default();
 
@@ -47,6 +55,9 @@ class Catalogue {
   std::string path_;
   std::vector<CatalogueEntry> entries_;
 };
+
+/// The fields in which two entries differ, each "field: a -> b" (empty when the same).
+std::vector<std::string> EntryDifferences(const CatalogueEntry& a, const CatalogueEntry& b);
 
 /// What an `--object` value names: "box" / "cylinder" / "sphere", a catalogue name, or a path
 /// ending in .obj/.stl/.ply (with `scale` and `mass_kg`, 0 = catalogue/primitive default).

@@ -8,3 +8,6 @@ nasgrasp_add_test(detect_command_test SOURCES detect_command_test.cc LIBS nlohma
 add_dependencies(detect_command_test nasgrasp)
 nasgrasp_add_test(run_command_test SOURCES run_command_test.cc LIBS nlohmann_json::nlohmann_json TIMEOUT 300)
 add_dependencies(run_command_test nasgrasp)
+nasgrasp_add_test(detect_agrees_with_run_test SOURCES detect_agrees_with_run_test.cc
+  LIBS nasgrasp_runner nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+add_dependencies(detect_agrees_with_run_test nasgrasp)

@@ -106,9 +106,9 @@ TEST(CatalogueTest, BadEntriesAreAllReportedWithValidValues) {
 )");
   const std::string message = ErrorOf([&] { Catalogue::Load(path); });
   EXPECT_THAT(message, HasSubstr(path));
-  EXPECT_THAT(message, HasSubstr("objects[0] (a): `category` must be one of target, distractor"));
-  EXPECT_THAT(message, HasSubstr("objects[1] (b): unknown field 'colour'"));
-  EXPECT_THAT(message, HasSubstr("objects[1] (b): `mass_kg` must be positive"));
+  EXPECT_THAT(message, HasSubstr("objects[0] (a).category: must be one of target, distractor"));
+  EXPECT_THAT(message, HasSubstr("objects[1] (b).colour: unknown field (valid: name, category, mesh"));
+  EXPECT_THAT(message, HasSubstr("objects[1] (b).mass_kg: must be > 0 (got -1)"));
 }
 
 TEST(CatalogueTest, BadSoftBlocksNameTheField) {
@@ -118,10 +118,10 @@ TEST(CatalogueTest, BadSoftBlocksNameTheField) {
   - {name: t, category: deformable, mass_kg: 0.01, mesh: t.obj, grasp: {z: 0.01}, soft: {model: volume, damage: {max_strain: 0.5}}}
 )");
   const std::string message = ErrorOf([&] { Catalogue::Load(path); });
-  EXPECT_THAT(message, HasSubstr("objects[0] (s): `soft.model` must be one of volume, cloth, shell"));
-  EXPECT_THAT(message, HasSubstr("objects[0] (s): unknown field 'soft.stiffness'"));
-  EXPECT_THAT(message, HasSubstr("objects[0] (s): `soft.damage` needs at least one of"));
-  EXPECT_THAT(message, HasSubstr("objects[1] (t): give either `mesh` or `soft`"));
+  EXPECT_THAT(message, HasSubstr("objects[0] (s).soft.model: must be one of volume, cloth, shell (got 'jelly')"));
+  EXPECT_THAT(message, HasSubstr("objects[0] (s).soft.stiffness: unknown field"));
+  EXPECT_THAT(message, HasSubstr("objects[0] (s).soft.damage: needs at least one of"));
+  EXPECT_THAT(message, HasSubstr("objects[1] (t).mesh: give either `mesh` or `soft`"));
 }
 
 TEST(UserMeshTest, EmptyMalformedDegenerateAndTooLargeAreRejected) {
@@ -160,6 +160,30 @@ TEST(UserMeshTest, UnknownNameListsEveryValidOne) {
   const std::string message = ErrorOf([] { ResolveObject("teapot", 0, 0); });
   EXPECT_THAT(message, HasSubstr("box, cylinder, sphere, carton, can"));
   EXPECT_THAT(message, HasSubstr(".obj/.stl/.ply"));
+}
+
+TEST(CatalogueTest, WrittenCatalogueReadsBackToTheSameEntries) {
+  const Catalogue& shipped = Catalogue::Default();
+  const auto dir = TempDir("catalogue_round_trip");
+  const std::string path = Write(dir / "c.yaml", shipped.ToYaml());
+  const Catalogue again = Catalogue::Load(path);
+  ASSERT_EQ(again.entries().size(), shipped.entries().size());
+  for (std::size_t i = 0; i < again.entries().size(); ++i) {
+    const CatalogueEntry& a = shipped.entries()[i];
+    const CatalogueEntry& b = again.entries()[i];
+    EXPECT_THAT(EntryDifferences(a, b), ::testing::IsEmpty()) << a.name;
+    // Fields outside the table's own view: the paths, colours and soft copies it derives.
+    EXPECT_EQ(a.mesh_path, b.mesh_path);
+    EXPECT_EQ(a.rgba, b.rgba);
+    EXPECT_EQ(a.grasp.p_OT, b.grasp.p_OT);
+    EXPECT_EQ(a.soft.has_value(), b.soft.has_value());
+    if (a.soft) {
+      EXPECT_EQ(a.soft->youngs_modulus_pa, b.soft->youngs_modulus_pa);
+      EXPECT_EQ(a.soft->max_compression, b.soft->max_compression);
+      EXPECT_EQ(a.soft->mass_kg, b.soft->mass_kg);
+    }
+  }
+  EXPECT_EQ(again.ToYaml(), shipped.ToYaml());
 }
 
 }  // namespace

@@ -1,0 +1,82 @@
+// `nasgrasp detect` and the trials of `nasgrasp run` give the same grasp on the same frame, for
+// every detector kind that sees images: the same crop (around what stands out of the table), the
+// same network path, the same antipodal sizing and the same pixel-to-robot conversion.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "runner/detector.h"
+#include "runner/pixel_grasp_command.h"
+#include "tests/support/test_support.h"
+
+namespace nasgrasp {
+namespace {
+
+namespace fs = std::filesystem;
+using nasgrasp::testing::RunNasgrasp;
+
+// The files `nasgrasp render` wrote, as the frame and camera a trial holds.
+void LoadScene(const fs::path& dir, RgbdFrame* frame, CameraConfig* camera) {
+  cv::Mat rgb;
+  cv::cvtColor(cv::imread((dir / "rgb.png").string(), cv::IMREAD_COLOR), rgb, cv::COLOR_BGR2RGB);
+  const cv::Mat depth = cv::imread((dir / "depth.tiff").string(), cv::IMREAD_UNCHANGED);
+  frame->width = rgb.cols;
+  frame->height = rgb.rows;
+  frame->rgb.assign(rgb.data, rgb.data + rgb.total() * 3);
+  frame->depth.assign(depth.begin<float>(), depth.end<float>());
+  nlohmann::json j;
+  std::ifstream(dir / "camera.json") >> j;
+  auto& k = camera->intrinsics;
+  k.width = j["width"], k.height = j["height"], k.fx = j["fx"], k.fy = j["fy"], k.cx = j["cx"], k.cy = j["cy"];
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) camera->X_WC.matrix()(r, c) = j["X_WC"][r][c];
+  }
+}
+
+TEST(DetectAgreesWithRunTest, SameGraspOnTheSameFrameForEveryDetectorKind) {
+  const fs::path dir = fs::temp_directory_path() / "nasgrasp_detect_vs_run";
+  fs::remove_all(dir);
+  ASSERT_EQ(RunNasgrasp("render --object mug --object-pose 0.52,0.03,0.7 --out " + (dir / "scene").string()).exit_code, 0);
+  RgbdFrame frame;
+  CameraConfig camera;
+  LoadScene(dir / "scene", &frame, &camera);
+  const GripperConfig gripper;
+  const std::string model = std::string(NASGRASP_SOURCE_ROOT) + "/results/models/model_ii.pt";
+  for (const DetectorSpec& spec : {DetectorSpec{"antipodal", "", "antipodal"}, DetectorSpec{"model_ii", model, ""}}) {
+    SCOPED_TRACE(spec.name);
+    const auto detector = MakeDetector(spec, 224, gripper.stroke_m);
+    const Detection in_run = detector->Detect(frame, camera, false);
+    ASSERT_FALSE(in_run.grasps.empty());
+    const PixelGrasp& g = in_run.grasps.front();
+    const auto command = CommandFromPixelGrasp(camera, frame, g, PixelGraspConfig{}, gripper.stroke_m);
+    ASSERT_TRUE(command.has_value());
+
+    const fs::path out = dir / spec.name;
+    const auto detect = RunNasgrasp("detect --model " + (spec.model.empty() ? spec.baseline : spec.model) + " --rgb " +
+                                    (dir / "scene/rgb.png").string() + " --depth " + (dir / "scene/depth.tiff").string() +
+                                    " --camera " + (dir / "scene/camera.json").string() +
+                                    " --center object --crop 224 --json --out " + out.string());
+    ASSERT_EQ(detect.exit_code, 0) << detect.text;
+    nlohmann::json j;
+    std::ifstream(out / "grasps.json") >> j;
+    const auto& best = j["grasps"][0];
+    EXPECT_NEAR(best["u"].get<double>(), g.u, 1e-9);
+    EXPECT_NEAR(best["v"].get<double>(), g.v, 1e-9);
+    EXPECT_NEAR(best["angle_rad"].get<double>(), g.angle_rad, 1e-9);
+    EXPECT_NEAR(best["opening_px"].get<double>(), g.opening_px, 1e-9);
+    ASSERT_TRUE(best.contains("world")) << best.dump();
+    EXPECT_NEAR(best["world"]["x"].get<double>(), command->p_WT.x(), 1e-9);
+    EXPECT_NEAR(best["world"]["y"].get<double>(), command->p_WT.y(), 1e-9);
+    EXPECT_NEAR(best["world"]["z"].get<double>(), command->p_WT.z(), 1e-9);
+    EXPECT_NEAR(best["world"]["yaw"].get<double>(), command->yaw, 1e-9);
+    EXPECT_NEAR(best["world"]["width_m"].get<double>(), command->width_m, 1e-9);
+  }
+}
+
+}  // namespace
+}  // namespace nasgrasp
