@@ -308,18 +308,21 @@ CellPools PrunedPools(const std::vector<Candidate>& top, const SearchConfig& con
   return pruned;
 }
 
-SearchResult RunSearch(const SearchConfig& config) {
-  if (config.iterations < 1) throw std::invalid_argument("--iterations must be >= 1");
-  if (config.out_dir.empty()) throw std::invalid_argument("search needs an output folder");
-  const fs::path dir = config.out_dir;
-  fs::create_directories(dir);
-  const nlohmann::json settings{{"data", config.data}, {"split", config.split.mode + ":" + std::to_string(config.split.folds) + ":" + std::to_string(config.split.fold)},
-                                {"iterations", config.iterations}, {"second_iterations", config.second_iterations},
-                                {"proxy_fraction", config.proxy_fraction}, {"proxy_epochs", config.proxy_epochs},
-                                {"proxy_size", config.proxy_size},
-                                {"val_limit", config.val_limit}, {"batch", config.batch}, {"lr", config.lr},
-                                {"seed", config.seed}, {"top_k", config.top_k}, {"latency_weight", config.latency_weight},
-                                {"param_weight", config.param_weight}};
+namespace {
+
+nlohmann::json SearchSettings(const SearchConfig& config) {
+  return {{"data", config.data},
+          {"split", config.split.mode + ":" + std::to_string(config.split.folds) + ":" + std::to_string(config.split.fold)},
+          {"iterations", config.iterations}, {"second_iterations", config.second_iterations},
+          {"proxy_fraction", config.proxy_fraction}, {"proxy_epochs", config.proxy_epochs},
+          {"proxy_size", config.proxy_size}, {"val_limit", config.val_limit}, {"batch", config.batch},
+          {"lr", config.lr}, {"seed", config.seed}, {"top_k", config.top_k},
+          {"latency_weight", config.latency_weight}, {"param_weight", config.param_weight}};
+}
+
+// Refuses a folder that holds another search; records this one's settings (rank 0).
+void CheckAndRecordSettings(const SearchConfig& config, const fs::path& dir) {
+  const nlohmann::json settings = SearchSettings(config);
   const fs::path settings_path = dir / "search_config.json";
   if (config.ranks > 1 && config.barrier) config.barrier();  // every rank checks the folder as it was
   if (!ReadCandidates(dir).empty()) {
@@ -330,7 +333,114 @@ SearchResult RunSearch(const SearchConfig& config) {
     if (old != settings) throw std::runtime_error(settings_path.string() + ": the folder holds a search with other settings");
   }
   if (config.ranks > 1 && config.barrier) config.barrier();
-  if (config.rank == 0) std::ofstream(settings_path) << settings.dump(2) << "\n";
+  if (config.rank == 0) WriteFileAtomically(settings_path.string(), settings.dump(2) + "\n");
+}
+
+// The best distinct structures, and the reference structure when it is not among them.
+std::vector<Candidate> Finalists(const SearchConfig& config, const std::vector<Candidate>& candidates) {
+  std::vector<Candidate> finalists;
+  std::set<std::string> seen;
+  for (const auto& c : Best(candidates, static_cast<int>(candidates.size()))) {
+    if (static_cast<int>(finalists.size()) >= config.final_top) break;
+    if (seen.insert(c.genome).second) finalists.push_back(c);
+  }
+  if (!config.reference.empty() && !seen.count(config.reference)) {
+    // The hand-picked structure, retrained the same way, as a yardstick (stage 0: not searched).
+    Candidate ref;
+    ref.stage = 0;
+    ref.genome = config.reference;
+    ref.seed = ItemSeed(config.seed, 0, 0);
+    finalists.push_back(ref);  // its parameters come from the retraining (torch stays out of this process)
+  }
+  return finalists;
+}
+
+// A finalist retrained in full, in a child process as the candidates (see EvaluateInChild),
+// resumable through its run folder.
+Candidate Retrain(const SearchConfig& config, const fs::path& dir, const Candidate& f) {
+  std::string name = f.genome;
+  std::replace(name.begin(), name.end(), ',', '_');
+  const fs::path run = dir / "final" / name;
+  const fs::path outcome = run / "final_result.json";
+  if (!fs::exists(outcome)) {
+    InChildProcess(
+        [&] {
+          TrainConfig train = CandidateTraining(config, f.genome, f.seed);
+          train.epochs = config.final_epochs;
+          train.out_dir = run.string();
+          train.resume = true;
+          train.progress = config.progress;
+          const TrainResult r = Train(train);
+          WriteFileAtomically(outcome.string(), nlohmann::json{{"accuracy", r.best_val.accuracy},
+                                                               {"fps", r.best_val.fps},
+                                                               {"params", CountParameters(*r.network)}}
+                                                    .dump() + "\n");
+        },
+        "retraining " + f.genome + " failed; rerun with --resume");
+  }
+  const nlohmann::json r = nlohmann::json::parse(ReadWholeFile(outcome.string()));
+  Candidate full_run = f;
+  full_run.accuracy = r.at("accuracy");
+  full_run.params = r.at("params");
+  const double fps = r.at("fps");
+  full_run.latency_ms = fps > 0 ? 1000.0 / fps : f.latency_ms;
+  return full_run;
+}
+
+void WriteFinalTables(const SearchConfig& config, const fs::path& dir, const std::vector<Candidate>& final) {
+  std::ostringstream md, csv;
+  md << "The best structures retrained for " << config.final_epochs
+     << " epochs on the full training split at 224 px (paper table 3)"
+     << (config.reference.empty() ? "" : "; `reference` was not searched") << ".\n\n"
+        "| genome | proxy score | accuracy | parameters | frames/s |\n|---|---|---|---|---|\n";
+  csv << "genome,stage,proxy_score,accuracy,params,fps\n";
+  for (const auto& f : final) {
+    const double fps = f.latency_ms > 0 ? 1000.0 / f.latency_ms : 0.0;
+    char line[256];
+    if (f.stage == 0) {
+      std::snprintf(line, sizeof(line), "| %s (reference) | - | %.3f | %lld | %.1f |\n", f.genome.c_str(), f.accuracy,
+                    static_cast<long long>(f.params), fps);
+    } else {
+      std::snprintf(line, sizeof(line), "| %s | %.3f | %.3f | %lld | %.1f |\n", f.genome.c_str(), f.score, f.accuracy,
+                    static_cast<long long>(f.params), fps);
+    }
+    md << line;
+    csv << '"' << f.genome << "\"," << f.stage << "," << f.score << "," << f.accuracy << "," << f.params << "," << fps
+        << "\n";
+  }
+  WriteFileAtomically((dir / "final.md").string(), md.str());
+  WriteFileAtomically((dir / "final.csv").string(), csv.str());
+}
+
+void WriteSearchPlot(const fs::path& dir, const std::vector<Candidate>& candidates, const std::vector<Candidate>& final) {
+  PlotSeries s1{"stage 1"}, s2{"stage 2 (pruned)"}, fin{"retrained"};
+  s1.points = s2.points = fin.points = true;
+  s2.rgb[0] = 255; s2.rgb[1] = 127; s2.rgb[2] = 14;
+  fin.rgb[0] = 214; fin.rgb[1] = 39; fin.rgb[2] = 40;
+  for (const auto& c : candidates) {
+    auto& s = c.stage == 1 ? s1 : s2;
+    s.x.push_back(c.params / 1e6);
+    s.y.push_back(c.accuracy);
+  }
+  for (const auto& f : final) {
+    fin.x.push_back(f.params / 1e6);
+    fin.y.push_back(f.accuracy);
+  }
+  PlotConfig plot;
+  plot.title = "search: validation accuracy against parameters";
+  plot.x_label = "parameters [M]";
+  plot.y_label = "accuracy";
+  WritePlot((dir / "accuracy_vs_params.png").string(), {s1, s2, fin}, plot);
+}
+
+}  // namespace
+
+SearchResult RunSearch(const SearchConfig& config) {
+  if (config.iterations < 1) throw std::invalid_argument("--iterations must be >= 1");
+  if (config.out_dir.empty()) throw std::invalid_argument("search needs an output folder");
+  const fs::path dir = config.out_dir;
+  fs::create_directories(dir);
+  CheckAndRecordSettings(config, dir);
 
   const CellPools full = CellPools::Full();
   RunStage(config, 1, config.iterations, full, dir);
@@ -347,103 +457,18 @@ SearchResult RunSearch(const SearchConfig& config) {
     return result;
   }
   WriteEffectiveness(dir, top, stage1, full);
-  std::ofstream(dir / "pruned_space.json") << nlohmann::json{{"normal", result.pruned.normal},
-                                                              {"attention", result.pruned.attention},
-                                                              {"reduction", result.pruned.reduction}}.dump(2) << "\n";
+  WriteFileAtomically((dir / "pruned_space.json").string(),
+                      nlohmann::json{{"normal", result.pruned.normal},
+                                     {"attention", result.pruned.attention},
+                                     {"reduction", result.pruned.reduction}}.dump(2) + "\n");
   if (second > 0) RunStage(config, 2, second, result.pruned, dir);
   for (const auto& [key, c] : ReadCandidates(dir)) result.candidates.push_back(c);
   WriteLog(dir, result.candidates);
-
-  // The best distinct structures, retrained in full.
-  std::vector<Candidate> finalists;
-  std::set<std::string> seen;
-  for (const auto& c : Best(result.candidates, static_cast<int>(result.candidates.size()))) {
-    if (static_cast<int>(finalists.size()) >= config.final_top) break;
-    if (seen.insert(c.genome).second) finalists.push_back(c);
-  }
-  if (!config.reference.empty() && !seen.count(config.reference)) {
-    // The hand-picked structure, retrained the same way, as a yardstick (stage 0: not searched).
-    Candidate ref;
-    ref.stage = 0;
-    ref.genome = config.reference;
-    ref.seed = ItemSeed(config.seed, 0, 0);
-    finalists.push_back(ref);  // its parameters come from the retraining (torch stays out of this process)
-  }
-  for (auto& f : finalists) {
-    const fs::path run = dir / "final" / ([&] {
-      std::string g = f.genome;
-      std::replace(g.begin(), g.end(), ',', '_');
-      return g;
-    })();
-    const fs::path outcome = run / "final_result.json";
-    if (!fs::exists(outcome)) {
-      // In a child process, as the candidates (see EvaluateInChild); resumable through its run folder.
-      InChildProcess(
-          [&] {
-            TrainConfig train = CandidateTraining(config, f.genome, f.seed);
-            train.epochs = config.final_epochs;
-            train.out_dir = run.string();
-            train.resume = true;
-            train.progress = config.progress;
-            const TrainResult r = Train(train);
-            WriteFileAtomically(outcome.string(), nlohmann::json{{"accuracy", r.best_val.accuracy},
-                                                                 {"fps", r.best_val.fps},
-                                                                 {"params", CountParameters(*r.network)}}
-                                                      .dump() + "\n");
-          },
-          "retraining " + f.genome + " failed; rerun with --resume");
-    }
-    nlohmann::json r;
-    std::ifstream(outcome) >> r;
-    Candidate full_run = f;
-    full_run.accuracy = r.at("accuracy");
-    full_run.params = r.at("params");
-    const double fps = r.at("fps");
-    full_run.latency_ms = fps > 0 ? 1000.0 / fps : f.latency_ms;
-    result.final.push_back(full_run);
-  }
+  for (const auto& f : Finalists(config, result.candidates)) result.final.push_back(Retrain(config, dir, f));
   std::stable_sort(result.final.begin(), result.final.end(),
                    [](const Candidate& a, const Candidate& b) { return a.accuracy > b.accuracy; });
-  {
-    std::ofstream md(dir / "final.md"), csv(dir / "final.csv");
-    md << "The best structures retrained for " << config.final_epochs
-       << " epochs on the full training split at 224 px (paper table 3)"
-       << (config.reference.empty() ? "" : "; `reference` was not searched") << ".\n\n"
-          "| genome | proxy score | accuracy | parameters | frames/s |\n|---|---|---|---|---|\n";
-    csv << "genome,stage,proxy_score,accuracy,params,fps\n";
-    for (const auto& f : result.final) {
-      const double fps = f.latency_ms > 0 ? 1000.0 / f.latency_ms : 0.0;
-      char line[256];
-      if (f.stage == 0) {
-        std::snprintf(line, sizeof(line), "| %s (reference) | - | %.3f | %lld | %.1f |\n", f.genome.c_str(),
-                      f.accuracy, static_cast<long long>(f.params), fps);
-      } else {
-        std::snprintf(line, sizeof(line), "| %s | %.3f | %.3f | %lld | %.1f |\n", f.genome.c_str(), f.score,
-                      f.accuracy, static_cast<long long>(f.params), fps);
-      }
-      md << line;
-      csv << '"' << f.genome << "\"," << f.stage << "," << f.score << "," << f.accuracy << "," << f.params << ","
-          << fps << "\n";
-    }
-  }
-  PlotSeries s1{"stage 1"}, s2{"stage 2 (pruned)"}, fin{"retrained"};
-  s1.points = s2.points = fin.points = true;
-  s2.rgb[0] = 255; s2.rgb[1] = 127; s2.rgb[2] = 14;
-  fin.rgb[0] = 214; fin.rgb[1] = 39; fin.rgb[2] = 40;
-  for (const auto& c : result.candidates) {
-    auto& s = c.stage == 1 ? s1 : s2;
-    s.x.push_back(c.params / 1e6);
-    s.y.push_back(c.accuracy);
-  }
-  for (const auto& f : result.final) {
-    fin.x.push_back(f.params / 1e6);
-    fin.y.push_back(f.accuracy);
-  }
-  PlotConfig plot;
-  plot.title = "search: validation accuracy against parameters";
-  plot.x_label = "parameters [M]";
-  plot.y_label = "accuracy";
-  WritePlot((dir / "accuracy_vs_params.png").string(), {s1, s2, fin}, plot);
+  WriteFinalTables(config, dir, result.final);
+  WriteSearchPlot(dir, result.candidates, result.final);
   return result;
 }
 

@@ -123,14 +123,14 @@ std::vector<GraspSample> LoadSamples(const std::vector<GraspSampleRef>& refs, co
   return samples;
 }
 
-TrainResult Train(const TrainConfig& config) {
-  config.arch.Validate();
-  if (config.epochs < 1 || config.batch < 1 || !(config.lr > 0)) {
-    throw std::invalid_argument("epochs, batch and lr must be positive");
-  }
-  if (!(config.train_fraction > 0 && config.train_fraction <= 1)) {
-    throw std::invalid_argument("train fraction must be in (0, 1]");
-  }
+namespace {
+
+struct TrainingData {
+  std::vector<GraspSample> train;  ///< pre-cropped, each with at least one positive grasp
+  std::vector<GraspSample> val;
+};
+
+TrainingData LoadTrainingData(const TrainConfig& config) {
   const auto refs = IndexDatasets(config.data);
   const Split split = MakeSplit(refs, config.split);
   std::vector<int> train_indices = split.train;
@@ -140,21 +140,21 @@ TrainResult Train(const TrainConfig& config) {
     train_indices.resize(std::max<std::size_t>(1, std::lround(train_indices.size() * config.train_fraction)));
     std::sort(train_indices.begin(), train_indices.end());
   }
-  std::vector<GraspSample> train;
+  TrainingData data;
   const int keep = static_cast<int>(std::ceil(config.example.crop_size * 1.7));
   for (int i : train_indices) {
     GraspSample s = LoadSample(refs[i]);
     if (s.positives.empty()) continue;  // nothing to learn from
-    train.push_back(PreCrop(s, keep));
+    data.train.push_back(PreCrop(s, keep));
   }
-  if (train.empty()) throw std::runtime_error("no training samples with positive grasps");
+  if (data.train.empty()) throw std::runtime_error("no training samples with positive grasps");
   std::vector<int> val_indices = split.test;
   if (config.val_limit > 0 && static_cast<int>(val_indices.size()) > config.val_limit) val_indices.resize(config.val_limit);
-  const std::vector<GraspSample> val_samples = LoadSamples(refs, val_indices);
+  data.val = LoadSamples(refs, val_indices);
+  return data;
+}
 
-  TrainResult result;
-  result.train_samples = static_cast<int>(train.size());
-  result.val_samples = static_cast<int>(val_samples.size());
+std::shared_ptr<GraspNetworkImpl> InitialNetwork(const TrainConfig& config) {
   torch::manual_seed(config.seed);
   auto network = BuildNetwork(config.arch);
   if (!config.init_model.empty()) {
@@ -166,109 +166,169 @@ TrainResult Train(const TrainConfig& config) {
     const auto from_buffers = init->named_buffers(), to_buffers = network->named_buffers();
     for (const auto& item : from_buffers) to_buffers[item.key()].copy_(item.value());
   }
-  torch::optim::Adam optimizer(network->parameters(), torch::optim::AdamOptions(config.lr));
+  return network;
+}
 
-  fs::path dir;
+// Where a run stands: the next epoch and the best so far (accuracy, then mean IoU on ties).
+struct Progress {
   int start_epoch = 1;
-  double best_accuracy = -1.0, best_iou = -1.0;  // the best epoch: accuracy, then mean IoU on ties
-  if (!config.out_dir.empty()) {
-    dir = config.out_dir;
-    fs::create_directories(dir);
-    const fs::path state_path = dir / "state.json";
-    if (config.resume && fs::exists(state_path)) {
-      nlohmann::json state;
-      std::ifstream(state_path) >> state;
-      if (state.at("config") != ConfigJson(config)) {
-        throw std::runtime_error((dir / "state.json").string() +
-                                 ": the run folder was made with a different config; use a new --out");
-      }
-      torch::serialize::InputArchive model_archive;
-      model_archive.load_from((dir / "checkpoint.pt").string());
-      network->load(model_archive);
-      torch::load(optimizer, (dir / "optimizer.pt").string());
-      for (const auto& h : state.at("history")) {
-        result.history.push_back({h.at("epoch"), h.at("loss"), h.at("lr"), h.at("val_accuracy"), h.at("val_iou"),
-                                  h.at("seconds")});
-      }
-      start_epoch = state.at("epoch").get<int>() + 1;
-      best_accuracy = state.at("best_accuracy");
-      result.best_epoch = state.at("best_epoch");
-      for (const auto& h : result.history) {
-        if (h.epoch == result.best_epoch) best_iou = h.val_iou;
-      }
-    } else if (config.resume) {
-      std::fprintf(stderr, "no checkpoint in %s: starting from scratch\n", dir.c_str());
-    }
-    WriteFileAtomically((dir / "config.json").string(), ConfigJson(config).dump(2) + "\n");
-  }
+  double best_accuracy = -1.0, best_iou = -1.0;
+};
 
+// Picks up a killed run from its folder (network, optimizer, history); a fresh start otherwise.
+Progress ResumeFromFolder(const TrainConfig& config, const fs::path& dir, GraspNetworkImpl* network,
+                          torch::optim::Adam* optimizer, TrainResult* result) {
+  Progress progress;
+  const fs::path state_path = dir / "state.json";
+  if (config.resume && fs::exists(state_path)) {
+    nlohmann::json state;
+    std::ifstream(state_path) >> state;
+    if (state.at("config") != ConfigJson(config)) {
+      throw std::runtime_error(state_path.string() + ": the run folder was made with a different config; use a new --out");
+    }
+    torch::serialize::InputArchive model_archive;
+    model_archive.load_from((dir / "checkpoint.pt").string());
+    network->load(model_archive);
+    torch::load(*optimizer, (dir / "optimizer.pt").string());
+    for (const auto& h : state.at("history")) {
+      result->history.push_back({h.at("epoch"), h.at("loss"), h.at("lr"), h.at("val_accuracy"), h.at("val_iou"),
+                                 h.at("seconds")});
+    }
+    progress.start_epoch = state.at("epoch").get<int>() + 1;
+    progress.best_accuracy = state.at("best_accuracy");
+    result->best_epoch = state.at("best_epoch");
+    for (const auto& h : result->history) {
+      if (h.epoch == result->best_epoch) progress.best_iou = h.val_iou;
+    }
+  } else if (config.resume) {
+    std::fprintf(stderr, "no checkpoint in %s: starting from scratch\n", dir.c_str());
+  }
+  WriteFileAtomically((dir / "config.json").string(), ConfigJson(config).dump(2) + "\n");
+  return progress;
+}
+
+void SaveCheckpoint(const TrainConfig& config, const fs::path& dir, int epoch, const Progress& progress, bool best,
+                    GraspNetworkImpl& network, torch::optim::Adam& optimizer, const TrainResult& result) {
+  if (best) SaveModel((dir / "model.pt").string(), network);
+  WriteAtomically((dir / "checkpoint.pt").string(), [&](const std::string& tmp) {
+    torch::serialize::OutputArchive archive;
+    network.save(archive);
+    archive.save_to(tmp);
+    return true;
+  });
+  WriteAtomically((dir / "optimizer.pt").string(), [&](const std::string& tmp) {
+    torch::save(optimizer, tmp);
+    return true;
+  });
+  nlohmann::json history = nlohmann::json::array();
+  for (const auto& h : result.history) {
+    history.push_back({{"epoch", h.epoch}, {"loss", h.loss}, {"lr", h.lr}, {"val_accuracy", h.val_accuracy},
+                       {"val_iou", h.val_iou}, {"seconds", h.seconds}});
+  }
+  const nlohmann::json state{{"config", ConfigJson(config)}, {"epoch", epoch}, {"best_accuracy", progress.best_accuracy},
+                             {"best_epoch", result.best_epoch}, {"history", history}};
+  WriteFileAtomically((dir / "state.json").string(), state.dump(2) + "\n");
+  WriteLog(dir, result.history);
+}
+
+// Steps of one epoch, shared with the progress line across epochs.
+struct StepCounter {
+  int total = 0, this_run = 0;
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+};
+
+// One epoch of optimisation; returns the mean loss of its batches.
+double TrainEpoch(const TrainConfig& config, int epoch, const std::vector<GraspSample>& train, GraspNetworkImpl& network,
+                  torch::optim::Adam& optimizer, StepCounter* steps) {
   ExampleConfig view = config.example;
   view.augment.enabled = true;
+  const int steps_per_epoch = static_cast<int>((train.size() + config.batch - 1) / config.batch);
+  network.train();
+  std::vector<int> order(train.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::mt19937_64 shuffle_rng(ItemSeed(config.seed, epoch, kShuffleSalt));
+  std::shuffle(order.begin(), order.end(), shuffle_rng);
+  double loss_sum = 0.0;
+  int batches = 0;
+  for (int b = 0; b < steps_per_epoch; ++b) {
+    std::vector<torch::Tensor> inputs, targets;
+    for (int k = b * config.batch; k < std::min<int>((b + 1) * config.batch, order.size()); ++k) {
+      std::mt19937_64 rng(ItemSeed(ItemSeed(config.seed, epoch, kAugmentSalt), order[k]));
+      const TrainingExample ex = MakeExample(train[order[k]], config.arch, view, &rng);
+      inputs.push_back(ex.input);
+      targets.push_back(ex.target);
+    }
+    const torch::Tensor x = torch::stack(inputs), y = torch::stack(targets);  // [B,C,S,S], [B,4,S,S]
+    const GraspMaps maps = network.forward(x);
+    const torch::Tensor loss = torch::smooth_l1_loss(maps.quality, y.slice(1, 0, 1)) +
+                               torch::smooth_l1_loss(maps.cos2, y.slice(1, 1, 2)) +
+                               torch::smooth_l1_loss(maps.sin2, y.slice(1, 2, 3)) +
+                               torch::smooth_l1_loss(maps.width, y.slice(1, 3, 4));
+    optimizer.zero_grad();
+    loss.backward();
+    optimizer.step();
+    const double value = loss.item<double>();
+    if (!std::isfinite(value)) throw std::runtime_error("training diverged: loss is " + std::to_string(value));
+    loss_sum += value;
+    ++batches;
+    ++steps->total;
+    ++steps->this_run;
+    if (config.progress) {
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - steps->start).count();
+      const double rate = steps->this_run / std::max(1e-9, elapsed);
+      const int left = (config.epochs - epoch) * steps_per_epoch + (steps_per_epoch - b - 1);
+      std::fprintf(stderr, "\repoch %d/%d  step %d/%d  loss %.4f  %.2f steps/s  left %s   ", epoch, config.epochs,
+                   b + 1, steps_per_epoch, loss_sum / batches, rate, FormatDuration(left / std::max(rate, 1e-9)).c_str());
+    }
+    if (config.max_steps > 0 && steps->total >= config.max_steps) break;
+  }
+  return loss_sum / std::max(1, batches);
+}
+
+}  // namespace
+
+TrainResult Train(const TrainConfig& config) {
+  config.arch.Validate();
+  if (config.epochs < 1 || config.batch < 1 || !(config.lr > 0)) {
+    throw std::invalid_argument("epochs, batch and lr must be positive");
+  }
+  if (!(config.train_fraction > 0 && config.train_fraction <= 1)) {
+    throw std::invalid_argument("train fraction must be in (0, 1]");
+  }
+  const TrainingData data = LoadTrainingData(config);
+  TrainResult result;
+  result.train_samples = static_cast<int>(data.train.size());
+  result.val_samples = static_cast<int>(data.val.size());
+  auto network = InitialNetwork(config);
+  torch::optim::Adam optimizer(network->parameters(), torch::optim::AdamOptions(config.lr));
+  const fs::path dir = config.out_dir;
+  Progress progress;
+  if (!dir.empty()) {
+    fs::create_directories(dir);
+    progress = ResumeFromFolder(config, dir, network.get(), &optimizer, &result);
+  }
   // Validation sees what training sees: the same crop (and the network's input size).
   EvalConfig eval = config.eval;
   eval.crop_size = config.example.crop_size;
-  const int steps_per_epoch = static_cast<int>((train.size() + config.batch - 1) / config.batch);
-  int total_steps = 0;
-  const auto t_start = std::chrono::steady_clock::now();
-  int steps_this_run = 0;
-  for (int epoch = start_epoch; epoch <= config.epochs; ++epoch) {
-    const double lr = LrAt(config, epoch);
-    for (auto& group : optimizer.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
-    network->train();
-    std::vector<int> order(train.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::mt19937_64 shuffle_rng(ItemSeed(config.seed, epoch, kShuffleSalt));
-    std::shuffle(order.begin(), order.end(), shuffle_rng);
-    const auto t_epoch = std::chrono::steady_clock::now();
-    double loss_sum = 0.0;
-    int batches = 0;
-    for (int b = 0; b < steps_per_epoch; ++b) {
-      std::vector<torch::Tensor> inputs, targets;
-      for (int k = b * config.batch; k < std::min<int>((b + 1) * config.batch, order.size()); ++k) {
-        std::mt19937_64 rng(ItemSeed(ItemSeed(config.seed, epoch, kAugmentSalt), order[k]));
-        const TrainingExample ex = MakeExample(train[order[k]], config.arch, view, &rng);
-        inputs.push_back(ex.input);
-        targets.push_back(ex.target);
-      }
-      const torch::Tensor x = torch::stack(inputs), y = torch::stack(targets);
-      const GraspMaps maps = network->forward(x);
-      const torch::Tensor loss = torch::smooth_l1_loss(maps.quality, y.slice(1, 0, 1)) +
-                                 torch::smooth_l1_loss(maps.cos2, y.slice(1, 1, 2)) +
-                                 torch::smooth_l1_loss(maps.sin2, y.slice(1, 2, 3)) +
-                                 torch::smooth_l1_loss(maps.width, y.slice(1, 3, 4));
-      optimizer.zero_grad();
-      loss.backward();
-      optimizer.step();
-      const double value = loss.item<double>();
-      if (!std::isfinite(value)) throw std::runtime_error("training diverged: loss is " + std::to_string(value));
-      loss_sum += value;
-      ++batches;
-      ++total_steps;
-      ++steps_this_run;
-      if (config.progress) {
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-        const double rate = steps_this_run / std::max(1e-9, elapsed);
-        const int left = (config.epochs - epoch) * steps_per_epoch + (steps_per_epoch - b - 1);
-        std::fprintf(stderr, "\repoch %d/%d  step %d/%d  loss %.4f  %.2f steps/s  left %s   ", epoch,
-                     config.epochs, b + 1, steps_per_epoch, loss_sum / batches, rate,
-                     FormatDuration(left / std::max(rate, 1e-9)).c_str());
-      }
-      if (config.max_steps > 0 && total_steps >= config.max_steps) break;
-    }
+  StepCounter steps;
+  for (int epoch = progress.start_epoch; epoch <= config.epochs; ++epoch) {
     EpochRecord record;
     record.epoch = epoch;
-    record.loss = loss_sum / std::max(1, batches);
-    record.lr = lr;
-    const EvalResult val = Evaluate(*network, val_samples, eval);
+    record.lr = LrAt(config, epoch);
+    for (auto& group : optimizer.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(record.lr);
+    const auto t_epoch = std::chrono::steady_clock::now();
+    record.loss = TrainEpoch(config, epoch, data.train, *network, optimizer, &steps);
+    const EvalResult val = Evaluate(*network, data.val, eval);
     ReleaseFreedMemory();  // bounds the allocator's growth to one epoch (model/memory_release.h)
     record.val_accuracy = val.accuracy;
     record.val_iou = val.mean_iou;
     record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_epoch).count();
     result.history.push_back(record);
-    const bool best = val.accuracy > best_accuracy || (val.accuracy == best_accuracy && val.mean_iou > best_iou);
+    const bool best = val.accuracy > progress.best_accuracy ||
+                      (val.accuracy == progress.best_accuracy && val.mean_iou > progress.best_iou);
     if (best) {
-      best_accuracy = val.accuracy;
-      best_iou = val.mean_iou;
+      progress.best_accuracy = val.accuracy;
+      progress.best_iou = val.mean_iou;
       result.best_epoch = epoch;
       result.best_val = val;
     }
@@ -276,34 +336,13 @@ TrainResult Train(const TrainConfig& config) {
       std::fprintf(stderr, "\repoch %d/%d  loss %.4f  val accuracy %.3f (%d/%d)  %.0f s%s\n", epoch, config.epochs,
                    record.loss, val.accuracy, val.correct, val.n, record.seconds, best ? "  best" : "");
     }
-    if (!dir.empty()) {
-      if (best) SaveModel((dir / "model.pt").string(), *network);
-      WriteAtomically((dir / "checkpoint.pt").string(), [&](const std::string& tmp) {
-        torch::serialize::OutputArchive archive;
-        network->save(archive);
-        archive.save_to(tmp);
-        return true;
-      });
-      WriteAtomically((dir / "optimizer.pt").string(), [&](const std::string& tmp) {
-        torch::save(optimizer, tmp);
-        return true;
-      });
-      nlohmann::json history = nlohmann::json::array();
-      for (const auto& h : result.history) {
-        history.push_back({{"epoch", h.epoch}, {"loss", h.loss}, {"lr", h.lr}, {"val_accuracy", h.val_accuracy},
-                           {"val_iou", h.val_iou}, {"seconds", h.seconds}});
-      }
-      const nlohmann::json state{{"config", ConfigJson(config)}, {"epoch", epoch}, {"best_accuracy", best_accuracy},
-                                 {"best_epoch", result.best_epoch}, {"history", history}};
-      WriteFileAtomically((dir / "state.json").string(), state.dump(2) + "\n");
-      WriteLog(dir, result.history);
-    }
-    if (config.max_steps > 0 && total_steps >= config.max_steps) break;
+    if (!dir.empty()) SaveCheckpoint(config, dir, epoch, progress, best, *network, optimizer, result);
+    if (config.max_steps > 0 && steps.total >= config.max_steps) break;
   }
   if (!dir.empty()) {
     result.model_path = (dir / "model.pt").string();
     result.network = LoadModel(result.model_path);
-    result.best_val = Evaluate(*result.network, val_samples, eval);
+    result.best_val = Evaluate(*result.network, data.val, eval);
   } else {
     result.network = network;
   }

@@ -126,6 +126,146 @@ std::vector<std::pair<int, std::string>> FailedScenes(const DatasetGeneratorConf
   return out;
 }
 
+namespace {
+
+// Everything drawn for a scene before any physics: object, placement, camera and lighting.
+struct SceneDraw {
+  SceneObject object;
+  ObjectPlacement placement;
+  CameraConfig camera;
+  Lighting lighting;
+};
+
+SceneDraw DrawScene(const DatasetGeneratorConfig& config, int index, const CameraIntrinsics& intrinsics,
+                    std::mt19937_64* rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  auto symmetric = [&](double half) { return half * (2.0 * unit(*rng) - 1.0); };
+  SceneDraw d;
+  d.object = DrawObject(config, index, rng);
+  d.placement.x = 0.5 + symmetric(config.place_radius_m);
+  d.placement.y = symmetric(config.place_radius_m);
+  d.placement.yaw = symmetric(M_PI);
+  d.camera.intrinsics = intrinsics;
+  const Eigen::Vector3d p_WC = CameraConfig::DefaultCameraPose().translation() +
+                               Eigen::Vector3d(symmetric(config.camera_jitter_m), symmetric(config.camera_jitter_m),
+                                               symmetric(config.camera_jitter_m));
+  const Eigen::Vector3d p_WTarget(0.5 + symmetric(config.camera_target_jitter_m),
+                                  symmetric(config.camera_target_jitter_m), 0.0);
+  d.camera.X_WC = CameraConfig::LookAt(p_WC, p_WTarget, Eigen::Vector3d::UnitX());
+  d.lighting.ambient *= 1.0 + symmetric(config.lighting_jitter);
+  d.lighting.head *= 1.0 + symmetric(config.lighting_jitter);
+  d.lighting.key *= 1.0 + symmetric(config.lighting_jitter);
+  d.lighting.key_direction_C += Eigen::Vector3d(symmetric(0.3), symmetric(0.3), 0.0);
+  return d;
+}
+
+// Candidates: antipodal ones on the noise-free depth, then random ones on the object.
+std::vector<PixelGrasp> DrawCandidates(const DatasetGeneratorConfig& config, const RgbdFrame& frame,
+                                       const CameraConfig& camera, int object_id, std::uint64_t seed) {
+  const int w = frame.width, h = frame.height;
+  const FloatImage depth{w, h, frame.depth};
+  const double stroke_m = config.trial.robot.gripper.stroke_m;
+  const double median = MedianValidDepth(depth);
+  const double stroke_px = median > 0 ? stroke_m * camera.intrinsics.fx / median : AntipodalConfig{}.max_opening_px;
+  AntipodalConfig antipodal;
+  antipodal.top_k = static_cast<int>(std::lround(config.candidates * config.antipodal_fraction));
+  antipodal.min_distance_px = 6;
+  std::vector<PixelGrasp> candidates = DetectAntipodalGraspsForStroke(depth, camera.intrinsics.fx, stroke_m, antipodal);
+  std::vector<int> object_pixels;
+  for (int i = 0; i < w * h; ++i) {
+    if (frame.mask[i] == object_id) object_pixels.push_back(i);
+  }
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> cu(0.0, 1.0);
+  while (static_cast<int>(candidates.size()) < config.candidates && !object_pixels.empty()) {
+    const int pixel = object_pixels[static_cast<std::size_t>(cu(rng) * object_pixels.size()) % object_pixels.size()];
+    PixelGrasp g;
+    g.u = pixel % w;
+    g.v = pixel / w;
+    g.angle_rad = M_PI * (cu(rng) - 0.5);
+    g.opening_px = 0.9 * stroke_px;
+    candidates.push_back(g);
+  }
+  return candidates;
+}
+
+// Each candidate tried on a fresh copy of the scene: the attempts CSV and the positive rectangles.
+std::string LabelCandidates(const DatasetGeneratorConfig& config, const SceneDraw& d, const RgbdFrame& frame,
+                            std::vector<PixelGrasp> candidates, std::vector<GraspRectangle>* positives,
+                            SceneSummary* summary) {
+  const int w = frame.width, h = frame.height;
+  const double median = MedianValidDepth(FloatImage{w, h, frame.depth});
+  std::string attempts = "u,v,angle_rad,opening_px,jaw_px,outcome,reason,lift_m,detail\n";
+  for (PixelGrasp g : candidates) {
+    const auto command =
+        CommandFromPixelGrasp(d.camera, frame, g, config.pixel_grasp, config.trial.robot.gripper.stroke_m);
+    const double z = frame.depth_at(std::clamp(static_cast<int>(std::lround(g.u)), 0, w - 1),
+                                    std::clamp(static_cast<int>(std::lround(g.v)), 0, h - 1));
+    g.jaw_px = 0.022 * d.camera.intrinsics.fx / (z > 0 ? z : median);
+    std::string outcome = "failure", reason = "none", detail;
+    double lift = 0.0;
+    if (command) {
+      TrialScene attempt = SetUpTrialScene(config.trial, d.object.spec, d.placement);
+      const TrialResult result = GraspInScene(config.trial, &attempt, *command);
+      outcome = result.grasp.success ? "success" : "failure";
+      reason = ReasonName(result.grasp.reason);
+      detail = result.grasp.detail;
+      lift = result.grasp.lift_height_m;
+      if (result.grasp.success) positives->push_back(GraspRectangle::FromPixelGrasp(g));
+    } else {
+      detail = "no depth at the grasp centre";
+    }
+    ++summary->attempts;
+    summary->successes += outcome == "success";
+    std::replace(detail.begin(), detail.end(), ',', ';');
+    char line[512];
+    std::snprintf(line, sizeof(line), "%.2f,%.2f,%.5f,%.2f,%.2f,%s,%s,%.4f,%s\n", g.u, g.v, g.angle_rad,
+                  g.opening_px, g.jaw_px, outcome.c_str(), reason.c_str(), lift, detail.c_str());
+    attempts += line;
+  }
+  return attempts;
+}
+
+// The scene's files in Jacquard's layout, each written atomically, grasps.txt and the marker last.
+void WriteScene(const DatasetGeneratorConfig& config, int index, const SceneDraw& d, RgbdFrame frame,
+                RgbdFrame noisy, int object_id, const std::string& attempts,
+                const std::vector<GraspRectangle>& positives) {
+  const int w = frame.width, h = frame.height;
+  const fs::path folder = fs::path(config.out_dir) / d.object.folder;
+  fs::create_directories(folder);
+  fs::create_directories(fs::path(config.out_dir) / "_done");
+  const std::string stem = std::to_string(index) + "_" + d.object.folder;
+  cv::Mat rgb(h, w, CV_8UC3, frame.rgb.data()), bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  WriteImage(folder / (stem + "_RGB.png"), bgr);
+  WriteImage(folder / (stem + "_perfect_depth.tiff"), cv::Mat(h, w, CV_32FC1, frame.depth.data()).clone());
+  cv::Mat stereo = cv::Mat(h, w, CV_32FC1, noisy.depth.data()).clone();
+  stereo.setTo(-1.0f, stereo <= 0.0f);  // Jacquard's invalid value
+  WriteImage(folder / (stem + "_stereo_depth.tiff"), stereo);
+  cv::Mat mask(h, w, CV_8UC1);
+  for (int i = 0; i < w * h; ++i) mask.data[i] = frame.mask[i] == object_id ? 255 : 0;
+  WriteImage(folder / (stem + "_mask.png"), mask);
+  const auto& k = d.camera.intrinsics;
+  nlohmann::json camera_json{{"width", w},    {"height", h},        {"fx", k.fx},  {"fy", k.fy},
+                             {"cx", k.cx},    {"cy", k.cy},         {"near", k.near_m}, {"far", k.far_m}};
+  for (int r = 0; r < 4; ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int c = 0; c < 4; ++c) row.push_back(d.camera.X_WC.matrix()(r, c));
+    camera_json["X_WC"].push_back(row);
+  }
+  camera_json["object"] = d.object.spec.name;
+  camera_json["placement"] = {d.placement.x, d.placement.y, d.placement.yaw};
+  WriteText(folder / (stem + "_camera.json"), camera_json.dump(2) + "\n");
+  WriteText(folder / (stem + "_attempts.csv"), attempts);
+  WriteAtomically((folder / (stem + "_grasps.txt")).string(), [&](const std::string& tmp) {
+    WriteJacquardGrasps(tmp, positives);
+    return true;
+  });
+  WriteText(DoneMarker(config, index), stem + "\n");
+}
+
+}  // namespace
+
 SceneSummary GenerateScene(const DatasetGeneratorConfig& config, int index, Renderer* renderer) {
   SceneSummary summary;
   summary.index = index;
@@ -135,32 +275,13 @@ SceneSummary GenerateScene(const DatasetGeneratorConfig& config, int index, Rend
   }
   std::mt19937_64 rng(ItemSeed(config.seed, static_cast<std::uint64_t>(index)));
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  auto symmetric = [&](double half) { return half * (2.0 * unit(rng) - 1.0); };
-  const SceneObject object = DrawObject(config, index, &rng);
-  summary.object = object.folder;
-  ObjectPlacement placement;
-  placement.x = 0.5 + symmetric(config.place_radius_m);
-  placement.y = symmetric(config.place_radius_m);
-  placement.yaw = symmetric(M_PI);
-
-  CameraConfig camera;
-  camera.intrinsics = renderer->intrinsics();
-  const Eigen::Vector3d p_WC = CameraConfig::DefaultCameraPose().translation() +
-                               Eigen::Vector3d(symmetric(config.camera_jitter_m), symmetric(config.camera_jitter_m),
-                                               symmetric(config.camera_jitter_m));
-  const Eigen::Vector3d p_WTarget(0.5 + symmetric(config.camera_target_jitter_m),
-                                  symmetric(config.camera_target_jitter_m), 0.0);
-  camera.X_WC = CameraConfig::LookAt(p_WC, p_WTarget, Eigen::Vector3d::UnitX());
-  Lighting lighting;
-  lighting.ambient *= 1.0 + symmetric(config.lighting_jitter);
-  lighting.head *= 1.0 + symmetric(config.lighting_jitter);
-  lighting.key *= 1.0 + symmetric(config.lighting_jitter);
-  lighting.key_direction_C += Eigen::Vector3d(symmetric(0.3), symmetric(0.3), 0.0);
-  renderer->set_lighting(lighting);
+  const SceneDraw d = DrawScene(config, index, renderer->intrinsics(), &rng);
+  summary.object = d.object.folder;
+  renderer->set_lighting(d.lighting);
   const std::uint64_t sensor_seed = ItemSeed(config.seed, static_cast<std::uint64_t>(index), 1);
   const std::uint64_t candidate_seed = ItemSeed(config.seed, static_cast<std::uint64_t>(index), 2);
 
-  TrialScene scene = SetUpTrialScene(config.trial, object.spec, placement);
+  TrialScene scene = SetUpTrialScene(config.trial, d.object.spec, d.placement);
   const int object_id = scene.placed.body_ids.front();
   if (!scene.problem && config.inject_nan_scenes.count(index)) scene.problem = InjectNan(scene.world.get(), object_id);
   if (scene.problem) return FailedScene(config, summary, *scene.problem);
@@ -169,99 +290,14 @@ SceneSummary GenerateScene(const DatasetGeneratorConfig& config, int index, Rend
   const Eigen::Vector4f tint(static_cast<float>(0.85 + 0.15 * unit(rng)), static_cast<float>(0.8 + 0.2 * unit(rng)),
                              static_cast<float>(0.7 + 0.3 * unit(rng)), 1.0f);
   scene.world->SetColor(1, Eigen::Vector4f(shade * tint[0], shade * tint[1], shade * tint[2], 1.0f));
-  RgbdFrame frame = renderer->Render(*scene.world, camera.X_WC);
+  const RgbdFrame frame = renderer->Render(*scene.world, d.camera.X_WC);
   RgbdFrame noisy = frame;
   ApplyDepthSensor(config.sensor, sensor_seed, {}, &noisy);
 
-  // Candidates: antipodal ones on the noise-free depth, then random ones on the object.
-  const int w = frame.width, h = frame.height;
-  FloatImage depth{w, h, frame.depth};
-  const double median = MedianValidDepth(depth);
-  const double stroke_px = median > 0 ? config.trial.robot.gripper.stroke_m * camera.intrinsics.fx / median
-                                      : AntipodalConfig{}.max_opening_px;
-  AntipodalConfig antipodal;
-  antipodal.top_k = static_cast<int>(std::lround(config.candidates * config.antipodal_fraction));
-  antipodal.min_distance_px = 6;
-  std::vector<PixelGrasp> candidates =
-      DetectAntipodalGraspsForStroke(depth, camera.intrinsics.fx, config.trial.robot.gripper.stroke_m, antipodal);
-  std::vector<int> object_pixels;
-  for (int i = 0; i < w * h; ++i) {
-    if (frame.mask[i] == object_id) object_pixels.push_back(i);
-  }
-  std::mt19937_64 candidate_rng(candidate_seed);
-  std::uniform_real_distribution<double> cu(0.0, 1.0);
-  while (static_cast<int>(candidates.size()) < config.candidates && !object_pixels.empty()) {
-    const int pixel = object_pixels[static_cast<std::size_t>(cu(candidate_rng) * object_pixels.size()) % object_pixels.size()];
-    PixelGrasp g;
-    g.u = pixel % w;
-    g.v = pixel / w;
-    g.angle_rad = M_PI * (cu(candidate_rng) - 0.5);
-    g.opening_px = 0.9 * stroke_px;
-    candidates.push_back(g);
-  }
-
   std::vector<GraspRectangle> positives;
-  std::string attempts = "u,v,angle_rad,opening_px,jaw_px,outcome,reason,lift_m,detail\n";
-  for (PixelGrasp g : candidates) {
-    const auto command = CommandFromPixelGrasp(camera, frame, g, config.pixel_grasp, config.trial.robot.gripper.stroke_m);
-    const double z = frame.depth_at(std::clamp(static_cast<int>(std::lround(g.u)), 0, w - 1),
-                                    std::clamp(static_cast<int>(std::lround(g.v)), 0, h - 1));
-    g.jaw_px = 0.022 * camera.intrinsics.fx / (z > 0 ? z : median);
-    std::string outcome = "failure", reason = "none", detail;
-    double lift = 0.0;
-    if (command) {
-      TrialScene attempt = SetUpTrialScene(config.trial, object.spec, placement);
-      const TrialResult result = GraspInScene(config.trial, &attempt, *command);
-      outcome = result.grasp.success ? "success" : "failure";
-      reason = ReasonName(result.grasp.reason);
-      detail = result.grasp.detail;
-      lift = result.grasp.lift_height_m;
-      if (result.grasp.success) positives.push_back(GraspRectangle::FromPixelGrasp(g));
-    } else {
-      detail = "no depth at the grasp centre";
-    }
-    ++summary.attempts;
-    summary.successes += outcome == "success";
-    std::replace(detail.begin(), detail.end(), ',', ';');
-    char line[512];
-    std::snprintf(line, sizeof(line), "%.2f,%.2f,%.5f,%.2f,%.2f,%s,%s,%.4f,%s\n", g.u, g.v, g.angle_rad,
-                  g.opening_px, g.jaw_px, outcome.c_str(), reason.c_str(), lift, detail.c_str());
-    attempts += line;
-  }
-
-  const fs::path folder = fs::path(config.out_dir) / object.folder;
-  fs::create_directories(folder);
-  fs::create_directories(fs::path(config.out_dir) / "_done");
-  const std::string stem = std::to_string(index) + "_" + object.folder;
-  cv::Mat rgb(h, w, CV_8UC3, frame.rgb.data()), bgr;
-  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-  WriteImage(folder / (stem + "_RGB.png"), bgr);
-  WriteImage(folder / (stem + "_perfect_depth.tiff"), cv::Mat(h, w, CV_32FC1, frame.depth.data()).clone());
-  cv::Mat stereo(h, w, CV_32FC1, noisy.depth.data());
-  stereo = stereo.clone();
-  stereo.setTo(-1.0f, stereo <= 0.0f);  // Jacquard's invalid value
-  WriteImage(folder / (stem + "_stereo_depth.tiff"), stereo);
-  cv::Mat mask(h, w, CV_8UC1);
-  for (int i = 0; i < w * h; ++i) mask.data[i] = frame.mask[i] == object_id ? 255 : 0;
-  WriteImage(folder / (stem + "_mask.png"), mask);
-  nlohmann::json camera_json{{"width", w}, {"height", h}, {"fx", camera.intrinsics.fx}, {"fy", camera.intrinsics.fy},
-                             {"cx", camera.intrinsics.cx}, {"cy", camera.intrinsics.cy},
-                             {"near", camera.intrinsics.near_m}, {"far", camera.intrinsics.far_m}};
-  for (int r = 0; r < 4; ++r) {
-    nlohmann::json row = nlohmann::json::array();
-    for (int c = 0; c < 4; ++c) row.push_back(camera.X_WC.matrix()(r, c));
-    camera_json["X_WC"].push_back(row);
-  }
-  camera_json["object"] = object.spec.name;
-  camera_json["placement"] = {placement.x, placement.y, placement.yaw};
-  WriteText(folder / (stem + "_camera.json"), camera_json.dump(2) + "\n");
-  WriteText(folder / (stem + "_attempts.csv"), attempts);
-  const fs::path grasps = folder / (stem + "_grasps.txt");
-  WriteAtomically(grasps.string(), [&](const std::string& tmp) {
-    WriteJacquardGrasps(tmp, positives);
-    return true;
-  });
-  WriteText(DoneMarker(config, index), stem + "\n");
+  const std::string attempts = LabelCandidates(
+      config, d, frame, DrawCandidates(config, frame, d.camera, object_id, candidate_seed), &positives, &summary);
+  WriteScene(config, index, d, frame, noisy, object_id, attempts, positives);
   return summary;
 }
 

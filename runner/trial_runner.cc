@@ -91,15 +91,42 @@ TrialWorker::TrialWorker(const Experiment& experiment) : experiment_(experiment)
 
 TrialWorker::~TrialWorker() = default;
 
+std::optional<GraspCommand> TrialWorker::ChooseGrasp(const TrialSpec& spec, const ObjectSpec& object,
+                                                    const TrialScene& scene, const RgbdFrame& frame, bool want_cam,
+                                                    Detection* detection, TrialRecord* r) {
+  const double stroke_m = experiment_.trial.robot.gripper.stroke_m;
+  Detector* detector = detectors_[spec.detector].get();
+  if (detector == nullptr) {  // hint: the catalogue's hand-picked grasp (an upper bound)
+    if (object.grasp_hint) return HintedGrasp(*object.grasp_hint, scene.X_WO_rest, stroke_m);
+    r->detail = "the object has no hand-picked grasp";
+    return std::nullopt;
+  }
+  try {
+    *detection = detector->Detect(frame, camera_, want_cam);
+    r->detect_s = detection->seconds;
+    if (detection->grasps.empty()) {
+      r->detail = "the detector found no grasp";
+      return std::nullopt;
+    }
+    r->grasp = detection->grasps.front();
+    const auto command = CommandFromPixelGrasp(camera_, frame, r->grasp, experiment_.pixel_grasp, stroke_m);
+    if (!command) r->detail = "no depth under the detected grasp";
+    return command;
+  } catch (const std::exception& e) {
+    r->detail = std::string("detector failed: ") + e.what();
+    return std::nullopt;
+  }
+}
+
 TrialRecord TrialWorker::Run(const TrialSpec& spec, const std::string& strip_dir) {
   const auto t0 = Clock::now();
   const ExperimentObject& object = experiment_.objects[spec.object];
+  const ObjectPose& pose = object.poses.list[spec.pose];
   TrialRecord r;
   r.index = spec.index;
   r.seed = spec.seed;
   r.detector = experiment_.detectors[spec.detector].name;
   r.object = std::filesystem::path(object.name).stem().string();
-  const ObjectPose& pose = object.poses.list[spec.pose];
   r.x = pose.x;
   r.y = pose.y;
   r.yaw = pose.yaw;
@@ -133,29 +160,8 @@ TrialRecord TrialWorker::Run(const TrialSpec& spec, const std::string& strip_dir
   }
   renderer_->RenderInto(*scene.world, camera_.X_WC, &frame);
   ApplyDepthSensor(experiment_.camera.noise, ItemSeed(spec.seed, 0, 1), transparent, &frame);
-
-  std::optional<GraspCommand> command;
-  Detector* detector = detectors_[spec.detector].get();
-  if (detector == nullptr) {  // hint: the catalogue's hand-picked grasp (an upper bound)
-    if (object_spec.grasp_hint) command = HintedGrasp(*object_spec.grasp_hint, scene.X_WO_rest, experiment_.trial.robot.gripper.stroke_m);
-    else r.detail = "the object has no hand-picked grasp";
-  } else {
-    try {
-      const bool want_cam = experiment_.outputs.strips != "none" && !strip_dir.empty();
-      detection = detector->Detect(frame, camera_, want_cam);
-      r.detect_s = detection.seconds;
-      if (detection.grasps.empty()) {
-        r.detail = "the detector found no grasp";
-      } else {
-        r.grasp = detection.grasps.front();
-        command = CommandFromPixelGrasp(camera_, frame, r.grasp, experiment_.pixel_grasp,
-                                        experiment_.trial.robot.gripper.stroke_m);
-        if (!command) r.detail = "no depth under the detected grasp";
-      }
-    } catch (const std::exception& e) {
-      r.detail = std::string("detector failed: ") + e.what();
-    }
-  }
+  const bool want_cam = experiment_.outputs.strips != "none" && !strip_dir.empty();
+  const auto command = ChooseGrasp(spec, object_spec, scene, frame, want_cam, &detection, &r);
   if (!command) {
     r.reason = FailureReason::kNoGrasp;
     return finish();

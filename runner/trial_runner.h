@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,12 @@ class TrialWorker {
   TrialRecord Run(const TrialSpec& spec, const std::string& strip_dir);
 
  private:
+  /// The grasp to execute: the detector's best (or the hand-picked one for `hint`); nothing, with
+  /// the reason in r->detail, when there is none.
+  std::optional<GraspCommand> ChooseGrasp(const TrialSpec& spec, const ObjectSpec& object, const TrialScene& scene,
+                                          const RgbdFrame& frame, bool want_cam, Detection* detection,
+                                          TrialRecord* r);
+
   const Experiment& experiment_;
   CameraConfig camera_;  ///< the experiment's camera, its pose resolved
   std::unique_ptr<Renderer> renderer_;

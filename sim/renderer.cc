@@ -103,6 +103,15 @@ struct Renderer::Gl {
   std::vector<std::uint8_t> rgba;
   std::vector<float> depth;
   std::vector<std::uint16_t> ids;
+  // This frame's camera: W -> GL eye, and the projection.
+  Eigen::Matrix4d view = Eigen::Matrix4d::Identity(), projection = Eigen::Matrix4d::Identity();
+
+  void BeginFrame(int w, int h, const Lighting& lighting);
+  const GpuMesh& MeshOf(const ShapeDesc& shape, Eigen::Vector3d* scale);
+  void DrawShape(const ShapeDesc& shape, const Eigen::Matrix4d& X_WS, int id, float alpha);
+  void DrawSoft(const World& world, const BodyInfo& body, float alpha);
+  void DrawBodies(const World& world, bool transparent);
+  void ReadBack(const CameraIntrinsics& k, RgbdFrame* frame);
 };
 
 Eigen::Matrix4d GlProjection(const CameraIntrinsics& k) {
@@ -199,11 +208,9 @@ RgbdFrame Renderer::Render(const World& world, const Eigen::Isometry3d& X_WC) {
   return frame;
 }
 
-void Renderer::RenderInto(const World& world, const Eigen::Isometry3d& X_WC, RgbdFrame* out) {
-  Gl& g = *gl_;
-  g.context.MakeCurrent();
-  const int w = intrinsics_.width, h = intrinsics_.height;
-  glBindFramebuffer(GL_FRAMEBUFFER, g.framebuffer);
+void Renderer::Gl::BeginFrame(int w, int h, const Lighting& lighting) {
+  context.MakeCurrent();
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
   glViewport(0, 0, w, h);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
@@ -214,138 +221,141 @@ void Renderer::RenderInto(const World& world, const Eigen::Isometry3d& X_WC, Rgb
   glClearBufferfv(GL_COLOR, 0, background);
   glClearBufferuiv(GL_COLOR, 1, no_body);
   glClearBufferfv(GL_DEPTH, 0, &far_depth);
-  glUseProgram(g.program);
-  glUniform3f(g.light_location, static_cast<float>(lighting_.ambient), static_cast<float>(lighting_.head),
-              static_cast<float>(lighting_.key));
-  glUniform3f(g.key_location, static_cast<float>(lighting_.key_direction_C.x()),
-              -static_cast<float>(lighting_.key_direction_C.y()), -static_cast<float>(lighting_.key_direction_C.z()));
+  glUseProgram(program);
+  glUniform3f(light_location, static_cast<float>(lighting.ambient), static_cast<float>(lighting.head),
+              static_cast<float>(lighting.key));
+  glUniform3f(key_location, static_cast<float>(lighting.key_direction_C.x()),
+              -static_cast<float>(lighting.key_direction_C.y()), -static_cast<float>(lighting.key_direction_C.z()));
+}
 
-  Eigen::Matrix4d C_to_eye = Eigen::Matrix4d::Identity();
-  C_to_eye(1, 1) = -1.0;
-  C_to_eye(2, 2) = -1.0;
-  const Eigen::Matrix4d view = C_to_eye * X_WC.inverse().matrix();
-  const Eigen::Matrix4d projection = GlProjection(intrinsics_);
+// The unit mesh of a primitive (with the scale that sizes it) or the cached upload of a mesh.
+const GpuMesh& Renderer::Gl::MeshOf(const ShapeDesc& shape, Eigen::Vector3d* scale) {
+  *scale = Eigen::Vector3d::Ones();
+  switch (shape.kind) {
+    case ShapeDesc::Kind::kBox:
+      *scale = shape.box_size;
+      return box;
+    case ShapeDesc::Kind::kCylinder:
+      *scale = Eigen::Vector3d(shape.radius, shape.radius, shape.length);
+      return cylinder;
+    case ShapeDesc::Kind::kSphere:
+      *scale = Eigen::Vector3d::Constant(shape.radius);
+      return sphere;
+    case ShapeDesc::Kind::kMesh:
+      break;
+  }
+  auto found = meshes.find(shape.mesh.get());
+  if (found == meshes.end()) {
+    found = meshes.emplace(shape.mesh.get(), Upload(internal::FlatShaded(*shape.mesh))).first;
+    mesh_owners.push_back(shape.mesh);
+  }
+  return found->second;
+}
 
-  auto draw_shape = [&](const ShapeDesc& shape, const Eigen::Matrix4d& X_WS, int id, float alpha) {
-    const GpuMesh* mesh = nullptr;
-    Eigen::Vector3d scale = Eigen::Vector3d::Ones();
-    switch (shape.kind) {
-      case ShapeDesc::Kind::kBox:
-        mesh = &g.box;
-        scale = shape.box_size;
-        break;
-      case ShapeDesc::Kind::kCylinder:
-        mesh = &g.cylinder;
-        scale = Eigen::Vector3d(shape.radius, shape.radius, shape.length);
-        break;
-      case ShapeDesc::Kind::kSphere:
-        mesh = &g.sphere;
-        scale = Eigen::Vector3d::Constant(shape.radius);
-        break;
-      case ShapeDesc::Kind::kMesh: {
-        auto found = g.meshes.find(shape.mesh.get());
-        if (found == g.meshes.end()) {
-          found = g.meshes.emplace(shape.mesh.get(), Upload(internal::FlatShaded(*shape.mesh))).first;
-          g.mesh_owners.push_back(shape.mesh);
-        }
-        mesh = &found->second;
-        break;
-      }
+void Renderer::Gl::DrawShape(const ShapeDesc& shape, const Eigen::Matrix4d& X_WS, int id, float alpha) {
+  Eigen::Vector3d scale;
+  const GpuMesh& mesh = MeshOf(shape, &scale);
+  const Eigen::Matrix4d model = X_WS * Eigen::Vector4d(scale.x(), scale.y(), scale.z(), 1.0).asDiagonal();
+  const Eigen::Matrix4f mvp = (projection * view * model).cast<float>();
+  const Eigen::Matrix3d model_view = (view * model).topLeftCorner<3, 3>();
+  const Eigen::Matrix3f normal_to_eye = model_view.inverse().transpose().cast<float>();
+  glUniformMatrix4fv(mvp_location, 1, GL_FALSE, mvp.data());
+  glUniformMatrix3fv(normal_location, 1, GL_FALSE, normal_to_eye.data());
+  glUniform4f(colour_location, shape.rgba[0], shape.rgba[1], shape.rgba[2], alpha);
+  glUniform1ui(id_location, static_cast<GLuint>(id));
+  glBindVertexArray(mesh.vao);
+  glDrawArrays(GL_TRIANGLES, 0, mesh.vertex_count);
+}
+
+void Renderer::Gl::DrawSoft(const World& world, const BodyInfo& body, float alpha) {
+  world.SoftBodySurface(body.id, &surface);  // in W
+  const internal::VertexSoup soup = internal::FlatShaded(surface);
+  if (dynamic.vao == 0) {
+    glGenVertexArrays(1, &dynamic.vao);
+    glGenBuffers(1, &dynamic.vbo);
+    glBindVertexArray(dynamic.vao);
+    glBindBuffer(GL_ARRAY_BUFFER, dynamic.vbo);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+  }
+  glBindVertexArray(dynamic.vao);
+  glBindBuffer(GL_ARRAY_BUFFER, dynamic.vbo);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(soup.size() * sizeof(float)), soup.data(), GL_STREAM_DRAW);
+  const Eigen::Matrix4f mvp = (projection * view).cast<float>();
+  const Eigen::Matrix3f normal_to_eye = view.topLeftCorner<3, 3>().cast<float>();
+  glUniformMatrix4fv(mvp_location, 1, GL_FALSE, mvp.data());
+  glUniformMatrix3fv(normal_location, 1, GL_FALSE, normal_to_eye.data());
+  const Eigen::Vector4f rgba = body.visuals.empty() ? Eigen::Vector4f(0.9f, 0.8f, 0.3f, 1.0f) : body.visuals[0].rgba;
+  glUniform4f(colour_location, rgba[0], rgba[1], rgba[2], alpha);
+  glUniform1ui(id_location, static_cast<GLuint>(body.id));
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(soup.size() / 6));
+}
+
+void Renderer::Gl::DrawBodies(const World& world, bool transparent) {
+  const float alpha = transparent ? 0.35f : 1.0f;
+  for (const BodyInfo& body : world.bodies()) {
+    if (body.transparent != transparent) continue;
+    if (body.soft) {
+      DrawSoft(world, body, alpha);
+      continue;
     }
-    const Eigen::Matrix4d model = X_WS * Eigen::Vector4d(scale.x(), scale.y(), scale.z(), 1.0).asDiagonal();
-    const Eigen::Matrix4f mvp = (projection * view * model).cast<float>();
-    const Eigen::Matrix3d model_view = (view * model).topLeftCorner<3, 3>();
-    const Eigen::Matrix3f normal_to_eye = model_view.inverse().transpose().cast<float>();
-    glUniformMatrix4fv(g.mvp_location, 1, GL_FALSE, mvp.data());
-    glUniformMatrix3fv(g.normal_location, 1, GL_FALSE, normal_to_eye.data());
-    glUniform4f(g.colour_location, shape.rgba[0], shape.rgba[1], shape.rgba[2], alpha);
-    glUniform1ui(g.id_location, static_cast<GLuint>(id));
-    glBindVertexArray(mesh->vao);
-    glDrawArrays(GL_TRIANGLES, 0, mesh->vertex_count);
-  };
+    const Eigen::Matrix4d X_WB = world.BodyPose(body).matrix();
+    for (const ShapeDesc& shape : body.visuals) DrawShape(shape, X_WB * shape.X_LS.matrix(), body.id, alpha);
+  }
+}
 
-  auto draw_soft = [&](const BodyInfo& body, float alpha) {
-    world.SoftBodySurface(body.id, &g.surface);  // in W
-    const internal::VertexSoup soup = internal::FlatShaded(g.surface);
-    if (g.dynamic.vao == 0) {
-      glGenVertexArrays(1, &g.dynamic.vao);
-      glGenBuffers(1, &g.dynamic.vbo);
-      glBindVertexArray(g.dynamic.vao);
-      glBindBuffer(GL_ARRAY_BUFFER, g.dynamic.vbo);
-      glEnableVertexAttribArray(0);
-      glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-      glEnableVertexAttribArray(1);
-      glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
-                            reinterpret_cast<void*>(3 * sizeof(float)));
-    }
-    glBindVertexArray(g.dynamic.vao);
-    glBindBuffer(GL_ARRAY_BUFFER, g.dynamic.vbo);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(soup.size() * sizeof(float)), soup.data(),
-                 GL_STREAM_DRAW);
-    const Eigen::Matrix4f mvp = (projection * view).cast<float>();
-    const Eigen::Matrix3f normal_to_eye = view.topLeftCorner<3, 3>().cast<float>();
-    glUniformMatrix4fv(g.mvp_location, 1, GL_FALSE, mvp.data());
-    glUniformMatrix3fv(g.normal_location, 1, GL_FALSE, normal_to_eye.data());
-    const Eigen::Vector4f rgba = body.visuals.empty() ? Eigen::Vector4f(0.9f, 0.8f, 0.3f, 1.0f) : body.visuals[0].rgba;
-    glUniform4f(g.colour_location, rgba[0], rgba[1], rgba[2], alpha);
-    glUniform1ui(g.id_location, static_cast<GLuint>(body.id));
-    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(soup.size() / 6));
-  };
-
-  auto draw_bodies = [&](bool transparent) {
-    for (const BodyInfo& body : world.bodies()) {
-      if (body.transparent != transparent) continue;
-      if (body.soft) {
-        draw_soft(body, transparent ? 0.35f : 1.0f);
-        continue;
-      }
-      const Eigen::Matrix4d X_WB = world.BodyPose(body).matrix();
-      for (const ShapeDesc& shape : body.visuals) {
-        draw_shape(shape, X_WB * shape.X_LS.matrix(), body.id, transparent ? 0.35f : 1.0f);
-      }
-    }
-  };
-  draw_bodies(false);
-  // Transparent pass: the colour blends, the mask names the transparent body, the depth buffer
-  // keeps what lies behind it (the sensor model may turn those pixels into holes instead).
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  glDepthMask(GL_FALSE);
-  draw_bodies(true);
-  glDepthMask(GL_TRUE);
-  glDisable(GL_BLEND);
-  glBindVertexArray(0);
-  CheckGl("drawing the scene");
-
-  RgbdFrame& frame = *out;
-  frame.width = w;
-  frame.height = h;
+void Renderer::Gl::ReadBack(const CameraIntrinsics& k, RgbdFrame* frame) {
+  const int w = k.width, h = k.height;
+  frame->width = w;
+  frame->height = h;
   const std::size_t n = static_cast<std::size_t>(w) * h;
-  g.rgba.resize(n * 4);
-  g.depth.resize(n);
-  g.ids.resize(n);
+  rgba.resize(n * 4);
+  depth.resize(n);
+  ids.resize(n);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadBuffer(GL_COLOR_ATTACHMENT0);
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, g.rgba.data());
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
   glReadBuffer(GL_COLOR_ATTACHMENT1);
-  glReadPixels(0, 0, w, h, GL_RED_INTEGER, GL_UNSIGNED_SHORT, g.ids.data());
-  glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, g.depth.data());
+  glReadPixels(0, 0, w, h, GL_RED_INTEGER, GL_UNSIGNED_SHORT, ids.data());
+  glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
   CheckGl("reading the frame back");
-
-  frame.rgb.resize(n * 3);
-  frame.depth.resize(n);
-  frame.mask.resize(n);
-  const double near_m = intrinsics_.near_m, far_m = intrinsics_.far_m;
+  frame->rgb.resize(n * 3);
+  frame->depth.resize(n);
+  frame->mask.resize(n);
   for (int v = 0; v < h; ++v) {
     const std::size_t gl_row = static_cast<std::size_t>(h - 1 - v) * w;  // GL rows go bottom-up
     const std::size_t row = static_cast<std::size_t>(v) * w;
     for (int u = 0; u < w; ++u) {
       const std::size_t src = gl_row + u, dst = row + u;
-      for (int c = 0; c < 3; ++c) frame.rgb[dst * 3 + c] = g.rgba[src * 4 + c];
-      frame.depth[dst] = static_cast<float>(MetricDepth(g.depth[src], near_m, far_m));
-      frame.mask[dst] = g.ids[src];
+      for (int c = 0; c < 3; ++c) frame->rgb[dst * 3 + c] = rgba[src * 4 + c];
+      frame->depth[dst] = static_cast<float>(MetricDepth(depth[src], k.near_m, k.far_m));
+      frame->mask[dst] = ids[src];
     }
   }
+}
+
+void Renderer::RenderInto(const World& world, const Eigen::Isometry3d& X_WC, RgbdFrame* out) {
+  Gl& g = *gl_;
+  g.BeginFrame(intrinsics_.width, intrinsics_.height, lighting_);
+  Eigen::Matrix4d C_to_eye = Eigen::Matrix4d::Identity();
+  C_to_eye(1, 1) = -1.0;
+  C_to_eye(2, 2) = -1.0;
+  g.view = C_to_eye * X_WC.inverse().matrix();
+  g.projection = GlProjection(intrinsics_);
+  g.DrawBodies(world, false);
+  // Transparent pass: the colour blends, the mask names the transparent body, the depth buffer
+  // keeps what lies behind it (the sensor model may turn those pixels into holes instead).
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glDepthMask(GL_FALSE);
+  g.DrawBodies(world, true);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
+  glBindVertexArray(0);
+  CheckGl("drawing the scene");
+  g.ReadBack(intrinsics_, out);
 }
 
 }  // namespace nasgrasp
