@@ -67,8 +67,11 @@ void AddSweptTube(std::vector<TriangleMesh>* parts, const std::function<Eigen::V
   }
 }
 
-const std::map<std::string, std::function<std::vector<TriangleMesh>()>>& Shapes() {
-  static const std::map<std::string, std::function<std::vector<TriangleMesh>()>> shapes = {
+using ShapeTable = std::map<std::string, std::function<std::vector<TriangleMesh>()>>;
+
+// The ten rigid targets.
+ShapeTable TargetShapes() {
+  return {
       {"carton", [] {  // a small carton: grasped across its 5 cm side
          return std::vector<TriangleMesh>{ConvexHullMesh(BoxPoints({-0.025f, -0.035f, 0}, {0.025f, 0.035f, 0.10f}))};
        }},
@@ -145,6 +148,12 @@ const std::map<std::string, std::function<std::vector<TriangleMesh>()>>& Shapes(
          AddVessel(&parts, 0.028f, 0.038f, 0.09f, 0.003f, 0.005f, 12);
          return parts;
        }},
+  };
+}
+
+// The transparent unseen object and the three adversarial distractors.
+ShapeTable UnseenAndDistractorShapes() {
+  return {
       {"glass", [] {
          std::vector<TriangleMesh> parts;
          AddVessel(&parts, 0.030f, 0.033f, 0.11f, 0.003f, 0.01f, 12);
@@ -191,6 +200,14 @@ const std::map<std::string, std::function<std::vector<TriangleMesh>()>>& Shapes(
          return parts;
        }},
   };
+}
+
+const ShapeTable& Shapes() {
+  static const ShapeTable shapes = [] {
+    ShapeTable all = TargetShapes();
+    all.merge(UnseenAndDistractorShapes());
+    return all;
+  }();
   return shapes;
 }
 

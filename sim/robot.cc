@@ -1,7 +1,6 @@
 #include "sim/robot.h"
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
-#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletSoftBody/btDeformableMultiBodyDynamicsWorld.h>
 
 #include <cmath>
@@ -109,21 +108,16 @@ Robot::Robot(World* world, const RobotConfig& config, const JointVector& q_initi
   mb->forwardKinematics(scratch_q, scratch_m);
   mb->updateCollisionObjectWorldTransforms(scratch_q, scratch_m);
 
-  const double dt = world->internal_step_s();  // motor impulses act per internal step
   for (int i = 0; i < 6; ++i) {
-    auto motor = std::make_unique<btMultiBodyJointMotor>(
-        mb, arm_links_[i], 0, static_cast<btScalar>(effort_limits_[i] * dt));
-    motor->setErp(1.0f);
-    // The motor's velocity target never exceeds the joint's velocity limit.
-    motor->setRhsClamp(static_cast<btScalar>(velocity_limits_[i]));
-    motor->setPositionTarget(static_cast<btScalar>(q_initial[i]),
-                             static_cast<btScalar>(config.arm.position_gain));
-    motor->setVelocityTarget(0, static_cast<btScalar>(config.arm.velocity_gain));
-    world->bullet_world()->addMultiBodyConstraint(motor.get());
-    arm_motors_.push_back(std::move(motor));
+    JointMotorConfig motor;
+    motor.max_force_n = effort_limits_[i];
+    motor.erp = 1.0;
+    motor.max_speed = velocity_limits_[i];  // the velocity target never exceeds the joint's limit
+    arm_motors_[i] = world->AddJointMotor(*handle_, arm_links_[i], motor);
+    world->SetMotorPositionTarget(arm_motors_[i], q_initial[i], config.arm.position_gain);
+    world->SetMotorVelocityTarget(arm_motors_[i], 0.0, config.arm.velocity_gain);
   }
-  gripper_motor_ = std::make_unique<btMultiBodyJointMotor>(mb, left_link_, 0, 0);
-  world->bullet_world()->addMultiBodyConstraint(gripper_motor_.get());
+  gripper_motor_ = world->AddJointMotor(*handle_, left_link_, JointMotorConfig{});
   CommandGripper(g.open_speed_mps, g.force_limit_n);
 
   for (int b = 0; b < static_cast<int>(handle_->colliders.size()); ++b) {
@@ -138,10 +132,7 @@ Robot::Robot(World* world, const RobotConfig& config, const JointVector& q_initi
   }
 }
 
-Robot::~Robot() {
-  for (auto& motor : arm_motors_) world_->bullet_world()->removeMultiBodyConstraint(motor.get());
-  world_->bullet_world()->removeMultiBodyConstraint(gripper_motor_.get());
-}
+Robot::~Robot() = default;
 
 void Robot::ResetArm(const JointVector& q) {
   btMultiBody* mb = handle_->multibody;
@@ -170,23 +161,20 @@ JointVector Robot::ArmVelocities() const {
 
 void Robot::CommandArm(const JointVector& q_ref, const JointVector& qd_ref) {
   for (int i = 0; i < 6; ++i) {
-    arm_motors_[i]->setPositionTarget(static_cast<btScalar>(q_ref[i]),
-                                      static_cast<btScalar>(config_.arm.position_gain));
-    arm_motors_[i]->setVelocityTarget(static_cast<btScalar>(qd_ref[i]),
-                                      static_cast<btScalar>(config_.arm.velocity_gain));
+    world_->SetMotorPositionTarget(arm_motors_[i], q_ref[i], config_.arm.position_gain);
+    world_->SetMotorVelocityTarget(arm_motors_[i], qd_ref[i], config_.arm.velocity_gain);
   }
 }
 
 void Robot::CommandGripper(double speed_mps, double force_limit_n) {
   // One actuator drives the left finger; the gear makes the right one follow, so the actuator
   // must push twice the per-pad force: it balances both pads' reactions.
-  gripper_motor_->setVelocityTarget(static_cast<btScalar>(speed_mps), 1.0f);
-  gripper_motor_->setMaxAppliedImpulse(
-      static_cast<btScalar>(2.0 * force_limit_n * world_->internal_step_s()));
+  world_->SetMotorVelocityTarget(gripper_motor_, speed_mps, 1.0);
+  world_->SetMotorMaxForce(gripper_motor_, 2.0 * force_limit_n);
 }
 
 double Robot::GripperForce() const {
-  return 0.5 * std::abs(gripper_motor_->getAppliedImpulse(0)) / world_->internal_step_s();
+  return 0.5 * world_->MotorForce(gripper_motor_);
 }
 
 double Robot::Opening() const {

@@ -12,7 +12,6 @@
 #include "sim/ur5_kinematics.h"
 #include "sim/world.h"
 
-class btMultiBodyJointMotor;
 
 namespace nasgrasp {
 
@@ -111,8 +110,8 @@ class Robot {
   MultiBodyHandle::LinkFrame flange_frame_;
   MultiBodyHandle::LinkFrame tcp_frame_;
   Eigen::Isometry3d X_FT_ = Eigen::Isometry3d::Identity();
-  std::vector<std::unique_ptr<btMultiBodyJointMotor>> arm_motors_;
-  std::unique_ptr<btMultiBodyJointMotor> gripper_motor_;
+  MotorId arm_motors_[6];  ///< owned by the world
+  MotorId gripper_motor_;
   std::vector<const btCollisionObject*> fingers_;
   std::vector<const btCollisionObject*> non_fingers_;
 };

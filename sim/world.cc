@@ -86,6 +86,7 @@ World::World(const WorldConfig& config) : config_(config), impl_(std::make_uniqu
 
 World::~World() {
   for (auto& body : impl_->soft_bodies) world_->removeSoftBody(body.get());
+  for (auto& motor : impl_->motors) world_->removeMultiBodyConstraint(motor.get());
   for (auto& constraint : impl_->multibody_constraints) {
     world_->removeMultiBodyConstraint(constraint.get());
   }

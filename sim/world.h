@@ -41,6 +41,19 @@ struct WorldConfig {
   double deformable_tolerance = 1e-2;
 };
 
+/// A joint motor World owns (Bullet's velocity-level PD motor on one degree of freedom).
+struct MotorId {
+  int value = -1;
+};
+
+/// How a motor is made: its force limit and, optionally, Bullet's error reduction and a clamp on
+/// the velocity it asks for.
+struct JointMotorConfig {
+  double max_force_n = 0.0;             ///< [N] or [N m]; impulse per internal step = force * dt
+  std::optional<double> erp;            ///< Bullet's default when unset
+  std::optional<double> max_speed;      ///< [m/s] or [rad/s]; no clamp when unset
+};
+
 /// Surface properties of a body or link.
 struct ContactMaterial {
   double friction = 0.5;
@@ -126,6 +139,17 @@ class World {
   void TranslateSoftBody(int id, const Eigen::Vector3d& offset_m);
   const btCollisionObject* SoftBodyCollisionObject(int id) const;
 
+  /// Adds a motor on the joint of Bullet link `link` of a multibody of this world; World keeps
+  /// and steps it until it is destroyed.
+  MotorId AddJointMotor(const MultiBodyHandle& body, int link, const JointMotorConfig& config);
+  /// Position target [m or rad] with gain kp (fraction of the error corrected per step).
+  void SetMotorPositionTarget(MotorId motor, double position, double kp);
+  /// Velocity target [m/s or rad/s] with gain kd.
+  void SetMotorVelocityTarget(MotorId motor, double velocity, double kd);
+  void SetMotorMaxForce(MotorId motor, double max_force_n);
+  /// The force [N or N m] the motor applied during the last step.
+  double MotorForce(MotorId motor) const;
+
   /// Advances one fixed step. Returns a reason when the state went numerically wrong
   /// (NaN, a body faster than max_body_speed_mps); the world should then be discarded.
   std::optional<std::string> Step();
@@ -166,8 +190,6 @@ class World {
   std::string BodyName(const btCollisionObject* object) const;
   const btCollisionObject* table() const;
   const btCollisionObject* RigidBodyCollisionObject(int id) const;
-
-  btDeformableMultiBodyDynamicsWorld* bullet_world() { return world_.get(); }
 
  private:
   struct Impl;

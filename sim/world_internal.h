@@ -2,6 +2,7 @@
 // What World owns, kept out of world.h so that only sim/ sources include Bullet's headers.
 
 #include <BulletDynamics/Featherstone/btMultiBodyConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <BulletSoftBody/btDeformableBodySolver.h>
 #include <BulletSoftBody/btDeformableLagrangianForce.h>
@@ -41,6 +42,7 @@ struct World::Impl {
   std::vector<std::unique_ptr<btMultiBody>> multibodies;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btMultiBodyConstraint>> multibody_constraints;
+  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;  // by MotorId::value
   std::vector<std::unique_ptr<btSoftBody>> soft_bodies;
   std::vector<int> soft_body_ids;  // parallel to soft_bodies
   std::vector<std::unique_ptr<btDeformableLagrangianForce>> forces;

@@ -126,33 +126,9 @@ const ContactMaterial& MaterialOf(
   return fallback;
 }
 
-}  // namespace
-
-MultiBodyHandle& World::AddMultiBody(
-    const RobotDescription& robot, const Eigen::Isometry3d& X_WR, bool fixed_base,
-    const ContactMaterial& default_material,
-    const std::vector<std::pair<std::string, ContactMaterial>>& materials) {
-  const std::vector<MergedBody> bodies = MergeFixedLinks(robot);
+// The joints of bodies 1.. as Bullet links (link index of body b is b - 1; the base is -1).
+void SetUpJoints(const std::vector<MergedBody>& bodies, btMultiBody* mb, MultiBodyHandle* handle) {
   const int num_links = static_cast<int>(bodies.size()) - 1;
-  const MergedBody& base = bodies[0];
-  auto mb = std::make_unique<btMultiBody>(num_links, static_cast<btScalar>(base.mass),
-                                          ToBt(base.principal), fixed_base, false);
-  mb->setBaseWorldTransform(ToBt(X_WR * base.X_BI));
-  mb->setLinearDamping(0);
-  mb->setAngularDamping(0);
-  mb->setHasSelfCollision(false);
-  mb->setUseGyroTerm(true);
-
-  auto handle = std::make_unique<MultiBodyHandle>();
-  handle->multibody = mb.get();
-  handle->joint_names.resize(num_links);
-  handle->joint_lower.resize(num_links);
-  handle->joint_upper.resize(num_links);
-  handle->joint_effort.resize(num_links);
-  handle->joint_velocity.resize(num_links);
-  handle->colliders.resize(num_links + 1);
-
-  // Bullet link index of body b is b - 1 (the base is -1).
   for (int b = 1; b <= num_links; ++b) {
     const MergedBody& body = bodies[b];
     const MergedBody& parent = bodies[body.parent_body];
@@ -184,6 +160,72 @@ MultiBodyHandle& World::AddMultiBody(
     handle->joint_effort[link] = joint.effort;
     handle->joint_velocity[link] = joint.velocity;
   }
+}
+
+// Limit constraints for the limited joints, gear constraints for the mimic joints.
+void AddJointConstraints(const RobotDescription& robot, const std::vector<MergedBody>& bodies, btMultiBody* mb,
+                         const MultiBodyHandle& handle, double internal_step_s,
+                         btDeformableMultiBodyDynamicsWorld* world,
+                         std::vector<std::unique_ptr<btMultiBodyConstraint>>* constraints) {
+  const int num_links = static_cast<int>(bodies.size()) - 1;
+  for (int link = 0; link < num_links; ++link) {
+    const JointDesc& joint = *bodies[link + 1].joint;
+    // Revolute joints that can turn a full circle either way never reach their stops in practice
+    // (the planner keeps references inside the limits); skipping them keeps the solver small.
+    const bool limited = joint.type == JointType::kPrismatic ||
+                         joint.upper - joint.lower < 4.0 * M_PI - 1e-6;
+    if (limited) {
+      auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(
+          mb, link, static_cast<btScalar>(joint.lower), static_cast<btScalar>(joint.upper));
+      world->addMultiBodyConstraint(limit.get());
+      constraints->push_back(std::move(limit));
+    }
+    if (joint.mimic) {
+      const int followed = handle.LinkIndexOfJoint(joint.mimic->joint);
+      if (followed < 0) {
+        throw std::runtime_error(robot.source + ": joint '" + joint.name + "' mimics '" +
+                                 joint.mimic->joint + "', which is not a movable joint");
+      }
+      // The gear keeps qdot_followed + ratio * qdot_this = 0.
+      auto gear = std::make_unique<btMultiBodyGearConstraint>(
+          mb, followed, mb, link, btVector3(0, 0, 0), btVector3(0, 0, 0),
+          btMatrix3x3::getIdentity(), btMatrix3x3::getIdentity());
+      gear->setGearRatio(static_cast<btScalar>(-1.0 / joint.mimic->multiplier));
+      gear->setErp(1.0f);
+      gear->setMaxAppliedImpulse(static_cast<btScalar>(1e4 * internal_step_s));
+      world->addMultiBodyConstraint(gear.get());
+      constraints->push_back(std::move(gear));
+    }
+  }
+}
+
+}  // namespace
+
+MultiBodyHandle& World::AddMultiBody(
+    const RobotDescription& robot, const Eigen::Isometry3d& X_WR, bool fixed_base,
+    const ContactMaterial& default_material,
+    const std::vector<std::pair<std::string, ContactMaterial>>& materials) {
+  const std::vector<MergedBody> bodies = MergeFixedLinks(robot);
+  const int num_links = static_cast<int>(bodies.size()) - 1;
+  const MergedBody& base = bodies[0];
+  auto mb = std::make_unique<btMultiBody>(num_links, static_cast<btScalar>(base.mass),
+                                          ToBt(base.principal), fixed_base, false);
+  mb->setBaseWorldTransform(ToBt(X_WR * base.X_BI));
+  mb->setLinearDamping(0);
+  mb->setAngularDamping(0);
+  mb->setHasSelfCollision(false);
+  mb->setUseGyroTerm(true);
+
+  auto handle = std::make_unique<MultiBodyHandle>();
+  handle->multibody = mb.get();
+  handle->joint_names.resize(num_links);
+  handle->joint_lower.resize(num_links);
+  handle->joint_upper.resize(num_links);
+  handle->joint_effort.resize(num_links);
+  handle->joint_velocity.resize(num_links);
+  handle->colliders.resize(num_links + 1);
+
+  SetUpJoints(bodies, mb.get(), handle.get());
   mb->finalizeMultiDof();
 
   for (int b = 0; b <= num_links; ++b) {
@@ -222,35 +264,8 @@ MultiBodyHandle& World::AddMultiBody(
   }
 
   world_->addMultiBody(mb.get());
-  for (int link = 0; link < num_links; ++link) {
-    const JointDesc& joint = *bodies[link + 1].joint;
-    // Revolute joints that can turn a full circle either way never reach their stops in practice
-    // (the planner keeps references inside the limits); skipping them keeps the solver small.
-    const bool limited = joint.type == JointType::kPrismatic ||
-                         joint.upper - joint.lower < 4.0 * M_PI - 1e-6;
-    if (limited) {
-      auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(
-          mb.get(), link, static_cast<btScalar>(joint.lower), static_cast<btScalar>(joint.upper));
-      world_->addMultiBodyConstraint(limit.get());
-      impl_->multibody_constraints.push_back(std::move(limit));
-    }
-    if (joint.mimic) {
-      const int followed = handle->LinkIndexOfJoint(joint.mimic->joint);
-      if (followed < 0) {
-        throw std::runtime_error(robot.source + ": joint '" + joint.name + "' mimics '" +
-                                 joint.mimic->joint + "', which is not a movable joint");
-      }
-      // The gear keeps qdot_followed + ratio * qdot_this = 0.
-      auto gear = std::make_unique<btMultiBodyGearConstraint>(
-          mb.get(), followed, mb.get(), link, btVector3(0, 0, 0), btVector3(0, 0, 0),
-          btMatrix3x3::getIdentity(), btMatrix3x3::getIdentity());
-      gear->setGearRatio(static_cast<btScalar>(-1.0 / joint.mimic->multiplier));
-      gear->setErp(1.0f);
-      gear->setMaxAppliedImpulse(static_cast<btScalar>(1e4 * internal_step_s()));
-      world_->addMultiBodyConstraint(gear.get());
-      impl_->multibody_constraints.push_back(std::move(gear));
-    }
-  }
+  AddJointConstraints(robot, bodies, mb.get(), *handle, internal_step_s(), world_.get(),
+                      &impl_->multibody_constraints);
 
   // Place every collider where the joint positions (all zero) put it.
   btAlignedObjectArray<btQuaternion> scratch_q;
@@ -261,6 +276,39 @@ MultiBodyHandle& World::AddMultiBody(
   impl_->multibodies.push_back(std::move(mb));
   multibodies_.push_back(std::move(handle));
   return *multibodies_.back();
+}
+
+MotorId World::AddJointMotor(const MultiBodyHandle& body, int link, const JointMotorConfig& config) {
+  auto motor = std::make_unique<btMultiBodyJointMotor>(body.multibody, link, 0,
+                                                       static_cast<btScalar>(config.max_force_n * internal_step_s()));
+  if (config.erp) motor->setErp(static_cast<btScalar>(*config.erp));
+  if (config.max_speed) motor->setRhsClamp(static_cast<btScalar>(*config.max_speed));
+  world_->addMultiBodyConstraint(motor.get());
+  impl_->motors.push_back(std::move(motor));
+  return MotorId{static_cast<int>(impl_->motors.size()) - 1};
+}
+
+static btMultiBodyJointMotor& MotorOf(const std::vector<std::unique_ptr<btMultiBodyJointMotor>>& motors, MotorId id) {
+  if (id.value < 0 || id.value >= static_cast<int>(motors.size())) {
+    throw std::out_of_range("no motor with id " + std::to_string(id.value));
+  }
+  return *motors[id.value];
+}
+
+void World::SetMotorPositionTarget(MotorId motor, double position, double kp) {
+  MotorOf(impl_->motors, motor).setPositionTarget(static_cast<btScalar>(position), static_cast<btScalar>(kp));
+}
+
+void World::SetMotorVelocityTarget(MotorId motor, double velocity, double kd) {
+  MotorOf(impl_->motors, motor).setVelocityTarget(static_cast<btScalar>(velocity), static_cast<btScalar>(kd));
+}
+
+void World::SetMotorMaxForce(MotorId motor, double max_force_n) {
+  MotorOf(impl_->motors, motor).setMaxAppliedImpulse(static_cast<btScalar>(max_force_n * internal_step_s()));
+}
+
+double World::MotorForce(MotorId motor) const {
+  return std::abs(MotorOf(impl_->motors, motor).getAppliedImpulse(0)) / internal_step_s();
 }
 
 }  // namespace nasgrasp
