@@ -46,9 +46,9 @@ void Run(const RenderFlags& flags) {
   std::set<int> transparent_ids;
   Robot robot(&world, RobotConfig{}, JointVector::Zero());
   MoveToHome(&robot, GraspSequenceConfig{});
-  const int id = PlaceObject(&world, object, pose[0], pose[1], pose[2]).body_ids.front();
+  const BodyId id = PlaceObject(&world, object, pose[0], pose[1], pose[2]).body_ids.front();
   if (flags.transparent) world.SetTransparent(id, true);
-  if (world.FindBody(id)->transparent) transparent_ids.insert(id);
+  if (world.FindBody(id)->transparent) transparent_ids.insert(id.value);  // mask ids of the image
   for (int k = 0; k < 48; ++k) {
     robot.CommandArm(robot.ArmPositions(), JointVector::Zero());
     if (auto problem = world.Step()) throw std::runtime_error("simulation unstable: " + *problem);

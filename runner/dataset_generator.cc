@@ -83,7 +83,7 @@ void WriteImage(const fs::path& path, const cv::Mat& image) {
 void WriteText(const fs::path& path, const std::string& text) { WriteFileAtomically(path.string(), text); }
 
 // What a blow-up leaves behind: a NaN in the object's pose; the next step must report it.
-std::optional<std::string> InjectNan(World* world, int object_id) {
+std::optional<std::string> InjectNan(World* world, BodyId object_id) {
   Eigen::Isometry3d X_WO = world->RigidBodyPose(object_id);
   X_WO.translation().x() = std::numeric_limits<double>::quiet_NaN();
   world->SetRigidBodyPose(object_id, X_WO);
@@ -161,7 +161,7 @@ SceneDraw DrawScene(const DatasetGeneratorConfig& config, int index, const Camer
 
 // Candidates: antipodal ones on the noise-free depth, then random ones on the object.
 std::vector<PixelGrasp> DrawCandidates(const DatasetGeneratorConfig& config, const RgbdFrame& frame,
-                                       const CameraConfig& camera, int object_id, std::uint64_t seed) {
+                                       const CameraConfig& camera, BodyId object_id, std::uint64_t seed) {
   const int w = frame.width, h = frame.height;
   const FloatImage depth{w, h, frame.depth};
   const double stroke_m = config.trial.robot.gripper.stroke_m;
@@ -173,7 +173,7 @@ std::vector<PixelGrasp> DrawCandidates(const DatasetGeneratorConfig& config, con
   std::vector<PixelGrasp> candidates = DetectAntipodalGraspsForStroke(depth, camera.intrinsics.fx, stroke_m, antipodal);
   std::vector<int> object_pixels;
   for (int i = 0; i < w * h; ++i) {
-    if (frame.mask[i] == object_id) object_pixels.push_back(i);
+    if (frame.mask[i] == object_id.value) object_pixels.push_back(i);
   }
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> cu(0.0, 1.0);
@@ -228,7 +228,7 @@ std::string LabelCandidates(const DatasetGeneratorConfig& config, const SceneDra
 
 // The scene's files in Jacquard's layout, each written atomically, grasps.txt and the marker last.
 void WriteScene(const DatasetGeneratorConfig& config, int index, const SceneDraw& d, RgbdFrame frame,
-                RgbdFrame noisy, int object_id, const std::string& attempts,
+                RgbdFrame noisy, BodyId object_id, const std::string& attempts,
                 const std::vector<GraspRectangle>& positives) {
   const int w = frame.width, h = frame.height;
   const fs::path folder = fs::path(config.out_dir) / d.object.folder;
@@ -243,7 +243,7 @@ void WriteScene(const DatasetGeneratorConfig& config, int index, const SceneDraw
   stereo.setTo(-1.0f, stereo <= 0.0f);  // Jacquard's invalid value
   WriteImage(folder / (stem + "_stereo_depth.tiff"), stereo);
   cv::Mat mask(h, w, CV_8UC1);
-  for (int i = 0; i < w * h; ++i) mask.data[i] = frame.mask[i] == object_id ? 255 : 0;
+  for (int i = 0; i < w * h; ++i) mask.data[i] = frame.mask[i] == object_id.value ? 255 : 0;
   WriteImage(folder / (stem + "_mask.png"), mask);
   const auto& k = d.camera.intrinsics;
   nlohmann::json camera_json{{"width", w},    {"height", h},        {"fx", k.fx},  {"fy", k.fy},
@@ -282,14 +282,14 @@ SceneSummary GenerateScene(const DatasetGeneratorConfig& config, int index, Rend
   const std::uint64_t candidate_seed = ItemSeed(config.seed, static_cast<std::uint64_t>(index), 2);
 
   TrialScene scene = SetUpTrialScene(config.trial, d.object.spec, d.placement);
-  const int object_id = scene.placed.body_ids.front();
+  const BodyId object_id = scene.placed.body_ids.front();
   if (!scene.problem && config.inject_nan_scenes.count(index)) scene.problem = InjectNan(scene.world.get(), object_id);
   if (scene.problem) return FailedScene(config, summary, *scene.problem);
   // The table's colour varies from dark to white (real benchmark tables are often white).
   const float shade = static_cast<float>(0.25 + 0.7 * unit(rng));
   const Eigen::Vector4f tint(static_cast<float>(0.85 + 0.15 * unit(rng)), static_cast<float>(0.8 + 0.2 * unit(rng)),
                              static_cast<float>(0.7 + 0.3 * unit(rng)), 1.0f);
-  scene.world->SetColor(1, Eigen::Vector4f(shade * tint[0], shade * tint[1], shade * tint[2], 1.0f));
+  scene.world->SetColor(scene.world->table(), Eigen::Vector4f(shade * tint[0], shade * tint[1], shade * tint[2], 1.0f));
   const RgbdFrame frame = renderer->Render(*scene.world, d.camera.X_WC);
   RgbdFrame noisy = frame;
   ApplyDepthSensor(config.sensor, sensor_seed, {}, &noisy);

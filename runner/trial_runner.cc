@@ -156,7 +156,7 @@ TrialRecord TrialWorker::Run(const TrialSpec& spec, const std::string& strip_dir
   }
   std::set<int> transparent;
   for (const auto& body : scene.world->bodies()) {
-    if (body.transparent) transparent.insert(body.id);
+    if (body.transparent) transparent.insert(body.id.value);
   }
   renderer_->RenderInto(*scene.world, camera_.X_WC, &frame);
   ApplyDepthSensor(experiment_.camera.noise, ItemSeed(spec.seed, 0, 1), transparent, &frame);

@@ -128,22 +128,20 @@ class Sequence {
     }
   }
 
-  bool IsTarget(const btCollisionObject* body) const {
-    return std::find(target_.colliders.begin(), target_.colliders.end(), body) !=
-           target_.colliders.end();
+  bool IsTarget(BodyId body) const {
+    return std::find(target_.bodies.begin(), target_.bodies.end(), body) != target_.bodies.end();
   }
 
   void MeasureContacts(Phase phase) {
     const auto& fingers = robot_->fingers();
     const auto& others = robot_->non_fingers();
-    const btCollisionObject* table = world_->table();
+    const BodyId table = world_->table();
     double pad_force[2] = {0.0, 0.0};
     std::string collision;
-    world_->ForEachContact([&](const btCollisionObject* a, const btCollisionObject* b,
-                               double force, double) {
+    world_->ForEachContact([&](BodyId a, BodyId b, double force, double) {
       for (int side = 0; side < 2; ++side) {
-        const btCollisionObject* robot_part = side == 0 ? a : b;
-        const btCollisionObject* other = side == 0 ? b : a;
+        const BodyId robot_part = side == 0 ? a : b;
+        const BodyId other = side == 0 ? b : a;
         const auto finger = std::find(fingers.begin(), fingers.end(), robot_part);
         const bool is_finger = finger != fingers.end();
         const bool is_body = std::find(others.begin(), others.end(), robot_part) != others.end();
@@ -170,7 +168,7 @@ class Sequence {
     grip_.grip_force_n = fingers_on_object_ ? robot_->GripperForce() : 0.0;
     if (phase != Phase::kApproach) max_grip_force_n_ = std::max(max_grip_force_n_, grip_.grip_force_n);
     if (phase != Phase::kApproach) return;
-    for (const btCollisionObject* part : robot_->non_fingers()) {
+    for (const BodyId part : robot_->non_fingers()) {
       const double force = world_->NormalForceBetween(part, world_->table());
       if (force > config_.collision_force_n) {
         throw Abort{FailureReason::kCollision, "the arm or gripper body (" + world_->BodyName(part) +

@@ -55,13 +55,13 @@ struct GripState {
   double contact_opening_m = -1.0;  ///< the opening when both pads first touched (-1: not yet)
 };
 
-/// What the grasp is aimed at: its colliders and a reference point (e.g. its centre of mass).
+/// What the grasp is aimed at: its bodies and a reference point (e.g. its centre of mass).
 struct GraspTarget {
-  std::vector<const btCollisionObject*> colliders;
+  std::vector<BodyId> bodies;
   std::function<Eigen::Vector3d()> p_WO;
   /// Soft bodies only: whether the body touches a collider. Their contacts are not in Bullet's
   /// manifolds, so the pad force is then the gripper actuator's force.
-  std::function<bool(const btCollisionObject*)> soft_touches;
+  std::function<bool(BodyId)> soft_touches;
   /// Optional: a damage check run every step after closing; returns a reason when damaged.
   std::function<std::optional<std::string>(const GripState&)> damage_check;
 };

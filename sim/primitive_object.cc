@@ -63,7 +63,7 @@ void ApplySizeFlag(const std::string& text, PrimitiveObjectSpec* spec) {
 
 double RestHeight(const PrimitiveObjectSpec& spec) { return 0.5 * spec.size_m.z(); }
 
-int SpawnPrimitive(World* world, const PrimitiveObjectSpec& spec, double x, double y, double yaw,
+BodyId SpawnPrimitive(World* world, const PrimitiveObjectSpec& spec, double x, double y, double yaw,
                    const std::string& name) {
   ShapeDesc shape;
   switch (spec.shape) {

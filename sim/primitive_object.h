@@ -33,7 +33,7 @@ double RestHeight(const PrimitiveObjectSpec& spec);
 
 /// Adds the object resting on the table at (x, y) [m] turned by yaw [rad] about Z.
 /// Returns its body id (named "object").
-int SpawnPrimitive(World* world, const PrimitiveObjectSpec& spec, double x, double y, double yaw,
+BodyId SpawnPrimitive(World* world, const PrimitiveObjectSpec& spec, double x, double y, double yaw,
                    const std::string& name = "object");
 
 }  // namespace nasgrasp

@@ -72,7 +72,7 @@ void WriteFrame(const std::string& dir, const RgbdFrame& frame, const World& wor
   WriteImage(out / "mask.png", mask);
   nlohmann::json labels = nlohmann::json::object();
   labels["0"] = "background";
-  for (const auto& body : world.bodies()) labels[std::to_string(body.id)] = body.name;
+  for (const auto& body : world.bodies()) labels[std::to_string(body.id.value)] = body.name;
   WriteText(out / "labels.json", labels.dump(2) + "\n");
   WriteText(out / "camera.json", CameraJson(camera));
 }

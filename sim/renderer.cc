@@ -108,7 +108,7 @@ struct Renderer::Gl {
 
   void BeginFrame(int w, int h, const Lighting& lighting);
   const GpuMesh& MeshOf(const ShapeDesc& shape, Eigen::Vector3d* scale);
-  void DrawShape(const ShapeDesc& shape, const Eigen::Matrix4d& X_WS, int id, float alpha);
+  void DrawShape(const ShapeDesc& shape, const Eigen::Matrix4d& X_WS, BodyId id, float alpha);
   void DrawSoft(const World& world, const BodyInfo& body, float alpha);
   void DrawBodies(const World& world, bool transparent);
   void ReadBack(const CameraIntrinsics& k, RgbdFrame* frame);
@@ -252,7 +252,7 @@ const GpuMesh& Renderer::Gl::MeshOf(const ShapeDesc& shape, Eigen::Vector3d* sca
   return found->second;
 }
 
-void Renderer::Gl::DrawShape(const ShapeDesc& shape, const Eigen::Matrix4d& X_WS, int id, float alpha) {
+void Renderer::Gl::DrawShape(const ShapeDesc& shape, const Eigen::Matrix4d& X_WS, BodyId id, float alpha) {
   Eigen::Vector3d scale;
   const GpuMesh& mesh = MeshOf(shape, &scale);
   const Eigen::Matrix4d model = X_WS * Eigen::Vector4d(scale.x(), scale.y(), scale.z(), 1.0).asDiagonal();
@@ -262,7 +262,7 @@ void Renderer::Gl::DrawShape(const ShapeDesc& shape, const Eigen::Matrix4d& X_WS
   glUniformMatrix4fv(mvp_location, 1, GL_FALSE, mvp.data());
   glUniformMatrix3fv(normal_location, 1, GL_FALSE, normal_to_eye.data());
   glUniform4f(colour_location, shape.rgba[0], shape.rgba[1], shape.rgba[2], alpha);
-  glUniform1ui(id_location, static_cast<GLuint>(id));
+  glUniform1ui(id_location, static_cast<GLuint>(id.value));
   glBindVertexArray(mesh.vao);
   glDrawArrays(GL_TRIANGLES, 0, mesh.vertex_count);
 }
@@ -289,7 +289,7 @@ void Renderer::Gl::DrawSoft(const World& world, const BodyInfo& body, float alph
   glUniformMatrix3fv(normal_location, 1, GL_FALSE, normal_to_eye.data());
   const Eigen::Vector4f rgba = body.visuals.empty() ? Eigen::Vector4f(0.9f, 0.8f, 0.3f, 1.0f) : body.visuals[0].rgba;
   glUniform4f(colour_location, rgba[0], rgba[1], rgba[2], alpha);
-  glUniform1ui(id_location, static_cast<GLuint>(body.id));
+  glUniform1ui(id_location, static_cast<GLuint>(body.id.value));
   glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(soup.size() / 6));
 }
 

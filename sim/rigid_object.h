@@ -40,7 +40,7 @@ double NarrowestPartWidth(const RigidObjectSpec& spec);
 
 /// Rigid body placed resting on the table at (x, y) turned by yaw.
 struct PlacedRigidObject {
-  int body_id = 0;
+  BodyId body_id;
   Eigen::Isometry3d X_BO = Eigen::Isometry3d::Identity();  ///< object frame in the body frame
 };
 

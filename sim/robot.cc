@@ -120,14 +120,14 @@ Robot::Robot(World* world, const RobotConfig& config, const JointVector& q_initi
   gripper_motor_ = world->AddJointMotor(*handle_, left_link_, JointMotorConfig{});
   CommandGripper(g.open_speed_mps, g.force_limit_n);
 
-  for (int b = 0; b < static_cast<int>(handle_->colliders.size()); ++b) {
-    const btCollisionObject* collider = handle_->colliders[b];
-    if (collider == nullptr) continue;
+  for (int b = 0; b < static_cast<int>(handle_->link_bodies.size()); ++b) {
+    const BodyId body = handle_->link_bodies[b];
+    if (body == BodyId{}) continue;
     const int link = b - 1;
     if (link == left_link_ || link == right_link_) {
-      fingers_.push_back(collider);
+      fingers_.push_back(body);
     } else {
-      non_fingers_.push_back(collider);
+      non_fingers_.push_back(body);
     }
   }
 }
@@ -194,11 +194,10 @@ double Robot::FingerAsymmetry() const {
 
 Eigen::Isometry3d Robot::LinkPose(const MultiBodyHandle::LinkFrame& frame) const {
   const btMultiBody* mb = handle_->multibody;
-  const btCollisionObject* collider = handle_->colliders[frame.bullet_link + 1];
-  const btTransform X_WBody =
-      collider != nullptr         ? collider->getWorldTransform()
-      : frame.bullet_link < 0     ? mb->getBaseWorldTransform()
-                                  : mb->getLink(frame.bullet_link).m_cachedWorldTransform;
+  const BodyId body = handle_->link_bodies[frame.bullet_link + 1];
+  if (body != BodyId{}) return world_->BodyPose(*world_->FindBody(body)) * frame.X_BodyL;
+  const btTransform X_WBody = frame.bullet_link < 0 ? mb->getBaseWorldTransform()
+                                                    : mb->getLink(frame.bullet_link).m_cachedWorldTransform;
   return ToEigen(X_WBody) * frame.X_BodyL;
 }
 

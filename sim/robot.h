@@ -89,9 +89,9 @@ class Robot {
   const JointVector& effort_limits() const { return effort_limits_; }
   const RobotConfig& config() const { return config_; }
 
-  const std::vector<const btCollisionObject*>& fingers() const { return fingers_; }
+  const std::vector<BodyId>& fingers() const { return fingers_; }
   /// Every collider that is not a finger: arm links and the gripper body.
-  const std::vector<const btCollisionObject*>& non_fingers() const { return non_fingers_; }
+  const std::vector<BodyId>& non_fingers() const { return non_fingers_; }
   const MultiBodyHandle& handle() const { return *handle_; }
 
  private:
@@ -112,8 +112,8 @@ class Robot {
   Eigen::Isometry3d X_FT_ = Eigen::Isometry3d::Identity();
   MotorId arm_motors_[6];  ///< owned by the world
   MotorId gripper_motor_;
-  std::vector<const btCollisionObject*> fingers_;
-  std::vector<const btCollisionObject*> non_fingers_;
+  std::vector<BodyId> fingers_;
+  std::vector<BodyId> non_fingers_;
 };
 
 }  // namespace nasgrasp

@@ -17,7 +17,7 @@ std::string Fmt(double value, int decimals) {
 
 // The damage criteria of a soft object, checked every step after the pads close.
 std::function<std::optional<std::string>(const GripState&)> SoftDamageCheck(
-    World* world, int id, const SoftObjectSpec& soft) {
+    World* world, BodyId id, const SoftObjectSpec& soft) {
   return [world, id, soft](const GripState& grip) -> std::optional<std::string> {
     if (soft.max_grip_force_n > 0 && grip.grip_force_n > soft.max_grip_force_n) {
       return "grip force " + Fmt(grip.grip_force_n, 1) + " N exceeds the object's limit of " +
@@ -49,13 +49,12 @@ PlacedObject PlaceSoftObject(World* world, const ObjectSpec& spec, double x, dou
   Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
   X_WO.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   X_WO.translation() = Eigen::Vector3d(x, y, spec.soft->margin_m);
-  const int id = world->AddSoftObject(spec.name.empty() ? "object" : spec.name, *spec.soft, X_WO);
-  const btCollisionObject* body = world->SoftBodyCollisionObject(id);
+  const BodyId id = world->AddSoftObject(spec.name.empty() ? "object" : spec.name, *spec.soft, X_WO);
   PlacedObject placed;
   placed.body_ids = {id};
-  placed.target.colliders = {body};
+  placed.target.bodies = {id};
   placed.target.p_WO = [world, id]() -> Eigen::Vector3d { return world->SoftBodyCentroid(id); };
-  placed.target.soft_touches = [world, id](const btCollisionObject* other) {
+  placed.target.soft_touches = [world, id](BodyId other) {
     return world->SoftBodyTouches(id, other);
   };
   placed.target.damage_check = SoftDamageCheck(world, id, *spec.soft);
@@ -84,7 +83,7 @@ WorldConfig WorldConfigFor(const ObjectSpec& spec, WorldConfig base) {
 PlacedObject PlaceObject(World* world, const ObjectSpec& spec, double x, double y, double yaw) {
   if (spec.soft) return PlaceSoftObject(world, spec, x, y, yaw);
   PlacedObject placed;
-  int id = 0;
+  BodyId id;
   Eigen::Isometry3d X_BO = Eigen::Isometry3d::Identity();
   if (spec.primitive) {
     id = SpawnPrimitive(world, *spec.primitive, x, y, yaw, spec.name.empty() ? "object" : spec.name);
@@ -98,7 +97,7 @@ PlacedObject PlaceObject(World* world, const ObjectSpec& spec, double x, double 
     throw std::invalid_argument("object '" + spec.name + "' has no shape");
   }
   placed.body_ids = {id};
-  placed.target.colliders = {world->RigidBodyCollisionObject(id)};
+  placed.target.bodies = {id};
   placed.target.p_WO = [world, id]() -> Eigen::Vector3d {
     return world->RigidBodyPose(id).translation();
   };

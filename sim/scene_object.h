@@ -31,8 +31,8 @@ struct ObjectSpec {
 
 /// An object placed in a world.
 struct PlacedObject {
-  std::vector<int> body_ids;
-  GraspTarget target;                       ///< colliders and reference point for the executor
+  std::vector<BodyId> body_ids;
+  GraspTarget target;                       ///< bodies and reference point for the executor
   std::function<Eigen::Isometry3d()> X_WO;  ///< the object frame now
 };
 

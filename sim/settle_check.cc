@@ -31,7 +31,7 @@ SettleReport CheckSettling(const ObjectSpec& object, double drop_height_m, doubl
                            double rest_speed_mps, double max_sink_m) {
   World world(WorldConfigFor(object, WorldConfig{}));
   PlacedObject placed = PlaceObject(&world, object, 0.5, 0.0, 0.3);
-  const int id = placed.body_ids.front();
+  const BodyId id = placed.body_ids.front();
   if (object.soft) {
     world.TranslateSoftBody(id, Eigen::Vector3d(0, 0, drop_height_m));
   } else {

@@ -18,7 +18,7 @@ SqueezeReport SqueezeSoftObject(const ObjectSpec& object, double force_limit_n,
   Robot robot(&world, config.robot, JointVector::Zero());
   const JointVector q_home = MoveToHome(&robot, config.sequence);
   const PlacedObject placed = PlaceObject(&world, object, 0.5, 0.0, 0.0);
-  const int id = placed.body_ids.front();
+  const BodyId id = placed.body_ids.front();
   SqueezeReport report;
   report.force_limit_n = force_limit_n;
   auto step = [&]() {

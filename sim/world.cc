@@ -143,7 +143,22 @@ btCollisionShape* World::MakeShape(const std::vector<ShapeDesc>& shapes,
   return raw;
 }
 
-int World::AddRigidBody(const std::string& name, const std::vector<ShapeDesc>& shapes,
+BodyId World::Register(BodyInfo info, btCollisionObject* object) {
+  info.id = BodyId{static_cast<int>(bodies_.size()) + 1};
+  object->setUserIndex(info.id.value);  // how contacts name their bodies
+  bodies_.push_back(std::move(info));
+  impl_->body_objects.push_back(object);
+  return bodies_.back().id;
+}
+
+const btCollisionObject* World::CollisionObject(BodyId id) const {
+  if (id.value < 1 || id.value > static_cast<int>(impl_->body_objects.size())) {
+    throw std::out_of_range("no body with id " + std::to_string(id.value));
+  }
+  return impl_->body_objects[id.value - 1];
+}
+
+BodyId World::AddRigidBody(const std::string& name, const std::vector<ShapeDesc>& shapes,
                         double mass_kg, const Eigen::Isometry3d& X_WO,
                         const ContactMaterial& material,
                         const Eigen::Vector3d* principal_inertia) {
@@ -167,79 +182,67 @@ int World::AddRigidBody(const std::string& name, const std::vector<ShapeDesc>& s
   auto body = std::make_unique<btRigidBody>(info);
   body->setActivationState(DISABLE_DEACTIVATION);
   world_->addRigidBody(body.get());
-  const int id = static_cast<int>(bodies_.size()) + 1;
-  body->setUserIndex(id);
-  bodies_.push_back(BodyInfo{id, name, shapes, body.get()});
+  const BodyId id = Register(BodyInfo{{}, name, shapes}, body.get());
   impl_->rigid_body_ids.push_back(id);
   impl_->rigid_bodies.push_back(std::move(body));
   return id;
 }
 
-btRigidBody* World::FindRigidBody(int id) const {
+btRigidBody* World::FindRigidBody(BodyId id) const {
   for (std::size_t i = 0; i < impl_->rigid_body_ids.size(); ++i) {
     if (impl_->rigid_body_ids[i] == id) return impl_->rigid_bodies[i].get();
   }
-  throw std::out_of_range("no rigid body with id " + std::to_string(id));
+  throw std::out_of_range("no rigid body with id " + std::to_string(id.value));
 }
 
-Eigen::Isometry3d World::RigidBodyPose(int id) const {
+Eigen::Isometry3d World::RigidBodyPose(BodyId id) const {
   return ToEigen(FindRigidBody(id)->getWorldTransform());
 }
 
-Eigen::Vector3d World::RigidBodyLinearVelocity(int id) const {
+Eigen::Vector3d World::RigidBodyLinearVelocity(BodyId id) const {
   return ToEigen(FindRigidBody(id)->getLinearVelocity());
 }
 
-void World::SetRigidBodyPose(int id, const Eigen::Isometry3d& X_WO) {
+void World::SetRigidBodyPose(BodyId id, const Eigen::Isometry3d& X_WO) {
   btRigidBody* body = FindRigidBody(id);
   body->setWorldTransform(ToBt(X_WO));
   body->setLinearVelocity(btVector3(0, 0, 0));
   body->setAngularVelocity(btVector3(0, 0, 0));
 }
 
-const btCollisionObject* World::RigidBodyCollisionObject(int id) const {
-  return FindRigidBody(id);
+const BodyInfo* World::FindBody(BodyId id) const {
+  if (id.value < 1 || id.value > static_cast<int>(bodies_.size())) return nullptr;
+  return &bodies_[id.value - 1];
 }
 
-const BodyInfo* World::FindBody(int id) const {
-  for (const auto& body : bodies_) {
-    if (body.id == id) return &body;
-  }
-  return nullptr;
-}
-
-void World::SetColor(int id, const Eigen::Vector4f& rgba) {
+void World::SetColor(BodyId id, const Eigen::Vector4f& rgba) {
   for (auto& body : bodies_) {
     if (body.id == id) {
       for (auto& visual : body.visuals) visual.rgba = rgba;
       return;
     }
   }
-  throw std::out_of_range("no body with id " + std::to_string(id));
+  throw std::out_of_range("no body with id " + std::to_string(id.value));
 }
 
-void World::SetTransparent(int id, bool transparent) {
+void World::SetTransparent(BodyId id, bool transparent) {
   for (auto& body : bodies_) {
     if (body.id == id) {
       body.transparent = transparent;
       return;
     }
   }
-  throw std::out_of_range("no body with id " + std::to_string(id));
+  throw std::out_of_range("no body with id " + std::to_string(id.value));
 }
 
 Eigen::Isometry3d World::BodyPose(const BodyInfo& body) const {
-  return ToEigen(body.collision_object->getWorldTransform());
+  return ToEigen(CollisionObject(body.id)->getWorldTransform());
 }
 
-std::string World::BodyName(const btCollisionObject* object) const {
-  for (const auto& body : bodies_) {
-    if (body.collision_object == object) return body.name;
-  }
-  return "?";
+std::string World::BodyName(BodyId id) const {
+  const BodyInfo* body = FindBody(id);
+  return body != nullptr ? body->name : "?";
 }
-
-const btCollisionObject* World::table() const { return bodies_.front().collision_object; }
 
 std::optional<std::string> World::Step() {
   const auto internal_dt = static_cast<btScalar>(internal_step_s());
@@ -289,26 +292,23 @@ std::optional<std::string> World::Step() {
   return std::nullopt;
 }
 
-double World::NormalForceBetween(const btCollisionObject* a, const btCollisionObject* b) const {
+double World::NormalForceBetween(BodyId a, BodyId b) const {
   double force = 0.0;
-  ForEachContact([&](const btCollisionObject* x, const btCollisionObject* y, double f, double) {
+  ForEachContact([&](BodyId x, BodyId y, double f, double) {
     if ((x == a && y == b) || (x == b && y == a)) force += f;
   });
   return force;
 }
 
-double World::NormalForceWithAny(const btCollisionObject* a,
-                                 const std::vector<const btCollisionObject*>& others) const {
+double World::NormalForceWithAny(BodyId a, const std::vector<BodyId>& others) const {
   double largest = 0.0;
-  for (const btCollisionObject* other : others) {
+  for (const BodyId other : others) {
     largest = std::max(largest, NormalForceBetween(a, other));
   }
   return largest;
 }
 
-void World::ForEachContact(const std::function<void(const btCollisionObject*,
-                                                    const btCollisionObject*, double, double)>& f)
-    const {
+void World::ForEachContact(const std::function<void(BodyId, BodyId, double, double)>& f) const {
   btDispatcher* dispatcher = world_->getDispatcher();
   for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
     const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
@@ -319,14 +319,14 @@ void World::ForEachContact(const std::function<void(const btCollisionObject*,
       impulse += manifold->getContactPoint(p).getAppliedImpulse();
       closest = std::min<double>(closest, manifold->getContactPoint(p).getDistance());
     }
-    f(manifold->getBody0(), manifold->getBody1(), impulse / internal_step_s(), closest);
+    f(BodyId{manifold->getBody0()->getUserIndex()}, BodyId{manifold->getBody1()->getUserIndex()},
+      impulse / internal_step_s(), closest);
   }
 }
 
-bool World::Touching(const btCollisionObject* a, const btCollisionObject* b,
-                     double distance_m) const {
+bool World::Touching(BodyId a, BodyId b, double distance_m) const {
   bool touching = false;
-  ForEachContact([&](const btCollisionObject* x, const btCollisionObject* y, double, double closest) {
+  ForEachContact([&](BodyId x, BodyId y, double, double closest) {
     if (((x == a && y == b) || (x == b && y == a)) && closest < distance_m) touching = true;
   });
   return touching;

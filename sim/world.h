@@ -62,12 +62,20 @@ struct ContactMaterial {
   double restitution = 0.0;
 };
 
-/// What each rendered or simulated body is called and which collision objects make it up.
+/// A body of the world: one collision object (a rigid body, a soft body, a multibody link), and
+/// the value its pixels carry in a rendered mask. 1 is the table; 0 means "nothing".
+struct BodyId {
+  int value = 0;
+  bool operator==(BodyId other) const { return value == other.value; }
+  bool operator!=(BodyId other) const { return value != other.value; }
+  bool operator<(BodyId other) const { return value < other.value; }
+};
+
+/// What each rendered or simulated body is called and how it looks.
 struct BodyInfo {
-  int id = 0;                 ///< instance id, 1 = table; 0 means "nothing"
+  BodyId id;
   std::string name;           ///< e.g. "table", "ur5/wrist_3_link", "object"
-  std::vector<ShapeDesc> visuals;  ///< in the frame of the collision object below
-  const btCollisionObject* collision_object = nullptr;
+  std::vector<ShapeDesc> visuals;  ///< in the body's frame (see World::BodyPose)
   bool transparent = false;   ///< rendered with the renderer's `transparent` material
   bool soft = false;          ///< a soft body: drawn from World::SoftBodySurface, in W
 };
@@ -85,7 +93,7 @@ struct MultiBodyHandle {
     Eigen::Isometry3d X_BodyL = Eigen::Isometry3d::Identity();
   };
   std::vector<std::pair<std::string, LinkFrame>> link_frames;
-  std::vector<const btCollisionObject*> colliders;  ///< by Bullet link index + 1 (base first)
+  std::vector<BodyId> link_bodies;  ///< by Bullet link index + 1 (base first); 0 = no collider
 
   int LinkIndexOfJoint(const std::string& joint_name) const;   ///< -2 when unknown
   const LinkFrame* FindLinkFrame(const std::string& link_name) const;
@@ -110,34 +118,33 @@ class World {
   /// `mass_kg` 0 makes it static. `principal_inertia` [kg m^2] (the body frame must then be the
   /// principal frame at the centre of mass); without it Bullet estimates it from the shapes.
   /// Returns the body's instance id.
-  int AddRigidBody(const std::string& name, const std::vector<ShapeDesc>& shapes, double mass_kg,
+  BodyId AddRigidBody(const std::string& name, const std::vector<ShapeDesc>& shapes, double mass_kg,
                    const Eigen::Isometry3d& X_WO, const ContactMaterial& material,
                    const Eigen::Vector3d* principal_inertia = nullptr);
 
   /// Adds a soft body made from `spec` with its object frame at X_WO (standing on the table when
   /// X_WO is on it). Returns the body's instance id.
   /// @throws std::invalid_argument for a spec out of range, naming the field.
-  int AddSoftObject(const std::string& name, const SoftObjectSpec& spec,
+  BodyId AddSoftObject(const std::string& name, const SoftObjectSpec& spec,
                     const Eigen::Isometry3d& X_WO);
   /// Mean node position [m] in W.
-  Eigen::Vector3d SoftBodyCentroid(int id) const;
+  Eigen::Vector3d SoftBodyCentroid(BodyId id) const;
   /// Axis-aligned bounds of the nodes in W.
-  void SoftBodyBounds(int id, Eigen::Vector3d* lo, Eigen::Vector3d* hi) const;
+  void SoftBodyBounds(BodyId id, Eigen::Vector3d* lo, Eigen::Vector3d* hi) const;
   /// Extent of the nodes along a unit direction [m] (max - min of their projections).
-  double SoftBodyExtent(int id, const Eigen::Vector3d& direction) const;
+  double SoftBodyExtent(BodyId id, const Eigen::Vector3d& direction) const;
   /// The largest relative length change |l / l_rest - 1| of any link (edge) of the body: 0 at
   /// rest shape, whatever its pose.
-  double SoftBodyMaxLinkStretch(int id) const;
+  double SoftBodyMaxLinkStretch(BodyId id) const;
   /// Whether the soft body has a contact with `other` (a rigid body or multibody link).
-  bool SoftBodyTouches(int id, const btCollisionObject* other) const;
+  bool SoftBodyTouches(BodyId id, BodyId other) const;
   /// The largest principal Green strain over its tetrahedra; `inverted` set when any tetrahedron
   /// turned inside out. 0 for bodies without tetrahedra.
-  double SoftBodyMaxStrain(int id, bool* inverted) const;
+  double SoftBodyMaxStrain(BodyId id, bool* inverted) const;
   /// The current surface triangles in W.
-  void SoftBodySurface(int id, TriangleMesh* out) const;
+  void SoftBodySurface(BodyId id, TriangleMesh* out) const;
   /// Moves every node by `offset_m` (setting up a drop).
-  void TranslateSoftBody(int id, const Eigen::Vector3d& offset_m);
-  const btCollisionObject* SoftBodyCollisionObject(int id) const;
+  void TranslateSoftBody(BodyId id, const Eigen::Vector3d& offset_m);
 
   /// Adds a motor on the joint of Bullet link `link` of a multibody of this world; World keeps
   /// and steps it until it is destroyed.
@@ -161,42 +168,40 @@ class World {
   const WorldConfig& config() const { return config_; }
 
   /// Pose and velocity of a rigid body added with AddRigidBody.
-  Eigen::Isometry3d RigidBodyPose(int id) const;
-  Eigen::Vector3d RigidBodyLinearVelocity(int id) const;
-  void SetRigidBodyPose(int id, const Eigen::Isometry3d& X_WO);
+  Eigen::Isometry3d RigidBodyPose(BodyId id) const;
+  Eigen::Vector3d RigidBodyLinearVelocity(BodyId id) const;
+  void SetRigidBodyPose(BodyId id, const Eigen::Isometry3d& X_WO);
 
-  /// Total normal contact force [N] between two collision objects during the last step.
-  double NormalForceBetween(const btCollisionObject* a, const btCollisionObject* b) const;
-  /// Whether two collision objects have a contact point closer than `distance_m`.
-  bool Touching(const btCollisionObject* a, const btCollisionObject* b,
-                double distance_m = 0.002) const;
-  /// Largest normal force [N] between `a` and any object in `others` during the last step.
-  double NormalForceWithAny(const btCollisionObject* a,
-                            const std::vector<const btCollisionObject*>& others) const;
+  /// Total normal contact force [N] between two bodies during the last step.
+  double NormalForceBetween(BodyId a, BodyId b) const;
+  /// Whether two bodies have a contact point closer than `distance_m`.
+  bool Touching(BodyId a, BodyId b, double distance_m = 0.002) const;
+  /// Largest normal force [N] between `a` and any body in `others` during the last step.
+  double NormalForceWithAny(BodyId a, const std::vector<BodyId>& others) const;
 
   /// Calls f(a, b, normal_force_n, closest_distance_m) once per contact manifold of the last step.
-  void ForEachContact(const std::function<void(const btCollisionObject*, const btCollisionObject*,
-                                               double, double)>& f) const;
+  void ForEachContact(const std::function<void(BodyId, BodyId, double, double)>& f) const;
 
   const std::vector<BodyInfo>& bodies() const { return bodies_; }
   /// Sets the colour of every visual of a body (renderer only; the table has id 1).
-  void SetColor(int id, const Eigen::Vector4f& rgba);
+  void SetColor(BodyId id, const Eigen::Vector4f& rgba);
   /// Marks a body as transparent for the renderer (glass, clear plastic).
-  void SetTransparent(int id, bool transparent);
-  /// Pose of a body's collision object (the frame its visuals are given in) in W.
+  void SetTransparent(BodyId id, bool transparent);
+  /// Pose of a body (the frame its visuals are given in) in W.
   Eigen::Isometry3d BodyPose(const BodyInfo& body) const;
-  const BodyInfo* FindBody(int id) const;
-  /// The name of the body a collision object belongs to ("?" when unknown).
-  std::string BodyName(const btCollisionObject* object) const;
-  const btCollisionObject* table() const;
-  const btCollisionObject* RigidBodyCollisionObject(int id) const;
+  const BodyInfo* FindBody(BodyId id) const;
+  /// The name of a body ("?" when unknown).
+  std::string BodyName(BodyId id) const;
+  BodyId table() const { return BodyId{1}; }
 
  private:
   struct Impl;
   btCollisionShape* MakeShape(const std::vector<ShapeDesc>& shapes,
                               const Eigen::Isometry3d& X_FrameCompound);
-  btRigidBody* FindRigidBody(int id) const;
-  btSoftBody* FindSoftBody(int id) const;
+  const btCollisionObject* CollisionObject(BodyId id) const;
+  BodyId Register(BodyInfo info, btCollisionObject* object);
+  btRigidBody* FindRigidBody(BodyId id) const;
+  btSoftBody* FindSoftBody(BodyId id) const;
 
   WorldConfig config_;
   std::unique_ptr<Impl> impl_;

@@ -38,13 +38,14 @@ struct World::Impl {
   std::unique_ptr<btDeformableMultiBodyConstraintSolver> solver;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btRigidBody>> rigid_bodies;
-  std::vector<int> rigid_body_ids;  // parallel to rigid_bodies
+  std::vector<const btCollisionObject*> body_objects;  // by BodyId::value - 1
+  std::vector<BodyId> rigid_body_ids;  // parallel to rigid_bodies
   std::vector<std::unique_ptr<btMultiBody>> multibodies;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btMultiBodyConstraint>> multibody_constraints;
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;  // by MotorId::value
   std::vector<std::unique_ptr<btSoftBody>> soft_bodies;
-  std::vector<int> soft_body_ids;  // parallel to soft_bodies
+  std::vector<BodyId> soft_body_ids;  // parallel to soft_bodies
   std::vector<std::unique_ptr<btDeformableLagrangianForce>> forces;
 };
 

@@ -223,7 +223,7 @@ MultiBodyHandle& World::AddMultiBody(
   handle->joint_upper.resize(num_links);
   handle->joint_effort.resize(num_links);
   handle->joint_velocity.resize(num_links);
-  handle->colliders.resize(num_links + 1);
+  handle->link_bodies.resize(num_links + 1);
 
   SetUpJoints(bodies, mb.get(), handle.get());
   mb->finalizeMultiDof();
@@ -252,14 +252,12 @@ MultiBodyHandle& World::AddMultiBody(
       mb->getLink(b - 1).m_collider = collider.get();
     }
     world_->addCollisionObject(collider.get(), group, mask);
-    const int id = static_cast<int>(bodies_.size()) + 1;
-    collider->setUserIndex(id);
-    bodies_.push_back(BodyInfo{id, robot.name + "/" + body.root_link, {}, collider.get()});
+    BodyInfo info{{}, robot.name + "/" + body.root_link, {}};
     for (ShapeDesc visual : body.visuals) {
       visual.X_LS = body.X_BI.inverse() * visual.X_LS;
-      bodies_.back().visuals.push_back(visual);
+      info.visuals.push_back(visual);
     }
-    handle->colliders[b] = collider.get();
+    handle->link_bodies[b] = Register(std::move(info), collider.get());
     impl_->colliders.push_back(std::move(collider));
   }
 

@@ -147,14 +147,14 @@ void ShellSurface(const SoftObjectSpec& s, std::vector<btScalar>* vertices,
 
 }  // namespace
 
-btSoftBody* World::FindSoftBody(int id) const {
+btSoftBody* World::FindSoftBody(BodyId id) const {
   for (std::size_t i = 0; i < impl_->soft_body_ids.size(); ++i) {
     if (impl_->soft_body_ids[i] == id) return impl_->soft_bodies[i].get();
   }
-  throw std::out_of_range("no soft body with id " + std::to_string(id));
+  throw std::out_of_range("no soft body with id " + std::to_string(id.value));
 }
 
-int World::AddSoftObject(const std::string& name, const SoftObjectSpec& spec,
+BodyId World::AddSoftObject(const std::string& name, const SoftObjectSpec& spec,
                          const Eigen::Isometry3d& X_WO) {
   ValidateSpec(name, spec);
   btSoftBodyWorldInfo& info = world_->getWorldInfo();
@@ -212,30 +212,26 @@ int World::AddSoftObject(const std::string& name, const SoftObjectSpec& spec,
         true, static_cast<btScalar>(spec.bending_stiffness)));
   }
 
-  const int id = static_cast<int>(bodies_.size()) + 1;
-  body->setUserIndex(id);
   BodyInfo info_entry;
-  info_entry.id = id;
   info_entry.name = name;
-  info_entry.collision_object = body.get();
   info_entry.soft = true;
   ShapeDesc colour;  // carries the colour only; the geometry comes from the nodes
   colour.rgba = spec.rgba;
   info_entry.visuals.push_back(colour);
-  bodies_.push_back(info_entry);
+  const BodyId id = Register(info_entry, body.get());
   impl_->soft_body_ids.push_back(id);
   impl_->soft_bodies.push_back(std::move(body));
   return id;
 }
 
-Eigen::Vector3d World::SoftBodyCentroid(int id) const {
+Eigen::Vector3d World::SoftBodyCentroid(BodyId id) const {
   const btSoftBody* body = FindSoftBody(id);
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (int i = 0; i < body->m_nodes.size(); ++i) sum += ToEigen(body->m_nodes[i].m_x);
   return sum / std::max(1, body->m_nodes.size());
 }
 
-void World::SoftBodyBounds(int id, Eigen::Vector3d* lo, Eigen::Vector3d* hi) const {
+void World::SoftBodyBounds(BodyId id, Eigen::Vector3d* lo, Eigen::Vector3d* hi) const {
   const btSoftBody* body = FindSoftBody(id);
   *lo = Eigen::Vector3d::Constant(1e9);
   *hi = Eigen::Vector3d::Constant(-1e9);
@@ -246,7 +242,7 @@ void World::SoftBodyBounds(int id, Eigen::Vector3d* lo, Eigen::Vector3d* hi) con
   }
 }
 
-double World::SoftBodyExtent(int id, const Eigen::Vector3d& direction) const {
+double World::SoftBodyExtent(BodyId id, const Eigen::Vector3d& direction) const {
   const btSoftBody* body = FindSoftBody(id);
   double lo = 1e9, hi = -1e9;
   for (int i = 0; i < body->m_nodes.size(); ++i) {
@@ -257,7 +253,7 @@ double World::SoftBodyExtent(int id, const Eigen::Vector3d& direction) const {
   return hi - lo;
 }
 
-double World::SoftBodyMaxLinkStretch(int id) const {
+double World::SoftBodyMaxLinkStretch(BodyId id) const {
   const btSoftBody* body = FindSoftBody(id);
   double worst = 0.0;
   for (int i = 0; i < body->m_links.size(); ++i) {
@@ -268,8 +264,9 @@ double World::SoftBodyMaxLinkStretch(int id) const {
   return worst;
 }
 
-bool World::SoftBodyTouches(int id, const btCollisionObject* other) const {
+bool World::SoftBodyTouches(BodyId id, BodyId other_id) const {
   const btSoftBody* body = FindSoftBody(id);
+  const btCollisionObject* other = CollisionObject(other_id);
   for (int i = 0; i < body->m_faceRigidContacts.size(); ++i) {
     if (body->m_faceRigidContacts[i].m_cti.m_colObj == other) return true;
   }
@@ -279,7 +276,7 @@ bool World::SoftBodyTouches(int id, const btCollisionObject* other) const {
   return false;
 }
 
-double World::SoftBodyMaxStrain(int id, bool* inverted) const {
+double World::SoftBodyMaxStrain(BodyId id, bool* inverted) const {
   const btSoftBody* body = FindSoftBody(id);
   double worst = 0.0;
   if (inverted != nullptr) *inverted = false;
@@ -300,7 +297,7 @@ double World::SoftBodyMaxStrain(int id, bool* inverted) const {
   return worst;
 }
 
-void World::SoftBodySurface(int id, TriangleMesh* out) const {
+void World::SoftBodySurface(BodyId id, TriangleMesh* out) const {
   const btSoftBody* body = FindSoftBody(id);
   out->vertices.resize(body->m_nodes.size());
   for (int i = 0; i < body->m_nodes.size(); ++i) {
@@ -316,13 +313,11 @@ void World::SoftBodySurface(int id, TriangleMesh* out) const {
   }
 }
 
-void World::TranslateSoftBody(int id, const Eigen::Vector3d& offset_m) {
+void World::TranslateSoftBody(BodyId id, const Eigen::Vector3d& offset_m) {
   btSoftBody* body = FindSoftBody(id);
   btTransform shift = btTransform::getIdentity();
   shift.setOrigin(ToBt(offset_m));
   body->transform(shift);
 }
-
-const btCollisionObject* World::SoftBodyCollisionObject(int id) const { return FindSoftBody(id); }
 
 }  // namespace nasgrasp

@@ -35,7 +35,10 @@ check_each_once() {
 }
 
 wait_for_unlock() {  # the kernel drops a dead run's lock once its workers are gone
-  for _ in $(seq 100); do flock -n "$1/.lock" true 2>/dev/null && return 0; sleep 0.1; done
+  for _ in $(seq 100); do
+    { [ ! -e "$1/.lock" ] || flock -n "$1/.lock" true; } && return 0  # no lock file: killed before it began
+    sleep 0.1
+  done
   fail "$1 stayed locked after its run was killed"
 }
 
@@ -85,6 +88,7 @@ kill_resume)
   "$NASGRASP" run "$WORK/exp.yaml" --out "$WORK/reference" --jobs 2 > /dev/null 2>&1 || fail "reference run failed"
   whole_ms=$(( ($(date +%s%N) - start) / 1000000 ))
   RANDOM=1234  # the same 10 moments every time
+  mid_run=0
   for k in $(seq 10); do
     "$NASGRASP" run "$WORK/exp.yaml" --out "$WORK/run" --jobs 2 --resume > "$WORK/kill_$k.log" 2>&1 &
     pid=$!
@@ -93,13 +97,16 @@ kill_resume)
     kill -KILL "$pid" 2>/dev/null
     wait "$pid" 2>/dev/null
     wait_for_unlock "$WORK/run"
+    rows=$(cat "$WORK/run/trials.csv" "$WORK"/run/parts/*.csv 2>/dev/null | grep -vc '^index,')
+    [ "$rows" -gt 0 ] && [ "$rows" -lt 40 ] && mid_run=$((mid_run + 1))
   done
+  [ "$mid_run" -ge 3 ] || fail "only $mid_run of the 10 kills fell in the middle of the run"
   "$NASGRASP" run "$WORK/exp.yaml" --out "$WORK/run" --jobs 2 --resume > "$WORK/last.log" 2>&1 \
     || fail "the final resume failed: $(cat "$WORK/last.log")"
   check_each_once "$WORK/run" 40
   diff <(outcomes "$WORK/run/trials.csv") <(outcomes "$WORK/reference/trials.csv") \
     || fail "trials.csv after 10 kills differs from the uninterrupted run"
-  echo "10 kills within the first ${whole_ms} ms / 4 of a 40-trial run: identical outcomes"
+  echo "10 kills ($mid_run with part of the trials done) of a 40-trial run: identical outcomes"
   ;;
 rerun_resolved)
   make_experiment "$WORK" 6 none 'camera: {noise: {enabled: true, edge_jump_m: 0.02}}'

@@ -83,9 +83,9 @@ TEST(GraspExecutorTest, NumericalBlowUpEndsAsUnstable) {
   World world(config.world);
   Robot robot(&world, config.robot, JointVector::Zero());
   MoveToHome(&robot, config.sequence);
-  const int id = SpawnPrimitive(&world, DefaultPrimitive("box"), 0.5, 0.0, 0.0);
+  const BodyId id = SpawnPrimitive(&world, DefaultPrimitive("box"), 0.5, 0.0, 0.0);
   GraspTarget target;
-  target.colliders = {world.RigidBodyCollisionObject(id)};
+  target.bodies = {id};
   target.p_WO = [&world, id]() -> Eigen::Vector3d { return world.RigidBodyPose(id).translation(); };
   GraspCommand command;
   command.p_WT = Eigen::Vector3d(0.5, 0.0, 0.025);

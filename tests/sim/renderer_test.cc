@@ -41,7 +41,7 @@ TEST(RendererTest, CubeFootprintDepthAndBackProjectionMatchTheIntrinsics) {
   World world;
   const double size = 0.05;
   PrimitiveObjectSpec cube = DefaultPrimitive("box");
-  const int id = SpawnPrimitive(&world, cube, 0.52, 0.03, 0.0);
+  const BodyId id = SpawnPrimitive(&world, cube, 0.52, 0.03, 0.0);
   const CameraConfig camera = TopDownCamera(0.70);
   Renderer renderer(camera.intrinsics);
   const RgbdFrame frame = renderer.Render(world, camera.X_WC);
@@ -64,7 +64,7 @@ TEST(RendererTest, CubeFootprintDepthAndBackProjectionMatchTheIntrinsics) {
   int found_u_min = 10000, found_u_max = -1, found_v_min = 10000, found_v_max = -1;
   for (int v = 0; v < frame.height; ++v) {
     for (int u = 0; u < frame.width; ++u) {
-      if (frame.id_at(u, v) != id) continue;
+      if (frame.id_at(u, v) != id.value) continue;
       found_u_min = std::min(found_u_min, u);
       found_u_max = std::max(found_u_max, u);
       found_v_min = std::min(found_v_min, v);
@@ -92,7 +92,7 @@ TEST(RendererTest, CubeFootprintDepthAndBackProjectionMatchTheIntrinsics) {
 
 TEST(RendererTest, SameSceneTwiceIsIdenticalAndMaskLabelsBodies) {
   World world;
-  const int id = SpawnPrimitive(&world, DefaultPrimitive("box"), 0.5, 0.0, 0.4);
+  const BodyId id = SpawnPrimitive(&world, DefaultPrimitive("box"), 0.5, 0.0, 0.4);
   const CameraConfig camera = TopDownCamera(0.70);
   Renderer renderer(camera.intrinsics);
   const RgbdFrame a = renderer.Render(world, camera.X_WC);
@@ -101,9 +101,9 @@ TEST(RendererTest, SameSceneTwiceIsIdenticalAndMaskLabelsBodies) {
   EXPECT_EQ(a.depth, b.depth);
   EXPECT_EQ(a.mask, b.mask);
   // Centre pixel: the cube; a corner: the table.
-  EXPECT_EQ(a.id_at(320, 240), id);
+  EXPECT_EQ(a.id_at(320, 240), id.value);
   EXPECT_EQ(a.id_at(5, 5), 1);
-  EXPECT_EQ(world.FindBody(1)->name, "table");
+  EXPECT_EQ(world.FindBody(world.table())->name, "table");
 }
 
 TEST(RendererTest, RobotAtHomeStaysOutOfTheDefaultView) {
@@ -115,7 +115,8 @@ TEST(RendererTest, RobotAtHomeStaysOutOfTheDefaultView) {
   const RgbdFrame frame = renderer.Render(world, camera.X_WC);
   int robot_pixels = 0;
   for (std::uint16_t id : frame.mask) {
-    if (world.FindBody(id) != nullptr && world.FindBody(id)->name.rfind("ur5/", 0) == 0) {
+    const BodyInfo* body = world.FindBody(BodyId{id});
+    if (body != nullptr && body->name.rfind("ur5/", 0) == 0) {
       ++robot_pixels;
     }
   }
@@ -133,15 +134,15 @@ TEST(RendererTest, RobotAtHomeStaysOutOfTheDefaultView) {
 
 TEST(RendererTest, TransparentObjectGivesHolesOrTheDepthBehind) {
   World world;
-  const int id = SpawnPrimitive(&world, DefaultPrimitive("box"), 0.5, 0.0, 0.0);
+  const BodyId id = SpawnPrimitive(&world, DefaultPrimitive("box"), 0.5, 0.0, 0.0);
   world.SetTransparent(id, true);
   const CameraConfig camera = TopDownCamera(0.70);
   Renderer renderer(camera.intrinsics);
   RgbdFrame frame = renderer.Render(world, camera.X_WC);
-  EXPECT_EQ(frame.id_at(320, 240), id);
+  EXPECT_EQ(frame.id_at(320, 240), id.value);
   EXPECT_NEAR(frame.depth_at(320, 240), 0.70, 0.001);  // the table behind
   DepthSensorConfig sensor;  // off, but transparent surfaces still return holes
-  ApplyDepthSensor(sensor, 1, {id}, &frame);
+  ApplyDepthSensor(sensor, 1, {id.value}, &frame);
   EXPECT_EQ(frame.depth_at(320, 240), 0.0f);
 }
 

@@ -13,7 +13,7 @@ struct Sponge {
   SoftObjectSpec spec;  // 5 x 8 x 4 cm, 3 x 5 x 2 cells, Neo-Hookean E = 30 kPa
   Sponge() { config.substeps = 16; }
   /// Adds the sponge standing on the table at (0.5, 0).
-  int AddTo(World* world) const {
+  BodyId AddTo(World* world) const {
     Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
     X_WO.translation() = Eigen::Vector3d(0.5, 0.0, spec.margin_m);
     return world->AddSoftObject("sponge", spec, X_WO);
@@ -23,7 +23,7 @@ struct Sponge {
 TEST(WorldSoftTest, SpongeSettlesOnTheTableUnstrained) {
   Sponge s;
   World world(s.config);
-  const int id = s.AddTo(&world);
+  const BodyId id = s.AddTo(&world);
   bool inverted = true;
   EXPECT_LT(world.SoftBodyMaxStrain(id, &inverted), 1e-4);  // the grid is built at rest
   EXPECT_FALSE(inverted);
@@ -44,7 +44,7 @@ TEST(WorldSoftTest, UndampedSpongeStaysPut) {
   Sponge s;
   s.spec.elastic_damping = 0.0;
   World world(s.config);
-  const int id = s.AddTo(&world);
+  const BodyId id = s.AddTo(&world);
   for (int k = 0; k < 48; ++k) ASSERT_FALSE(world.Step().has_value()) << "step " << k;
   Eigen::Vector3d lo, hi;
   world.SoftBodyBounds(id, &lo, &hi);
@@ -77,17 +77,17 @@ namespace {
 TEST(WorldSoftTest, SoftSurfaceIsRenderedWhereTheNodesAre) {
   Sponge s;
   World world(s.config);
-  const int id = s.AddTo(&world);
+  const BodyId id = s.AddTo(&world);
   for (int k = 0; k < 24; ++k) ASSERT_FALSE(world.Step().has_value());
   Eigen::Vector3d lo, hi;
   world.SoftBodyBounds(id, &lo, &hi);
   const CameraConfig camera;  // 0.70 m above (0.5, 0), looking down
   Renderer renderer(camera.intrinsics);
   const RgbdFrame frame = renderer.Render(world, camera.X_WC);
-  EXPECT_EQ(frame.id_at(320, 240), id);
+  EXPECT_EQ(frame.id_at(320, 240), id.value);
   EXPECT_NEAR(frame.depth_at(320, 240), 0.70 - hi.z(), 0.002);  // the top face of the nodes
   int pixels = 0;
-  for (auto m : frame.mask) pixels += m == id;
+  for (auto m : frame.mask) pixels += m == id.value;
   // 5 x 8 cm at 0.66 m with fx = 615: about 47 x 75 px.
   EXPECT_NEAR(pixels, 47 * 75, 600);
 }

@@ -10,7 +10,7 @@ namespace {
 TEST(WorldTest, TableTopIsThePlaneZEqualsZero) {
   World world;
   PrimitiveObjectSpec spec = DefaultPrimitive("box");
-  const int id = SpawnPrimitive(&world, spec, 0.5, 0.1, 0.3);
+  const BodyId id = SpawnPrimitive(&world, spec, 0.5, 0.1, 0.3);
   // Drop it from 5 cm above its rest height.
   Eigen::Isometry3d X = world.RigidBodyPose(id);
   X.translation().z() += 0.05;
@@ -25,15 +25,16 @@ TEST(WorldTest, BodiesHaveStableIdsAndNames) {
   World world;
   ASSERT_EQ(world.bodies().size(), 1u);
   EXPECT_EQ(world.bodies()[0].name, "table");
-  EXPECT_EQ(world.bodies()[0].id, 1);
-  const int id = SpawnPrimitive(&world, DefaultPrimitive("sphere"), 0.4, 0.0, 0.0);
-  EXPECT_EQ(id, 2);
+  EXPECT_EQ(world.bodies()[0].id, world.table());
+  EXPECT_EQ(world.table().value, 1);
+  const BodyId id = SpawnPrimitive(&world, DefaultPrimitive("sphere"), 0.4, 0.0, 0.0);
+  EXPECT_EQ(id.value, 2);
   EXPECT_EQ(world.FindBody(id)->name, "object");
 }
 
 TEST(WorldTest, NanStateIsReportedNotPropagated) {
   World world;
-  const int id = SpawnPrimitive(&world, DefaultPrimitive("box"), 0.5, 0.0, 0.0);
+  const BodyId id = SpawnPrimitive(&world, DefaultPrimitive("box"), 0.5, 0.0, 0.0);
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translation() = Eigen::Vector3d(std::nan(""), 0.0, 0.0);
   world.SetRigidBodyPose(id, X);
@@ -46,11 +47,11 @@ TEST(WorldTest, ContactForceOfARestingBoxEqualsItsWeight) {
   World world;
   PrimitiveObjectSpec spec = DefaultPrimitive("box");
   spec.mass_kg = 0.5;
-  const int id = SpawnPrimitive(&world, spec, 0.5, 0.0, 0.0);
+  const BodyId id = SpawnPrimitive(&world, spec, 0.5, 0.0, 0.0);
   for (int k = 0; k < 240; ++k) ASSERT_FALSE(world.Step().has_value());
-  EXPECT_NEAR(world.NormalForceBetween(world.RigidBodyCollisionObject(id), world.table()),
+  EXPECT_NEAR(world.NormalForceBetween(id, world.table()),
               0.5 * 9.81, 0.05);
-  EXPECT_TRUE(world.Touching(world.RigidBodyCollisionObject(id), world.table()));
+  EXPECT_TRUE(world.Touching(id, world.table()));
 }
 
 TEST(WorldTest, RejectsBadTimeStep) {
