@@ -21,6 +21,7 @@
 #include "runner/detector.h"
 #include "runner/pixel_grasp_command.h"
 #include "sim/camera.h"
+#include "sim/render_output.h"
 
 namespace nasgrasp::app {
 namespace {
@@ -32,35 +33,6 @@ struct DetectFlags {
   int top_k = 5;
   bool json = false;
 };
-
-CameraConfig ReadCamera(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw std::runtime_error(path + ": cannot open camera file");
-  nlohmann::json j;
-  try {
-    file >> j;
-    CameraConfig camera;
-    auto& k = camera.intrinsics;
-    k.width = j.at("width");
-    k.height = j.at("height");
-    k.fx = j.at("fx");
-    k.fy = j.at("fy");
-    k.cx = j.at("cx");
-    k.cy = j.at("cy");
-    k.near_m = j.at("near");
-    k.far_m = j.at("far");
-    Eigen::Matrix4d X;
-    for (int r = 0; r < 4; ++r) {
-      for (int c = 0; c < 4; ++c) X(r, c) = j.at("X_WC").at(r).at(c);
-    }
-    camera.X_WC.matrix() = X;
-    camera.Validate();
-    return camera;
-  } catch (const std::exception& e) {
-    throw std::runtime_error(path + ": bad camera file (needs width, height, fx, fy, cx, cy, near, far, "
-                             "X_WC 4x4): " + e.what());
-  }
-}
 
 // What the network saw and said: its depth input (first channel, grey, [0, 1]) and its quality
 // map (JET, 0..1), both at the network's input size, beside each other in network_view.png.
@@ -108,7 +80,7 @@ void Run(const DetectFlags& flags) {
     throw std::invalid_argument("--rgb and --depth differ in size");
   }
   std::optional<CameraConfig> camera;
-  if (!flags.camera.empty()) camera = ReadCamera(flags.camera);
+  if (!flags.camera.empty()) camera = ReadCameraJson(flags.camera);
   RgbdFrame frame;  // the depth as the trials see it
   if (!depth.empty()) {
     frame.width = depth.cols;

@@ -86,6 +86,7 @@ struct ExperimentCamera {
     a->Visit("target", &target);
     a->Require((target - position).norm() >= 0.05, "target", "must be at least 5 cm from camera.position");
     a->Visit("intrinsics", &intrinsics);
+    if (a->Has("noise") && Archive::kReading) noise.enabled = true;  // a `noise:` block turns it on
     a->Visit("noise", &noise);
   }
 };

@@ -16,6 +16,7 @@
 
 #include "model/antipodal_detector.h"
 #include "model/grasp_dataset.h"
+#include "sim/render_output.h"
 #include "common/atomic_file.h"
 #include "common/worker_processes.h"
 #include "objects/catalogue.h"
@@ -245,14 +246,7 @@ void WriteScene(const DatasetGeneratorConfig& config, int index, const SceneDraw
   cv::Mat mask(h, w, CV_8UC1);
   for (int i = 0; i < w * h; ++i) mask.data[i] = frame.mask[i] == object_id.value ? 255 : 0;
   WriteImage(folder / (stem + "_mask.png"), mask);
-  const auto& k = d.camera.intrinsics;
-  nlohmann::json camera_json{{"width", w},    {"height", h},        {"fx", k.fx},  {"fy", k.fy},
-                             {"cx", k.cx},    {"cy", k.cy},         {"near", k.near_m}, {"far", k.far_m}};
-  for (int r = 0; r < 4; ++r) {
-    nlohmann::json row = nlohmann::json::array();
-    for (int c = 0; c < 4; ++c) row.push_back(d.camera.X_WC.matrix()(r, c));
-    camera_json["X_WC"].push_back(row);
-  }
+  nlohmann::json camera_json = nlohmann::json::parse(CameraJson(d.camera));
   camera_json["object"] = d.object.spec.name;
   camera_json["placement"] = {d.placement.x, d.placement.y, d.placement.yaw};
   WriteText(folder / (stem + "_camera.json"), camera_json.dump(2) + "\n");

@@ -77,4 +77,33 @@ void WriteFrame(const std::string& dir, const RgbdFrame& frame, const World& wor
   WriteText(out / "camera.json", CameraJson(camera));
 }
 
+CameraConfig ReadCameraJson(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw std::runtime_error(path + ": cannot open camera file");
+  nlohmann::json j;
+  try {
+    file >> j;
+    CameraConfig camera;
+    auto& k = camera.intrinsics;
+    k.width = j.at("width");
+    k.height = j.at("height");
+    k.fx = j.at("fx");
+    k.fy = j.at("fy");
+    k.cx = j.at("cx");
+    k.cy = j.at("cy");
+    k.near_m = j.at("near");
+    k.far_m = j.at("far");
+    Eigen::Matrix4d X;
+    for (int r = 0; r < 4; ++r) {
+      for (int c = 0; c < 4; ++c) X(r, c) = j.at("X_WC").at(r).at(c);
+    }
+    camera.X_WC.matrix() = X;
+    camera.Validate();
+    return camera;
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": bad camera file (needs width, height, fx, fy, cx, cy, near, far, "
+                             "X_WC 4x4): " + e.what());
+  }
+}
+
 }  // namespace nasgrasp

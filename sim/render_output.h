@@ -19,4 +19,7 @@ void WriteFrame(const std::string& dir, const RgbdFrame& frame, const World& wor
 /// camera.json's content: width, height, fx, fy, cx, cy, near, far, X_WC (4x4 row-major).
 std::string CameraJson(const CameraConfig& camera);
 
+/// Reads a camera.json (extra keys are ignored). @throws std::runtime_error naming the file.
+CameraConfig ReadCameraJson(const std::string& path);
+
 }  // namespace nasgrasp

@@ -108,6 +108,13 @@ Robot::Robot(World* world, const RobotConfig& config, const JointVector& q_initi
   mb->forwardKinematics(scratch_q, scratch_m);
   mb->updateCollisionObjectWorldTransforms(scratch_q, scratch_m);
 
+  AddMotors(q_initial);
+  SortColliders();
+}
+
+void Robot::AddMotors(const JointVector& q_initial) {
+  World* world = world_;
+  const RobotConfig& config = config_;
   for (int i = 0; i < 6; ++i) {
     JointMotorConfig motor;
     motor.max_force_n = effort_limits_[i];
@@ -118,8 +125,10 @@ Robot::Robot(World* world, const RobotConfig& config, const JointVector& q_initi
     world->SetMotorVelocityTarget(arm_motors_[i], 0.0, config.arm.velocity_gain);
   }
   gripper_motor_ = world->AddJointMotor(*handle_, left_link_, JointMotorConfig{});
-  CommandGripper(g.open_speed_mps, g.force_limit_n);
+  CommandGripper(config.gripper.open_speed_mps, config.gripper.force_limit_n);
+}
 
+void Robot::SortColliders() {
   for (int b = 0; b < static_cast<int>(handle_->link_bodies.size()); ++b) {
     const BodyId body = handle_->link_bodies[b];
     if (body == BodyId{}) continue;

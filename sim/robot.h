@@ -95,6 +95,11 @@ class Robot {
   const MultiBodyHandle& handle() const { return *handle_; }
 
  private:
+  /// The arm's six joint motors holding q_initial, and the gripper's actuator (opening).
+  void AddMotors(const JointVector& q_initial);
+  /// Fingers and the rest of the robot, for contact checks.
+  void SortColliders();
+
   Eigen::Isometry3d LinkPose(const MultiBodyHandle::LinkFrame& frame) const;
 
   World* world_;

@@ -12,6 +12,7 @@
 
 #include "runner/detector.h"
 #include "runner/pixel_grasp_command.h"
+#include "sim/render_output.h"
 #include "tests/support/test_support.h"
 
 namespace nasgrasp {
@@ -29,13 +30,7 @@ void LoadScene(const fs::path& dir, RgbdFrame* frame, CameraConfig* camera) {
   frame->height = rgb.rows;
   frame->rgb.assign(rgb.data, rgb.data + rgb.total() * 3);
   frame->depth.assign(depth.begin<float>(), depth.end<float>());
-  nlohmann::json j;
-  std::ifstream(dir / "camera.json") >> j;
-  auto& k = camera->intrinsics;
-  k.width = j["width"], k.height = j["height"], k.fx = j["fx"], k.fy = j["fy"], k.cx = j["cx"], k.cy = j["cy"];
-  for (int r = 0; r < 4; ++r) {
-    for (int c = 0; c < 4; ++c) camera->X_WC.matrix()(r, c) = j["X_WC"][r][c];
-  }
+  *camera = ReadCameraJson((dir / "camera.json").string());
 }
 
 TEST(DetectAgreesWithRunTest, SameGraspOnTheSameFrameForEveryDetectorKind) {
