@@ -43,21 +43,20 @@ void Run(const RenderFlags& flags) {
   camera.Validate();
 
   World world(WorldConfigFor(object, WorldConfig{}));
-  std::set<int> transparent_ids;
   Robot robot(&world, RobotConfig{}, JointVector::Zero());
   MoveToHome(&robot, GraspSequenceConfig{});
-  const BodyId id = PlaceObject(&world, object, pose[0], pose[1], pose[2]).body_ids.front();
-  if (flags.transparent) world.SetTransparent(id, true);
-  if (world.FindBody(id)->transparent) transparent_ids.insert(id.value);  // mask ids of the image
+  const PlacedObject placed = PlaceObject(&world, object, pose[0], pose[1], pose[2]);
+  Appearance appearance;
+  if (flags.transparent || placed.transparent) appearance.transparent.insert(placed.body_ids.front());
   for (int k = 0; k < 48; ++k) {
     robot.CommandArm(robot.ArmPositions(), JointVector::Zero());
     if (auto problem = world.Step()) throw std::runtime_error("simulation unstable: " + *problem);
   }
   Renderer renderer(camera.intrinsics);
-  RgbdFrame frame = renderer.Render(world, camera.X_WC);
+  RgbdFrame frame = renderer.Render(world, camera.X_WC, appearance);
   DepthSensorConfig sensor;
   sensor.enabled = flags.noise;
-  ApplyDepthSensor(sensor, flags.seed, transparent_ids, &frame);
+  ApplyDepthSensor(sensor, flags.seed, appearance.TransparentMaskIds(), &frame);
   WriteFrame(flags.out, frame, world, camera);
   std::cout << "wrote rgb.png, depth.tiff, depth_vis.png, mask.png, labels.json, camera.json to "
             << flags.out << " (" << renderer.description() << ")\n";

@@ -283,8 +283,9 @@ SceneSummary GenerateScene(const DatasetGeneratorConfig& config, int index, Rend
   const float shade = static_cast<float>(0.25 + 0.7 * unit(rng));
   const Eigen::Vector4f tint(static_cast<float>(0.85 + 0.15 * unit(rng)), static_cast<float>(0.8 + 0.2 * unit(rng)),
                              static_cast<float>(0.7 + 0.3 * unit(rng)), 1.0f);
-  scene.world->SetColor(scene.world->table(), Eigen::Vector4f(shade * tint[0], shade * tint[1], shade * tint[2], 1.0f));
-  const RgbdFrame frame = renderer->Render(*scene.world, d.camera.X_WC);
+  Appearance appearance;
+  appearance.colors[scene.world->table()] = Eigen::Vector4f(shade * tint[0], shade * tint[1], shade * tint[2], 1.0f);
+  const RgbdFrame frame = renderer->Render(*scene.world, d.camera.X_WC, appearance);
   RgbdFrame noisy = frame;
   ApplyDepthSensor(config.sensor, sensor_seed, {}, &noisy);
 

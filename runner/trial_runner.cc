@@ -154,12 +154,10 @@ TrialRecord TrialWorker::Run(const TrialSpec& spec, const std::string& strip_dir
     r.detail = *scene.problem;
     return finish();
   }
-  std::set<int> transparent;
-  for (const auto& body : scene.world->bodies()) {
-    if (body.transparent) transparent.insert(body.id.value);
-  }
-  renderer_->RenderInto(*scene.world, camera_.X_WC, &frame);
-  ApplyDepthSensor(experiment_.camera.noise, ItemSeed(spec.seed, 0, 1), transparent, &frame);
+  Appearance appearance;
+  if (scene.placed.transparent) appearance.transparent.insert(scene.placed.body_ids.begin(), scene.placed.body_ids.end());
+  renderer_->RenderInto(*scene.world, camera_.X_WC, &frame, appearance);
+  ApplyDepthSensor(experiment_.camera.noise, ItemSeed(spec.seed, 0, 1), appearance.TransparentMaskIds(), &frame);
   const bool want_cam = experiment_.outputs.strips != "none" && !strip_dir.empty();
   const auto command = ChooseGrasp(spec, object_spec, scene, frame, want_cam, &detection, &r);
   if (!command) {

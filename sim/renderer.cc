@@ -108,9 +108,10 @@ struct Renderer::Gl {
 
   void BeginFrame(int w, int h, const Lighting& lighting);
   const GpuMesh& MeshOf(const ShapeDesc& shape, Eigen::Vector3d* scale);
-  void DrawShape(const ShapeDesc& shape, const Eigen::Matrix4d& X_WS, BodyId id, float alpha);
-  void DrawSoft(const World& world, const BodyInfo& body, float alpha);
-  void DrawBodies(const World& world, bool transparent);
+  void DrawShape(const ShapeDesc& shape, const Eigen::Matrix4d& X_WS, BodyId id, const Eigen::Vector4f& rgba,
+                 float alpha);
+  void DrawSoft(const World& world, const BodyInfo& body, const Eigen::Vector4f& rgba, float alpha);
+  void DrawBodies(const World& world, const Appearance& appearance, bool transparent);
   void ReadBack(const CameraIntrinsics& k, RgbdFrame* frame);
 };
 
@@ -202,9 +203,9 @@ std::string Renderer::description() const {
          gl_->context.platform();
 }
 
-RgbdFrame Renderer::Render(const World& world, const Eigen::Isometry3d& X_WC) {
+RgbdFrame Renderer::Render(const World& world, const Eigen::Isometry3d& X_WC, const Appearance& appearance) {
   RgbdFrame frame;
-  RenderInto(world, X_WC, &frame);
+  RenderInto(world, X_WC, &frame, appearance);
   return frame;
 }
 
@@ -252,7 +253,8 @@ const GpuMesh& Renderer::Gl::MeshOf(const ShapeDesc& shape, Eigen::Vector3d* sca
   return found->second;
 }
 
-void Renderer::Gl::DrawShape(const ShapeDesc& shape, const Eigen::Matrix4d& X_WS, BodyId id, float alpha) {
+void Renderer::Gl::DrawShape(const ShapeDesc& shape, const Eigen::Matrix4d& X_WS, BodyId id,
+                             const Eigen::Vector4f& rgba, float alpha) {
   Eigen::Vector3d scale;
   const GpuMesh& mesh = MeshOf(shape, &scale);
   const Eigen::Matrix4d model = X_WS * Eigen::Vector4d(scale.x(), scale.y(), scale.z(), 1.0).asDiagonal();
@@ -261,13 +263,13 @@ void Renderer::Gl::DrawShape(const ShapeDesc& shape, const Eigen::Matrix4d& X_WS
   const Eigen::Matrix3f normal_to_eye = model_view.inverse().transpose().cast<float>();
   glUniformMatrix4fv(mvp_location, 1, GL_FALSE, mvp.data());
   glUniformMatrix3fv(normal_location, 1, GL_FALSE, normal_to_eye.data());
-  glUniform4f(colour_location, shape.rgba[0], shape.rgba[1], shape.rgba[2], alpha);
+  glUniform4f(colour_location, rgba[0], rgba[1], rgba[2], alpha);
   glUniform1ui(id_location, static_cast<GLuint>(id.value));
   glBindVertexArray(mesh.vao);
   glDrawArrays(GL_TRIANGLES, 0, mesh.vertex_count);
 }
 
-void Renderer::Gl::DrawSoft(const World& world, const BodyInfo& body, float alpha) {
+void Renderer::Gl::DrawSoft(const World& world, const BodyInfo& body, const Eigen::Vector4f& rgba, float alpha) {
   world.SoftBodySurface(body.id, &surface);  // in W
   const internal::VertexSoup soup = internal::FlatShaded(surface);
   if (dynamic.vao == 0) {
@@ -287,22 +289,28 @@ void Renderer::Gl::DrawSoft(const World& world, const BodyInfo& body, float alph
   const Eigen::Matrix3f normal_to_eye = view.topLeftCorner<3, 3>().cast<float>();
   glUniformMatrix4fv(mvp_location, 1, GL_FALSE, mvp.data());
   glUniformMatrix3fv(normal_location, 1, GL_FALSE, normal_to_eye.data());
-  const Eigen::Vector4f rgba = body.visuals.empty() ? Eigen::Vector4f(0.9f, 0.8f, 0.3f, 1.0f) : body.visuals[0].rgba;
   glUniform4f(colour_location, rgba[0], rgba[1], rgba[2], alpha);
   glUniform1ui(id_location, static_cast<GLuint>(body.id.value));
   glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(soup.size() / 6));
 }
 
-void Renderer::Gl::DrawBodies(const World& world, bool transparent) {
+void Renderer::Gl::DrawBodies(const World& world, const Appearance& appearance, bool transparent) {
   const float alpha = transparent ? 0.35f : 1.0f;
   for (const BodyInfo& body : world.bodies()) {
-    if (body.transparent != transparent) continue;
+    if (appearance.transparent.count(body.id) != (transparent ? 1u : 0u)) continue;
+    const auto override_colour = appearance.colors.find(body.id);
+    auto colour = [&](const ShapeDesc* shape) -> Eigen::Vector4f {
+      if (override_colour != appearance.colors.end()) return override_colour->second;
+      return shape != nullptr ? shape->rgba : Eigen::Vector4f(0.9f, 0.8f, 0.3f, 1.0f);
+    };
     if (body.soft) {
-      DrawSoft(world, body, alpha);
+      DrawSoft(world, body, colour(body.visuals.empty() ? nullptr : &body.visuals[0]), alpha);
       continue;
     }
     const Eigen::Matrix4d X_WB = world.BodyPose(body).matrix();
-    for (const ShapeDesc& shape : body.visuals) DrawShape(shape, X_WB * shape.X_LS.matrix(), body.id, alpha);
+    for (const ShapeDesc& shape : body.visuals) {
+      DrawShape(shape, X_WB * shape.X_LS.matrix(), body.id, colour(&shape), alpha);
+    }
   }
 }
 
@@ -336,7 +344,14 @@ void Renderer::Gl::ReadBack(const CameraIntrinsics& k, RgbdFrame* frame) {
   }
 }
 
-void Renderer::RenderInto(const World& world, const Eigen::Isometry3d& X_WC, RgbdFrame* out) {
+std::set<int> Appearance::TransparentMaskIds() const {
+  std::set<int> ids;
+  for (const BodyId id : transparent) ids.insert(id.value);
+  return ids;
+}
+
+void Renderer::RenderInto(const World& world, const Eigen::Isometry3d& X_WC, RgbdFrame* out,
+                          const Appearance& appearance) {
   Gl& g = *gl_;
   g.BeginFrame(intrinsics_.width, intrinsics_.height, lighting_);
   Eigen::Matrix4d C_to_eye = Eigen::Matrix4d::Identity();
@@ -344,13 +359,13 @@ void Renderer::RenderInto(const World& world, const Eigen::Isometry3d& X_WC, Rgb
   C_to_eye(2, 2) = -1.0;
   g.view = C_to_eye * X_WC.inverse().matrix();
   g.projection = GlProjection(intrinsics_);
-  g.DrawBodies(world, false);
+  g.DrawBodies(world, appearance, false);
   // Transparent pass: the colour blends, the mask names the transparent body, the depth buffer
   // keeps what lies behind it (the sensor model may turn those pixels into holes instead).
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   glDepthMask(GL_FALSE);
-  g.DrawBodies(world, true);
+  g.DrawBodies(world, appearance, true);
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
   glBindVertexArray(0);

@@ -4,7 +4,9 @@
 // simple lit shading, per-body colour; outputs RGB, metric depth and an instance mask.
 
 #include <cstdint>
+#include <map>
 #include <memory>
+#include <set>
 #include <vector>
 
 #include "sim/camera.h"
@@ -30,6 +32,15 @@ struct Lighting {
   Eigen::Vector3d key_direction_C{-0.3, -0.6, -0.75};
 };
 
+/// How bodies look beyond their descriptions' colours, kept on the render side: colour overrides
+/// (a table tinted per dataset scene) and transparent bodies (glass, clear plastic).
+struct Appearance {
+  std::map<BodyId, Eigen::Vector4f> colors;  ///< replaces every visual's colour of the body
+  std::set<BodyId> transparent;              ///< drawn with the transparent material
+  /// The mask values of the transparent bodies (what ApplyDepthSensor takes).
+  std::set<int> TransparentMaskIds() const;
+};
+
 class Renderer {
  public:
   /// Creates its own EGL context (one renderer per thread).
@@ -39,11 +50,12 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  /// Draws every body of `world` as seen from X_WC. Transparent bodies tint the colour and label
-  /// the mask, but the depth is that of what lies behind them.
-  RgbdFrame Render(const World& world, const Eigen::Isometry3d& X_WC);
+  /// Draws every body of `world` as seen from X_WC, as `appearance` says. Transparent bodies tint
+  /// the colour and label the mask, but the depth is that of what lies behind them.
+  RgbdFrame Render(const World& world, const Eigen::Isometry3d& X_WC, const Appearance& appearance = {});
   /// The same into an existing frame, reusing its storage (no allocation after the first call).
-  void RenderInto(const World& world, const Eigen::Isometry3d& X_WC, RgbdFrame* frame);
+  void RenderInto(const World& world, const Eigen::Isometry3d& X_WC, RgbdFrame* frame,
+                  const Appearance& appearance = {});
 
   const CameraIntrinsics& intrinsics() const { return intrinsics_; }
   void set_lighting(const Lighting& lighting) { lighting_ = lighting; }

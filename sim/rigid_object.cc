@@ -130,7 +130,6 @@ PlacedRigidObject SpawnRigidObject(World* world, const RigidObjectSpec& spec, do
   placed.body_id =
       world->AddRigidBody(spec.name, shapes, spec.mass_kg, X_WO * X_OB, spec.material, &inertia);
   placed.X_BO = X_BO;
-  if (spec.transparent) world->SetTransparent(placed.body_id, true);
   return placed;
 }
 

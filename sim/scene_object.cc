@@ -92,6 +92,7 @@ PlacedObject PlaceObject(World* world, const ObjectSpec& spec, double x, double 
   } else if (spec.rigid) {
     const PlacedRigidObject rigid = SpawnRigidObject(world, *spec.rigid, x, y, yaw);
     id = rigid.body_id;
+    placed.transparent = spec.rigid->transparent;
     X_BO = rigid.X_BO;
   } else {
     throw std::invalid_argument("object '" + spec.name + "' has no shape");

@@ -32,6 +32,7 @@ struct ObjectSpec {
 /// An object placed in a world.
 struct PlacedObject {
   std::vector<BodyId> body_ids;
+  bool transparent = false;  ///< drawn as glass (see Appearance)
   GraspTarget target;                       ///< bodies and reference point for the executor
   std::function<Eigen::Isometry3d()> X_WO;  ///< the object frame now
 };

@@ -215,26 +215,6 @@ const BodyInfo* World::FindBody(BodyId id) const {
   return &bodies_[id.value - 1];
 }
 
-void World::SetColor(BodyId id, const Eigen::Vector4f& rgba) {
-  for (auto& body : bodies_) {
-    if (body.id == id) {
-      for (auto& visual : body.visuals) visual.rgba = rgba;
-      return;
-    }
-  }
-  throw std::out_of_range("no body with id " + std::to_string(id.value));
-}
-
-void World::SetTransparent(BodyId id, bool transparent) {
-  for (auto& body : bodies_) {
-    if (body.id == id) {
-      body.transparent = transparent;
-      return;
-    }
-  }
-  throw std::out_of_range("no body with id " + std::to_string(id.value));
-}
-
 Eigen::Isometry3d World::BodyPose(const BodyInfo& body) const {
   return ToEigen(CollisionObject(body.id)->getWorldTransform());
 }

@@ -76,7 +76,6 @@ struct BodyInfo {
   BodyId id;
   std::string name;           ///< e.g. "table", "ur5/wrist_3_link", "object"
   std::vector<ShapeDesc> visuals;  ///< in the body's frame (see World::BodyPose)
-  bool transparent = false;   ///< rendered with the renderer's `transparent` material
   bool soft = false;          ///< a soft body: drawn from World::SoftBodySurface, in W
 };
 
@@ -183,10 +182,6 @@ class World {
   void ForEachContact(const std::function<void(BodyId, BodyId, double, double)>& f) const;
 
   const std::vector<BodyInfo>& bodies() const { return bodies_; }
-  /// Sets the colour of every visual of a body (renderer only; the table has id 1).
-  void SetColor(BodyId id, const Eigen::Vector4f& rgba);
-  /// Marks a body as transparent for the renderer (glass, clear plastic).
-  void SetTransparent(BodyId id, bool transparent);
   /// Pose of a body (the frame its visuals are given in) in W.
   Eigen::Isometry3d BodyPose(const BodyInfo& body) const;
   const BodyInfo* FindBody(BodyId id) const;

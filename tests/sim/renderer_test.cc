@@ -135,14 +135,15 @@ TEST(RendererTest, RobotAtHomeStaysOutOfTheDefaultView) {
 TEST(RendererTest, TransparentObjectGivesHolesOrTheDepthBehind) {
   World world;
   const BodyId id = SpawnPrimitive(&world, DefaultPrimitive("box"), 0.5, 0.0, 0.0);
-  world.SetTransparent(id, true);
+  Appearance glass;
+  glass.transparent.insert(id);
   const CameraConfig camera = TopDownCamera(0.70);
   Renderer renderer(camera.intrinsics);
-  RgbdFrame frame = renderer.Render(world, camera.X_WC);
+  RgbdFrame frame = renderer.Render(world, camera.X_WC, glass);
   EXPECT_EQ(frame.id_at(320, 240), id.value);
   EXPECT_NEAR(frame.depth_at(320, 240), 0.70, 0.001);  // the table behind
   DepthSensorConfig sensor;  // off, but transparent surfaces still return holes
-  ApplyDepthSensor(sensor, 1, {id.value}, &frame);
+  ApplyDepthSensor(sensor, 1, glass.TransparentMaskIds(), &frame);
   EXPECT_EQ(frame.depth_at(320, 240), 0.0f);
 }
 
@@ -184,6 +185,27 @@ TEST(GlProjectionTest, MetricDepthInvertsTheDepthBuffer) {
     EXPECT_NEAR(MetricDepth(d, k.near_m, k.far_m), z, 1e-9);
   }
   EXPECT_EQ(MetricDepth(1.0, k.near_m, k.far_m), 0.0);
+}
+
+}  // namespace
+}  // namespace nasgrasp
+
+namespace nasgrasp {
+namespace {
+
+TEST(RendererTest, AppearanceOverridesColoursOnTheRenderSideOnly) {
+  World world;
+  const CameraConfig camera = TopDownCamera(0.70);
+  Renderer renderer(camera.intrinsics);
+  const RgbdFrame plain = renderer.Render(world, camera.X_WC);
+  Appearance white_table;
+  white_table.colors[world.table()] = Eigen::Vector4f(1.0f, 1.0f, 1.0f, 1.0f);
+  const RgbdFrame white = renderer.Render(world, camera.X_WC, white_table);
+  const std::size_t centre = (240 * 640 + 320) * 3;
+  for (int c = 0; c < 3; ++c) EXPECT_GT(white.rgb[centre + c], plain.rgb[centre + c] + 20) << c;
+  EXPECT_EQ(white.depth, plain.depth);  // the geometry is the world's, untouched
+  // Nothing sticks to the renderer or the world: the next plain frame is the first one again.
+  EXPECT_EQ(renderer.Render(world, camera.X_WC).rgb, plain.rgb);
 }
 
 }  // namespace
