@@ -103,6 +103,7 @@ void CatalogueEntry::Serialize(Archive* a) {
   a->Visit("category", &category, OneOfText{{"target", "distractor", "deformable", "unseen"}});
   if (Archive::kReading || !mesh_path.empty()) a->Visit("mesh", &mesh_path);
   a->Visit("scale", &scale, Positive{});
+  a->Require(a->Has("mass_kg"), "mass_kg", "missing (the total mass in kg)");
   a->Visit("mass_kg", &mass_kg, Positive{});
   a->Visit("friction", &friction, InRange{0.0, 2.0});
   a->Visit("spinning_friction", &spinning_friction, AtLeast{0.0});
