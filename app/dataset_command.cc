@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "common/atomic_file.h"
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -77,7 +78,7 @@ void Show(const std::string& spec, const std::string& out, int count) {
     cv::cvtColor(s.rgb, bgr, cv::COLOR_RGB2BGR);
     for (const auto& g : s.positives) DrawGraspRectangle(&bgr, g, cv::Scalar(0, 200, 0));
     const std::string path = out + "/" + s.ref.id + ".png";
-    cv::imwrite(path, bgr);
+    WriteAtomically(path, [&](const std::string& tmp) { return cv::imwrite(tmp, bgr); });
     std::cout << path << " (" << s.positives.size() << " grasps)\n";
   }
 }

@@ -12,6 +12,7 @@
 
 #include "app/arg_parsing.h"
 #include "app/commands.h"
+#include "common/atomic_file.h"
 #include "model/antipodal_detector.h"
 #include "model/detect_in_crop.h"
 #include "model/cam.h"
@@ -47,7 +48,73 @@ void WriteNetworkView(const std::string& out_dir, const torch::Tensor& input, co
   cv::applyColorMap(quality, quality_bgr, cv::COLORMAP_JET);
   cv::hconcat(first_bgr, quality_bgr, view);
   std::filesystem::create_directories(out_dir);
-  cv::imwrite(out_dir + "/network_view.png", view);
+  WriteAtomically(out_dir + "/network_view.png", [&](const std::string& tmp) { return cv::imwrite(tmp, view); });
+}
+
+// --rgb and --depth, checked against each other. @throws naming the file or flag.
+void ReadImages(const DetectFlags& flags, cv::Mat* rgb, cv::Mat* depth) {
+  if (!flags.rgb.empty()) {
+    const cv::Mat bgr = cv::imread(flags.rgb, cv::IMREAD_COLOR);
+    if (bgr.empty()) throw std::runtime_error(flags.rgb + ": cannot read the RGB image");
+    cv::cvtColor(bgr, *rgb, cv::COLOR_BGR2RGB);
+  }
+  if (!flags.depth.empty()) {
+    *depth = cv::imread(flags.depth, cv::IMREAD_UNCHANGED);
+    if (depth->empty() || depth->type() != CV_32FC1) {
+      throw std::runtime_error(flags.depth + ": cannot read a float32 depth image (metres)");
+    }
+  }
+  if (rgb->empty() && depth->empty()) throw std::invalid_argument("give --rgb and/or --depth");
+  if (!rgb->empty() && !depth->empty() && rgb->size() != depth->size()) {
+    throw std::invalid_argument("--rgb and --depth differ in size");
+  }
+}
+
+// The crop: around --center U,V, around what stands out of the table (`object`, as the trials),
+// or around the image centre.
+CropBox CropFor(const DetectFlags& flags, const cv::Mat& any, const std::optional<CameraConfig>& camera,
+                const RgbdFrame& frame) {
+  double cu = (any.cols - 1) / 2.0, cv_ = (any.rows - 1) / 2.0;
+  if (flags.center == "object") {  // as the trials crop: around what stands out of the table
+    if (!camera || frame.depth.empty()) throw std::invalid_argument("--center object needs --camera and --depth");
+    const Point2 c = ObjectCentre(frame, *camera);
+    cu = c.u;
+    cv_ = c.v;
+  } else if (!flags.center.empty()) {
+    const auto c = ParseNumberList("--center", flags.center, 2, "U,V (pixels) or `object`");
+    cu = c[0];
+    cv_ = c[1];
+  }
+  return CropAround(any.cols, any.rows, cu, cv_, flags.crop);
+}
+
+// cam.png (Grad-CAM over the crop on the overlay) and, with --mask, the CAM's share on the object.
+void WriteCam(const DetectFlags& flags, GraspNetworkImpl& network, const torch::Tensor& input, const CropBox& crop,
+              const cv::Size& image_size, const cv::Mat& overlay, nlohmann::json* out) {
+  const std::string layer = flags.cam_layer.empty() ? network.LayerNames().back() : flags.cam_layer;
+  const FloatImage cam = GradCam(network, input, layer);
+  cv::Mat heat(cam.height, cam.width, CV_32FC1, const_cast<float*>(cam.data.data()));
+  cv::Mat heat8, colour, base, crop_view = overlay(cv::Rect(crop.u0, crop.v0, crop.size, crop.size));
+  heat.convertTo(heat8, CV_8U, 255.0);
+  cv::applyColorMap(heat8, colour, cv::COLORMAP_JET);
+  cv::resize(colour, colour, crop_view.size());
+  cv::addWeighted(crop_view, 0.5, colour, 0.5, 0.0, base);
+  WriteAtomically(flags.out + "/cam.png", [&](const std::string& tmp) { return cv::imwrite(tmp, base); });
+  (*out)["cam_layer"] = layer;
+  if (!flags.mask.empty()) {
+    // How much of the CAM falls on the object: the mask cropped and resized like the input.
+    const cv::Mat mask = cv::imread(flags.mask, cv::IMREAD_UNCHANGED);
+    if (mask.empty() || mask.size() != image_size) {
+      throw std::runtime_error(flags.mask + ": cannot read a mask of the image's size");
+    }
+    cv::Mat crop_mask, resized, ids;
+    mask(cv::Rect(crop.u0, crop.v0, crop.size, crop.size)).convertTo(ids, CV_32S);
+    crop_mask = flags.object_id >= 0 ? (ids == flags.object_id) : (ids > 1);
+    cv::resize(crop_mask, resized, cv::Size(cam.width, cam.height), 0, 0, cv::INTER_NEAREST);
+    std::vector<bool> on(resized.total());
+    for (std::size_t i = 0; i < on.size(); ++i) on[i] = resized.data[i] != 0;
+    (*out)["cam_object_fraction"] = CamObjectFraction(cam, on);
+  }
 }
 
 void Run(const DetectFlags& flags) {
@@ -62,23 +129,9 @@ void Run(const DetectFlags& flags) {
     OverrideDepthScaling(flags.depth_scaling, network.get());
     spec = network->spec;
   }
-  cv::Mat rgb, depth;
-  if (!flags.rgb.empty()) {
-    const cv::Mat bgr = cv::imread(flags.rgb, cv::IMREAD_COLOR);
-    if (bgr.empty()) throw std::runtime_error(flags.rgb + ": cannot read the RGB image");
-    cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
-  }
-  if (!flags.depth.empty()) {
-    depth = cv::imread(flags.depth, cv::IMREAD_UNCHANGED);
-    if (depth.empty() || depth.type() != CV_32FC1) {
-      throw std::runtime_error(flags.depth + ": cannot read a float32 depth image (metres)");
-    }
-  }
+  cv::Mat rgb, depth;  // CV_8UC3 RGB, CV_32FC1 metres
+  ReadImages(flags, &rgb, &depth);
   const cv::Mat& any = rgb.empty() ? depth : rgb;
-  if (any.empty()) throw std::invalid_argument("give --rgb and/or --depth");
-  if (!rgb.empty() && !depth.empty() && rgb.size() != depth.size()) {
-    throw std::invalid_argument("--rgb and --depth differ in size");
-  }
   std::optional<CameraConfig> camera;
   if (!flags.camera.empty()) camera = ReadCameraJson(flags.camera);
   RgbdFrame frame;  // the depth as the trials see it
@@ -87,18 +140,7 @@ void Run(const DetectFlags& flags) {
     frame.height = depth.rows;
     frame.depth.assign(depth.begin<float>(), depth.end<float>());
   }
-  double cu = (any.cols - 1) / 2.0, cv_ = (any.rows - 1) / 2.0;
-  if (flags.center == "object") {  // as the trials crop: around what stands out of the table
-    if (!camera || depth.empty()) throw std::invalid_argument("--center object needs --camera and --depth");
-    const Point2 c = ObjectCentre(frame, *camera);
-    cu = c.u;
-    cv_ = c.v;
-  } else if (!flags.center.empty()) {
-    const auto c = ParseNumberList("--center", flags.center, 2, "U,V (pixels) or `object`");
-    cu = c[0];
-    cv_ = c[1];
-  }
-  const CropBox crop = CropAround(any.cols, any.rows, cu, cv_, flags.crop);
+  const CropBox crop = CropFor(flags, any, camera, frame);
   PreprocessConfig pre;
   std::vector<PixelGrasp> grasps;  // in image pixels
   const GripperConfig gripper;     // the trials' default gripper
@@ -148,34 +190,9 @@ void Run(const DetectFlags& flags) {
     DrawGraspRectangle(&overlay, GraspRectangle::FromPixelGrasp(g),
                        i == 0 ? cv::Scalar(0, 0, 255) : cv::Scalar(0, 200, 255));
   }
-  cv::imwrite(flags.out + "/overlay.png", overlay);
-  if (network && !network->LayerNames().empty()) {
-    const std::string layer = flags.cam_layer.empty() ? network->LayerNames().back() : flags.cam_layer;
-    const FloatImage cam = GradCam(*network, input, layer);
-    cv::Mat heat(cam.height, cam.width, CV_32FC1, const_cast<float*>(cam.data.data()));
-    cv::Mat heat8, colour, base, crop_view = overlay(cv::Rect(crop.u0, crop.v0, crop.size, crop.size));
-    heat.convertTo(heat8, CV_8U, 255.0);
-    cv::applyColorMap(heat8, colour, cv::COLORMAP_JET);
-    cv::resize(colour, colour, crop_view.size());
-    cv::addWeighted(crop_view, 0.5, colour, 0.5, 0.0, base);
-    cv::imwrite(flags.out + "/cam.png", base);
-    out["cam_layer"] = layer;
-    if (!flags.mask.empty()) {
-      // How much of the CAM falls on the object: the mask cropped and resized like the input.
-      const cv::Mat mask = cv::imread(flags.mask, cv::IMREAD_UNCHANGED);
-      if (mask.empty() || mask.size() != any.size()) {
-        throw std::runtime_error(flags.mask + ": cannot read a mask of the image's size");
-      }
-      cv::Mat crop_mask, resized, ids;
-      mask(cv::Rect(crop.u0, crop.v0, crop.size, crop.size)).convertTo(ids, CV_32S);
-      crop_mask = flags.object_id >= 0 ? (ids == flags.object_id) : (ids > 1);
-      cv::resize(crop_mask, resized, cv::Size(cam.width, cam.height), 0, 0, cv::INTER_NEAREST);
-      std::vector<bool> on(resized.total());
-      for (std::size_t i = 0; i < on.size(); ++i) on[i] = resized.data[i] != 0;
-      out["cam_object_fraction"] = CamObjectFraction(cam, on);
-    }
-  }
-  std::ofstream(flags.out + "/grasps.json") << out.dump(2) << "\n";
+  WriteAtomically(flags.out + "/overlay.png", [&](const std::string& tmp) { return cv::imwrite(tmp, overlay); });
+  if (network && !network->LayerNames().empty()) WriteCam(flags, *network, input, crop, any.size(), overlay, &out);
+  WriteFileAtomically(flags.out + "/grasps.json", out.dump(2) + "\n");
   if (flags.json) {
     std::cout << out.dump(2) << "\n";
   } else {
