@@ -10,6 +10,7 @@ add_executable(nasgrasp
   model_command.cc
   object_flags.cc
   objects_command.cc
+  physics_check_command.cc
   render_command.cc
   run_command.cc
   search_command.cc

@@ -20,5 +20,6 @@ void RegisterTrainCommand(CLI::App* app);
 void RegisterEvalCommand(CLI::App* app);
 void RegisterRunCommand(CLI::App* app);
 void RegisterSearchCommand(CLI::App* app);
+void RegisterPhysicsCheckCommand(CLI::App* app);
 
 }  // namespace nasgrasp::app

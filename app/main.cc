@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   nasgrasp::app::RegisterEvalCommand(&app);
   nasgrasp::app::RegisterRunCommand(&app);
   nasgrasp::app::RegisterSearchCommand(&app);
+  nasgrasp::app::RegisterPhysicsCheckCommand(&app);
   int code = 0;
   try {
     app.parse(argc, argv);

@@ -4,6 +4,7 @@ add_library(nasgrasp_runner
   dataset_generator.cc
   detector.cc
   experiment_run.cc
+  physics_checks.cc
   pixel_grasp_command.cc
   report.cc
   trial_record.cc

@@ -1,0 +1,124 @@
+#include "runner/physics_checks.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "objects/catalogue.h"
+#include "sim/settle_check.h"
+#include "sim/single_trial.h"
+
+namespace nasgrasp {
+namespace {
+
+constexpr double kGravity = 9.81;
+// The TCP this far below a tall object's top: the palm sits 40 mm above the TCP (gripper URDF).
+constexpr double kPalmClearance_m = 0.03;
+
+PhysicsCheckRow Row(std::string scenario, std::string quantity, double analytic, double simulated, double tolerance,
+                    bool relative) {
+  PhysicsCheckRow row;
+  row.scenario = std::move(scenario);
+  row.quantity = std::move(quantity);
+  row.analytic = analytic;
+  row.simulated = simulated;
+  row.relative = relative;
+  row.tolerance = tolerance;
+  row.error = relative ? std::abs(simulated - analytic) / std::max(1e-12, std::abs(analytic))
+                       : std::abs(simulated - analytic);
+  row.pass = std::isfinite(simulated) && row.error <= tolerance;
+  return row;
+}
+
+// The primitive held at its centre (see kPalmClearance_m), closing across its x side, gripped at `force_n` per pad and
+// lifted slowly: whether it is still held after the hold.
+bool Held(const PhysicsCheckConfig& config, PrimitiveObjectSpec object, double mass_kg, double force_n) {
+  object.mass_kg = mass_kg;
+  TrialConfig trial;
+  trial.robot.gripper.force_limit_n = force_n;
+  trial.sequence.lift_speed_mps = config.lift_speed_mps;
+  trial.sequence.lift_height_m = 0.05;
+  ObjectPlacement placement;
+  GraspCommand command;
+  // At the centre, but high enough that the palm (40 mm above the TCP) clears a tall object's top.
+  const double top = 2.0 * RestHeight(object);
+  command.p_WT = Eigen::Vector3d(placement.x, placement.y, std::max(RestHeight(object), top - kPalmClearance_m));
+  command.yaw = 0.0;
+  return RunPrimitiveTrial(trial, object, placement, command).grasp.success;
+}
+
+}  // namespace
+
+std::vector<PhysicsCheckRow> FrictionLawRows(const PhysicsCheckConfig& config) {
+  std::vector<PhysicsCheckRow> rows;
+  const double pad_friction = GripperConfig{}.pad_friction;
+  for (const auto& shape : config.shapes) {
+    const PrimitiveObjectSpec object = DefaultPrimitive(shape);
+    const double mu = pad_friction * object.friction;  // Bullet combines frictions as their product
+    for (const double force : config.forces_n) {
+      const double analytic = 2.0 * mu * force / kGravity;
+      // Held at lo, dropped at hi; the threshold lies between.
+      double lo = 0.02 * analytic, hi = 3.0 * analytic;
+      std::string note;
+      if (!Held(config, object, lo, force)) note = "not held even at 2 % of the analytic mass";
+      if (Held(config, object, hi, force)) note = "still held at 3x the analytic mass";
+      for (int k = 0; note.empty() && k < config.bisection_steps; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (Held(config, object, mid, force) ? lo : hi) = mid;
+      }
+      char scenario[96];
+      std::snprintf(scenario, sizeof(scenario), "friction law: %s, %.0f N per pad, mu %.2f", shape.c_str(), force, mu);
+      PhysicsCheckRow row = Row(scenario, "held mass [kg]", analytic, note.empty() ? 0.5 * (lo + hi) : NAN,
+                                config.tolerance, true);
+      row.note = note;
+      rows.push_back(row);
+    }
+  }
+  return rows;
+}
+
+std::vector<PhysicsCheckRow> ContactHeightRows() {
+  std::vector<PhysicsCheckRow> rows;
+  auto add = [&](const std::string& label, const ObjectSpec& spec) {
+    const SettleReport report = CheckSettling(spec, 0.005, 1.5);
+    PhysicsCheckRow row = Row("contact height: " + label, "lowest point above the table [mm]", 0.0,
+                              -1000.0 * report.sink_m, 0.3, false);
+    if (!report.problem.empty()) row.note = report.problem;
+    rows.push_back(row);
+  };
+  for (const char* primitive : {"box", "cylinder", "sphere"}) add(primitive, ResolveObject(primitive, 0, 0));
+  const Catalogue& catalogue = Catalogue::Default();
+  for (const auto& entry : catalogue.entries()) {
+    if (!entry.soft) add(entry.name, catalogue.Spec(entry));
+  }
+  return rows;
+}
+
+std::vector<PhysicsCheckRow> RunPhysicsChecks(const PhysicsCheckConfig& config) {
+  std::vector<PhysicsCheckRow> rows = FrictionLawRows(config);
+  if (config.contact_heights) {
+    for (auto& row : ContactHeightRows()) rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+std::string FormatPhysicsTable(const std::vector<PhysicsCheckRow>& rows) {
+  std::ostringstream out;
+  char line[320];
+  std::snprintf(line, sizeof(line), "%-46s %-34s %10s %10s %12s  %s\n", "scenario", "quantity", "analytic",
+                "simulated", "error", "pass");
+  out << line;
+  for (const auto& r : rows) {
+    char error[32];
+    if (r.relative) std::snprintf(error, sizeof(error), "%.1f%% (%.0f%%)", 100 * r.error, 100 * r.tolerance);
+    else std::snprintf(error, sizeof(error), "%.3f (%.1f)", r.error, r.tolerance);
+    std::snprintf(line, sizeof(line), "%-46s %-34s %10.4f %10.4f %12s  %s%s%s\n", r.scenario.c_str(),
+                  r.quantity.c_str(), r.analytic, r.simulated, error, r.pass ? "yes" : "NO",
+                  r.note.empty() ? "" : "  ", r.note.c_str());
+    out << line;
+  }
+  return out.str();
+}
+
+}  // namespace nasgrasp

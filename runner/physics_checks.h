@@ -1,0 +1,47 @@
+#pragma once
+// Known-answer physics checks: scenarios whose outcome is known from first principles, run in the
+// same simulation as the trials, so a change in a success rate can be told apart from a simulator
+// artefact. Each row: the scenario, the analytic answer, the simulated one, the error and whether
+// it is within the row's tolerance. `nasgrasp physics-check` prints them; tests run a subset.
+
+#include <string>
+#include <vector>
+
+namespace nasgrasp {
+
+struct PhysicsCheckRow {
+  std::string scenario;      ///< e.g. "friction law: box, 20 N"
+  std::string quantity;      ///< what is compared, with its unit, e.g. "held mass [kg]"
+  double analytic = 0.0;
+  double simulated = 0.0;
+  double error = 0.0;        ///< relative (|sim - analytic| / analytic) or absolute, see `relative`
+  double tolerance = 0.0;
+  bool relative = true;
+  bool pass = false;
+  std::string note;
+};
+
+struct PhysicsCheckConfig {
+  std::vector<std::string> shapes{"box", "cylinder", "sphere"};  ///< primitives gripped
+  std::vector<double> forces_n{10.0, 20.0, 40.0};                 ///< grip force per pad [N]
+  int bisection_steps = 7;       ///< the held-mass threshold to 3 / 2^steps of its analytic value
+  double tolerance = 0.15;       ///< the friction law's relative tolerance
+  double lift_speed_mps = 0.05;  ///< slow, so the lift adds little inertial load (m a << m g)
+  bool contact_heights = true;   ///< the catalogue's rigid objects and the primitives at rest
+};
+
+/// Friction law of a parallel grip: held iff m g < 2 mu F, mu the combined (product) friction of
+/// pad and object. Bisection on the object's mass; one row per shape and force.
+std::vector<PhysicsCheckRow> FrictionLawRows(const PhysicsCheckConfig& config);
+
+/// Every catalogue rigid object and primitive dropped from 5 mm: its lowest point at rest above
+/// the table [mm]; analytic 0, tolerance 0.3 mm.
+std::vector<PhysicsCheckRow> ContactHeightRows();
+
+/// All rows the config asks for.
+std::vector<PhysicsCheckRow> RunPhysicsChecks(const PhysicsCheckConfig& config);
+
+/// A table a person can read: scenario, analytic, simulated, error, pass.
+std::string FormatPhysicsTable(const std::vector<PhysicsCheckRow>& rows);
+
+}  // namespace nasgrasp
