@@ -72,7 +72,7 @@ TEST(ExperimentFileTest, MalformedYamlNamesTheLine) {
 }
 
 TEST(ExperimentFileTest, ShippedExperimentsLoad) {
-  for (const char* name : {"targets", "distractors", "deformables", "unseen", "compare"}) {
+  for (const char* name : {"targets", "targets_hint", "distractors", "deformables", "unseen", "compare"}) {
     const fs::path path = fs::path(NASGRASP_SOURCE_ROOT) / "experiments" / (std::string(name) + ".yaml");
     EXPECT_EQ(ErrorOf([&] { LoadExperiment(path.string()); }), "") << name;
   }
@@ -150,7 +150,7 @@ TEST(ExperimentFileTest, DifferencesNameEveryChangedField) {
 }
 
 TEST(ExperimentFileTest, ShippedExperimentsRoundTrip) {
-  for (const char* name : {"targets", "distractors", "deformables", "unseen", "compare"}) {
+  for (const char* name : {"targets", "targets_hint", "distractors", "deformables", "unseen", "compare"}) {
     const Experiment a = LoadExperiment((fs::path(NASGRASP_SOURCE_ROOT) / "experiments" / (std::string(name) + ".yaml")).string());
     const Experiment b = LoadExperiment(Write(std::string("exp_rt_") + name + ".yaml", ResolvedYaml(a)));
     EXPECT_THAT(ExperimentDifferences(a, b), ::testing::IsEmpty()) << name;

@@ -13,6 +13,7 @@
 #include <set>
 #include <thread>
 
+#include "common/file_lock.h"
 #include "runner/experiment_run.h"
 #include "runner/report.h"
 
@@ -91,7 +92,15 @@ TEST(ExperimentRunTest, KilledRunResumesWithEveryTrialOnce) {
   }
   kill(-pid, SIGKILL);
   waitpid(pid, nullptr, 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the workers are gone too
+  // The workers are gone too once the folder's lock is free (a worker inside fsync dies late).
+  for (int k = 0; k < 200; ++k) {
+    try {
+      const FolderLock probe(dir.string());
+      break;
+    } catch (const std::runtime_error&) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+  }
   const std::size_t partial = ReadRunTrials(dir.string()).size();
   EXPECT_GE(partial, 3u);
   // Without --resume the folder is refused; with it the run completes.
