@@ -31,21 +31,29 @@ PhysicsCheckRow Row(std::string scenario, std::string quantity, double analytic,
   return row;
 }
 
-// The primitive held at its centre (see kPalmClearance_m), closing across its x side, gripped at `force_n` per pad and
-// lifted slowly: whether it is still held after the hold.
+// The primitive held at its centre (see kPalmClearance_m), closing along X of W, gripped at
+// `force_n` per pad and lifted slowly: whether it is still held after the hold. A grip near its
+// limit can go either way on a change of 1e-7 kg (measured: the 6 cm sphere at 40 N), so the
+// object is tried at three yaws it looks the same at (0, pi/2, pi for the cube, the upright
+// cylinder and the sphere) and counts as held when at least two hold.
 bool Held(const PhysicsCheckConfig& config, PrimitiveObjectSpec object, double mass_kg, double force_n) {
   object.mass_kg = mass_kg;
   TrialConfig trial;
   trial.robot.gripper.force_limit_n = force_n;
   trial.sequence.lift_speed_mps = config.lift_speed_mps;
   trial.sequence.lift_height_m = 0.05;
-  ObjectPlacement placement;
-  GraspCommand command;
-  // At the centre, but high enough that the palm (40 mm above the TCP) clears a tall object's top.
-  const double top = 2.0 * RestHeight(object);
-  command.p_WT = Eigen::Vector3d(placement.x, placement.y, std::max(RestHeight(object), top - kPalmClearance_m));
-  command.yaw = 0.0;
-  return RunPrimitiveTrial(trial, object, placement, command).grasp.success;
+  int held = 0;
+  for (const double yaw : {0.0, M_PI / 2, M_PI}) {
+    ObjectPlacement placement;
+    placement.yaw = yaw;
+    GraspCommand command;
+    // At the centre, but high enough that the palm (40 mm above the TCP) clears a tall object's top.
+    const double top = 2.0 * RestHeight(object);
+    command.p_WT = Eigen::Vector3d(placement.x, placement.y, std::max(RestHeight(object), top - kPalmClearance_m));
+    command.yaw = 0.0;
+    held += RunPrimitiveTrial(trial, object, placement, command).grasp.success;
+  }
+  return held >= 2;
 }
 
 }  // namespace
