@@ -117,6 +117,19 @@ void WriteCam(const DetectFlags& flags, GraspNetworkImpl& network, const torch::
   }
 }
 
+// What the grasps are drawn on: the RGB image (BGR for OpenCV), or the depth as grey.
+cv::Mat OverlayBase(const cv::Mat& rgb, const cv::Mat& depth) {
+  cv::Mat overlay;
+  if (!rgb.empty()) {
+    cv::cvtColor(rgb, overlay, cv::COLOR_RGB2BGR);
+  } else {
+    cv::Mat d8;
+    cv::normalize(depth, d8, 0, 255, cv::NORM_MINMAX, CV_8U);
+    cv::cvtColor(d8, overlay, cv::COLOR_GRAY2BGR);
+  }
+  return overlay;
+}
+
 void Run(const DetectFlags& flags) {
   const bool antipodal = flags.model == "antipodal";
   std::shared_ptr<GraspNetworkImpl> network;
@@ -168,14 +181,7 @@ void Run(const DetectFlags& flags) {
   out["arch"] = spec.Serialize();
   out["crop"] = {{"u0", crop.u0}, {"v0", crop.v0}, {"size", crop.size}};
   out["grasps"] = nlohmann::json::array();
-  cv::Mat overlay;
-  if (!rgb.empty()) {
-    cv::cvtColor(rgb, overlay, cv::COLOR_RGB2BGR);
-  } else {
-    cv::Mat d8;
-    cv::normalize(depth, d8, 0, 255, cv::NORM_MINMAX, CV_8U);
-    cv::cvtColor(d8, overlay, cv::COLOR_GRAY2BGR);
-  }
+  cv::Mat overlay = OverlayBase(rgb, depth);
   if (!antipodal) cv::rectangle(overlay, cv::Rect(crop.u0, crop.v0, crop.size, crop.size), cv::Scalar(200, 200, 200), 1);
   for (std::size_t i = 0; i < grasps.size(); ++i) {
     const PixelGrasp& g = grasps[i];

@@ -120,6 +120,4 @@ TrialRecord ParseTrialCsvRow(const std::string& line, const std::string& where) 
   return r;
 }
 
-std::vector<std::string> TimingColumns() { return {"detect_s", "trial_s"}; }
-
 }  // namespace nasgrasp

@@ -34,7 +34,4 @@ std::string TrialCsvRow(const TrialRecord& record);
 /// @throws std::runtime_error naming `where` and the column for a malformed row.
 TrialRecord ParseTrialCsvRow(const std::string& line, const std::string& where);
 
-/// The names of the columns that are wall times (they differ between two runs of one trial).
-std::vector<std::string> TimingColumns();
-
 }  // namespace nasgrasp
