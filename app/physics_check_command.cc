@@ -18,8 +18,10 @@ struct PhysicsCheckFlags {
 void Run(const PhysicsCheckFlags& flags) {
   PhysicsCheckConfig config;
   if (flags.quick) {  // what the default test suite runs: one force, no contact heights
+    config.shapes = {"box", "cylinder", "sphere"};
     config.forces_n = {20.0};
     config.contact_heights = false;
+    config.rolling = false;
   }
   const std::vector<PhysicsCheckRow> rows = RunPhysicsChecks(config);
   bool all = true;
@@ -42,7 +44,7 @@ void RegisterPhysicsCheckCommand(CLI::App* app) {
   auto flags = std::make_shared<PhysicsCheckFlags>();
   auto* cmd = app->add_subcommand("physics-check", "Known-answer physics checks: analytic against simulated");
   cmd->add_flag("--json", flags->json, "Print the rows as JSON");
-  cmd->add_flag("--quick", flags->quick, "Only the friction law at 20 N (what `make test` runs)");
+  cmd->add_flag("--quick", flags->quick, "Only the friction law of the three primitives at 20 N (what `make test` runs)");
   cmd->callback([flags] { Run(*flags); });
 }
 

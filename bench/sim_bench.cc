@@ -53,6 +53,7 @@ struct TrialCase {
   const char* name;
   const char* object;
   Eigen::Vector3d p_WT;
+  int multipoint_iterations = WorldConfig{}.convex_multipoint_iterations;  ///< 0: before issue #10
 };
 
 }  // namespace
@@ -75,6 +76,9 @@ int main(int argc, char** argv) {
       {"grasp trial: box (success)", "box", {0.5, 0.0, 0.025}},
       {"grasp trial: cylinder (success)", "cylinder", {0.5, 0.0, 0.07}},
       {"grasp trial: box (missed)", "box", {0.5, 0.12, 0.025}},
+      // The cost of the multipoint contacts (docs/physics.md): the same trials without them.
+      {"box, no multipoint contacts", "box", {0.5, 0.0, 0.025}, 0},
+      {"cylinder, no multipoint contacts", "cylinder", {0.5, 0.0, 0.07}, 0},
   };
   for (const auto& c : cases) {
     int steps = 0;
@@ -82,8 +86,9 @@ int main(int argc, char** argv) {
     const double trials_per_s = MedianRate(repeats, [&] {
       GraspCommand command;
       command.p_WT = c.p_WT;
-      const TrialResult r =
-          RunPrimitiveTrial(TrialConfig{}, DefaultPrimitive(c.object), ObjectPlacement{}, command);
+      TrialConfig config;
+      config.world.convex_multipoint_iterations = c.multipoint_iterations;
+      const TrialResult r = RunPrimitiveTrial(config, DefaultPrimitive(c.object), ObjectPlacement{}, command);
       steps = r.grasp.steps + static_cast<int>(TrialConfig{}.settle_time_s * 240);
       reason = ReasonName(r.grasp.reason);
       return 1.0;

@@ -31,27 +31,53 @@ PhysicsCheckRow Row(std::string scenario, std::string quantity, double analytic,
   return row;
 }
 
-// The primitive held at its centre (see kPalmClearance_m), closing along X of W, gripped at
+// "box", "cylinder", "sphere" or one of them followed by " mesh" (its mesh twin).
+struct CheckObject {
+  ObjectSpec spec;
+  PrimitiveObjectSpec primitive;  ///< the size, mass and friction either way
+};
+
+CheckObject MakeCheckObject(const std::string& name) {
+  const bool mesh = name.size() > 5 && name.compare(name.size() - 5, 5, " mesh") == 0;
+  const std::string shape = mesh ? name.substr(0, name.size() - 5) : name;
+  CheckObject object;
+  object.primitive = DefaultPrimitive(shape);
+  if (mesh) {
+    object.spec = MeshTwinOfPrimitive(shape);
+  } else {
+    object.spec.name = shape;
+    object.spec.category = "primitive";
+    object.spec.primitive = object.primitive;
+  }
+  return object;
+}
+
+void SetMass(ObjectSpec* spec, double mass_kg) {
+  if (spec->primitive) spec->primitive->mass_kg = mass_kg;
+  if (spec->rigid) spec->rigid->mass_kg = mass_kg;
+}
+
+// The object held at its centre (see kPalmClearance_m), closing along X of W, gripped at
 // `force_n` per pad and lifted slowly: whether it is still held after the hold. A grip near its
 // limit can go either way on a change of 1e-7 kg (measured: the 6 cm sphere at 40 N), so the
 // object is tried at three yaws it looks the same at (0, pi/2, pi for the cube, the upright
 // cylinder and the sphere) and counts as held when at least two hold.
-bool Held(const PhysicsCheckConfig& config, PrimitiveObjectSpec object, double mass_kg, double force_n) {
-  object.mass_kg = mass_kg;
+bool Held(const PhysicsCheckConfig& config, CheckObject object, double mass_kg, double force_n) {
+  SetMass(&object.spec, mass_kg);
   TrialConfig trial;
   trial.robot.gripper.force_limit_n = force_n;
   trial.sequence.lift_speed_mps = config.lift_speed_mps;
   trial.sequence.lift_height_m = 0.05;
+  const double centre = RestHeight(object.primitive);
   int held = 0;
   for (const double yaw : {0.0, M_PI / 2, M_PI}) {
     ObjectPlacement placement;
     placement.yaw = yaw;
     GraspCommand command;
     // At the centre, but high enough that the palm (40 mm above the TCP) clears a tall object's top.
-    const double top = 2.0 * RestHeight(object);
-    command.p_WT = Eigen::Vector3d(placement.x, placement.y, std::max(RestHeight(object), top - kPalmClearance_m));
+    command.p_WT = Eigen::Vector3d(placement.x, placement.y, std::max(centre, 2.0 * centre - kPalmClearance_m));
     command.yaw = 0.0;
-    held += RunPrimitiveTrial(trial, object, placement, command).grasp.success;
+    held += RunTrial(trial, object.spec, placement, command).grasp.success;
   }
   return held >= 2;
 }
@@ -62,8 +88,8 @@ std::vector<PhysicsCheckRow> FrictionLawRows(const PhysicsCheckConfig& config) {
   std::vector<PhysicsCheckRow> rows;
   const double pad_friction = GripperConfig{}.pad_friction;
   for (const auto& shape : config.shapes) {
-    const PrimitiveObjectSpec object = DefaultPrimitive(shape);
-    const double mu = pad_friction * object.friction;  // Bullet combines frictions as their product
+    const CheckObject object = MakeCheckObject(shape);
+    const double mu = pad_friction * object.primitive.friction;  // Bullet combines frictions as their product
     for (const double force : config.forces_n) {
       const double analytic = 2.0 * mu * force / kGravity;
       // Held at lo, dropped at hi; the threshold lies between.
@@ -95,10 +121,68 @@ std::vector<PhysicsCheckRow> ContactHeightRows() {
     if (!report.problem.empty()) row.note = report.problem;
     rows.push_back(row);
   };
-  for (const char* primitive : {"box", "cylinder", "sphere"}) add(primitive, ResolveObject(primitive, 0, 0));
+  for (const char* primitive : {"box", "cylinder", "sphere"}) {
+    add(primitive, ResolveObject(primitive, 0, 0));
+    add(std::string(primitive) + " mesh", MeshTwinOfPrimitive(primitive));
+  }
   const Catalogue& catalogue = Catalogue::Default();
   for (const auto& entry : catalogue.entries()) {
     if (!entry.soft) add(entry.name, catalogue.Spec(entry));
+  }
+  return rows;
+}
+
+namespace {
+
+// The cylinder's mesh twin lying on its side (axis along Y of O), standing on z = 0.
+ObjectSpec LyingCylinder() {
+  ObjectSpec spec = MeshTwinOfPrimitive("cylinder");
+  const PrimitiveObjectSpec primitive = DefaultPrimitive("cylinder");
+  auto mesh = std::make_shared<TriangleMesh>(*spec.rigid->parts.front());
+  const Eigen::Matrix3f R = Eigen::AngleAxisf(static_cast<float>(M_PI / 2), Eigen::Vector3f::UnitX()).toRotationMatrix();
+  for (auto& v : mesh->vertices) {
+    v = R * (v - Eigen::Vector3f(0, 0, static_cast<float>(RestHeight(primitive))));
+    v.z() += static_cast<float>(0.5 * primitive.size_m.x());
+  }
+  spec.rigid->parts = {mesh};
+  spec.name = spec.rigid->name = "cylinder lying on its side";
+  return spec;
+}
+
+}  // namespace
+
+std::vector<PhysicsCheckRow> RestAndRollingRows(const PhysicsCheckConfig& config) {
+  struct Case {
+    std::string label;
+    ObjectSpec spec;
+    double radius_m, rolling_friction_m, inertia_ratio;  // I / (m r^2) about the rolling axis
+  };
+  const PrimitiveObjectSpec sphere = DefaultPrimitive("sphere"), cylinder = DefaultPrimitive("cylinder");
+  std::vector<Case> cases = {
+      {"sphere", ResolveObject("sphere", 0, 0), 0.5 * sphere.size_m.x(), sphere.rolling_friction, 0.4},
+      {"sphere mesh", MeshTwinOfPrimitive("sphere"), 0.5 * sphere.size_m.x(), sphere.rolling_friction, 0.4},
+      {"cylinder on its side", LyingCylinder(), 0.5 * cylinder.size_m.x(), cylinder.rolling_friction, 0.5}};
+  const double table_friction = WorldConfig{}.table_friction;
+  std::vector<PhysicsCheckRow> rows;
+  for (const auto& c : cases) {
+    const RollReport still = RollOnTable(c.spec, 0.0, c.radius_m, 2.0);
+    PhysicsCheckRow rest = Row("rest: " + c.label + " released at rest", "time to rest [s]", 0.0,
+                               still.rest_time_s < 0 ? NAN : still.rest_time_s, 1.5, false);
+    rest.note = still.problem;
+    rows.push_back(rest);
+    // Rolling resistance: a torque b N against the rolling (Bullet combines the lever as
+    // b = object rolling friction x table friction + table rolling friction (0) x object friction),
+    // so the centre decelerates at (b g / r) / (1 + I / (m r^2)) and stops after v^2 / (2 a).
+    const double b = c.rolling_friction_m * table_friction;
+    const double deceleration = b * kGravity / c.radius_m / (1.0 + c.inertia_ratio);
+    const double v = config.roll_speed_mps;
+    const RollReport rolled = RollOnTable(c.spec, v, c.radius_m, 2.0 + 2.0 * v / deceleration);
+    char scenario[96];
+    std::snprintf(scenario, sizeof(scenario), "rolling: %s from %.1f m/s, b %.2f mm", c.label.c_str(), v, 1000 * b);
+    PhysicsCheckRow roll = Row(scenario, "distance to rest [m]", v * v / (2.0 * deceleration),
+                               rolled.rest_time_s < 0 ? NAN : rolled.distance_m, config.tolerance, true);
+    roll.note = rolled.problem;
+    rows.push_back(roll);
   }
   return rows;
 }
@@ -107,6 +191,9 @@ std::vector<PhysicsCheckRow> RunPhysicsChecks(const PhysicsCheckConfig& config) 
   std::vector<PhysicsCheckRow> rows = FrictionLawRows(config);
   if (config.contact_heights) {
     for (auto& row : ContactHeightRows()) rows.push_back(std::move(row));
+  }
+  if (config.rolling) {
+    for (auto& row : RestAndRollingRows(config)) rows.push_back(std::move(row));
   }
   return rows;
 }

@@ -22,12 +22,15 @@ struct PhysicsCheckRow {
 };
 
 struct PhysicsCheckConfig {
-  std::vector<std::string> shapes{"box", "cylinder", "sphere"};  ///< primitives gripped
+  /// What is gripped: the primitives and their mesh twins (MeshTwinOfPrimitive).
+  std::vector<std::string> shapes{"box", "cylinder", "sphere", "box mesh", "cylinder mesh", "sphere mesh"};
   std::vector<double> forces_n{10.0, 20.0, 40.0};                 ///< grip force per pad [N]
   int bisection_steps = 7;       ///< the held-mass threshold to 3 / 2^steps of its analytic value
   double tolerance = 0.15;       ///< the friction law's relative tolerance
   double lift_speed_mps = 0.05;  ///< slow, so the lift adds little inertial load (m a << m g)
   bool contact_heights = true;   ///< the catalogue's rigid objects and the primitives at rest
+  bool rolling = true;           ///< rest and rolling rows
+  double roll_speed_mps = 0.2;   ///< the rolling rows' release speed
 };
 
 /// Friction law of a parallel grip: held iff m g < 2 mu F, mu the combined (product) friction of
@@ -37,6 +40,12 @@ std::vector<PhysicsCheckRow> FrictionLawRows(const PhysicsCheckConfig& config);
 /// Every catalogue rigid object and primitive dropped from 5 mm: its lowest point at rest above
 /// the table [mm]; analytic 0, tolerance 0.3 mm.
 std::vector<PhysicsCheckRow> ContactHeightRows();
+
+/// A 6 cm sphere (primitive and mesh) and a 6 x 10 cm cylinder lying on its side: released at
+/// rest, the time until they are still (analytic 0, tolerance 1.5 s); released rolling at
+/// `roll_speed_mps`, the distance until they stop against the analytic one for the configured
+/// rolling resistance.
+std::vector<PhysicsCheckRow> RestAndRollingRows(const PhysicsCheckConfig& config);
 
 /// All rows the config asks for.
 std::vector<PhysicsCheckRow> RunPhysicsChecks(const PhysicsCheckConfig& config);

@@ -12,6 +12,7 @@ add_library(nasgrasp_sim
   grasp_outcome.cc
   memory_tuning.cc
   primitive_object.cc
+  round_fit.cc
   robot.cc
   robot_description.cc
   scene_object.cc

@@ -79,10 +79,13 @@ ShapeTable TargetShapes() {
          return std::vector<TriangleMesh>{ConvexHullMesh(Join({RingPoints(0.033f, 0, 32), RingPoints(0.033f, 0.12f, 32)}))};
        }},
       {"bottle", [] {
-         // Its radius never grows with height, so the bottle is convex: one exact hull. (Built as
-         // three stacked parts, neck grasps slipped in 4 of 5 yaws; see docs/objects.md.)
-         return std::vector<TriangleMesh>{ConvexHullMesh(Join({RingPoints(0.032f, 0, 24), RingPoints(0.032f, 0.14f, 24),
-                                                               RingPoints(0.016f, 0.18f, 24), RingPoints(0.016f, 0.235f, 24)}))};
+         // Body, shoulder and neck as three parts: body and neck are exact cylinders, which
+         // sim/round_fit.h turns into Bullet cylinders (a neck grasp on a 24-sided hull slipped;
+         // docs/physics.md), the shoulder a frustum hull.
+         return std::vector<TriangleMesh>{
+             ConvexHullMesh(Join({RingPoints(0.032f, 0, 32), RingPoints(0.032f, 0.14f, 32)})),
+             ConvexHullMesh(Join({RingPoints(0.032f, 0.14f, 32), RingPoints(0.016f, 0.18f, 32)})),
+             ConvexHullMesh(Join({RingPoints(0.016f, 0.18f, 32), RingPoints(0.016f, 0.235f, 32)}))};
        }},
       {"mug", [] {
          std::vector<TriangleMesh> parts;

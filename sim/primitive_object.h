@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "sim/triangle_mesh.h"
 #include "sim/world.h"
 
 namespace nasgrasp {
@@ -30,6 +31,12 @@ void ApplySizeFlag(const std::string& text, PrimitiveObjectSpec* spec);
 
 /// Height of the centre above the table when the object rests on it [m].
 double RestHeight(const PrimitiveObjectSpec& spec);
+
+/// The primitive's surface as triangles, centred like the primitive (its centre at the origin,
+/// Z up): a box's 12 triangles, a `segments`-sided prism for a cylinder, a UV sphere of
+/// `segments` meridians and `segments` / 2 bands. The mesh twin of a primitive, so mesh and
+/// primitive physics can be compared on the same size.
+TriangleMesh PrimitiveSurfaceMesh(const PrimitiveObjectSpec& spec, int segments = 48);
 
 /// Adds the object resting on the table at (x, y) [m] turned by yaw [rad] about Z.
 /// Returns its body id (named "object").

@@ -8,6 +8,7 @@
 
 #include "sim/mass_properties.h"
 #include "sim/robot.h"
+#include "sim/round_fit.h"
 
 namespace nasgrasp {
 namespace {
@@ -120,6 +121,12 @@ PlacedRigidObject SpawnRigidObject(World* world, const RigidObjectSpec& spec, do
     shape.mesh = part;
     shape.mesh_path = spec.source;
     shape.X_LS = X_BO;
+    if (spec.fit_round_parts) {
+      if (auto round = FitRoundPrimitive(*part)) {
+        shape = *round;
+        shape.X_LS = X_BO * round->X_LS;
+      }
+    }
     shape.rgba = spec.rgba;
     shapes.push_back(shape);
   }

@@ -18,9 +18,14 @@ struct RigidObjectSpec {
   /// Parts in the object frame O [m]: Z up, the object standing on z = min z.
   std::vector<std::shared_ptr<const TriangleMesh>> parts;
   double mass_kg = 0.1;
-  ContactMaterial material;
+  /// A user mesh's surface: the catalogue's defaults (objects/catalogue.h), with rolling and
+  /// spinning resistance so a round mesh comes to rest (docs/physics.md).
+  ContactMaterial material{0.7, 0.001, 0.0005, 0.0};
   Eigen::Vector4f rgba{0.8f, 0.5f, 0.2f, 1.0f};
   bool transparent = false;
+  /// A part that is a faceted sphere or cylinder collides (and is drawn) as that primitive
+  /// (sim/round_fit.h); false keeps every part a convex hull.
+  bool fit_round_parts = true;
 };
 
 /// Reads `path` (OBJ/STL/PLY through assimp), scales it (uniform), and validates it with

@@ -75,6 +75,26 @@ PlacedObject PlaceSoftObject(World* world, const ObjectSpec& spec, double x, dou
 
 }  // namespace
 
+ObjectSpec MeshTwinOfPrimitive(const std::string& shape_name, int segments) {
+  const PrimitiveObjectSpec primitive = DefaultPrimitive(shape_name);
+  TriangleMesh mesh = PrimitiveSurfaceMesh(primitive, segments);
+  for (auto& v : mesh.vertices) v.z() += static_cast<float>(RestHeight(primitive));
+  RigidObjectSpec rigid;
+  rigid.name = shape_name + " mesh";
+  rigid.source = rigid.name + " (generated)";
+  rigid.parts = {std::make_shared<const TriangleMesh>(std::move(mesh))};
+  rigid.mass_kg = primitive.mass_kg;
+  rigid.material.friction = primitive.friction;
+  rigid.material.spinning_friction = primitive.spinning_friction;
+  rigid.material.rolling_friction = primitive.rolling_friction;
+  rigid.rgba = primitive.rgba;
+  ObjectSpec spec;
+  spec.name = rigid.name;
+  spec.category = "primitive";
+  spec.rigid = std::move(rigid);
+  return spec;
+}
+
 WorldConfig WorldConfigFor(const ObjectSpec& spec, WorldConfig base) {
   if (spec.soft) base.substeps = std::max(base.substeps, spec.soft->substeps);
   return base;

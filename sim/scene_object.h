@@ -37,6 +37,10 @@ struct PlacedObject {
   std::function<Eigen::Isometry3d()> X_WO;  ///< the object frame now
 };
 
+/// The primitive as a rigid mesh object of the same size, mass and surface (its
+/// PrimitiveSurfaceMesh, standing on z = 0 of O), named "<shape> mesh".
+ObjectSpec MeshTwinOfPrimitive(const std::string& shape_name, int segments = 48);
+
 /// The world settings a trial with `spec` needs: soft bodies raise the internal sub-steps.
 WorldConfig WorldConfigFor(const ObjectSpec& spec, WorldConfig base);
 

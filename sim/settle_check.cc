@@ -1,6 +1,7 @@
 #include "sim/settle_check.h"
 
 #include <cmath>
+#include <stdexcept>
 #include <limits>
 #include <vector>
 
@@ -76,6 +77,38 @@ SettleReport CheckSettling(const ObjectSpec& object, double drop_height_m, doubl
     report.problem = "sank " + std::to_string(report.sink_m * 1000) + " mm into the table";
   }
   report.settled = report.problem.empty();
+  return report;
+}
+
+RollReport RollOnTable(const ObjectSpec& object, double speed_mps, double radius_m, double duration_s,
+                       double rest_speed_mps, const WorldConfig& world_config) {
+  if (object.soft) throw std::invalid_argument("RollOnTable: " + object.name + " is a soft body");
+  World world(WorldConfigFor(object, world_config));
+  PlacedObject placed = PlaceObject(&world, object, 0.3, 0.0, 0.0);
+  const BodyId id = placed.body_ids.front();
+  world.SetRigidBodyVelocity(id, Eigen::Vector3d(speed_mps, 0, 0),
+                             Eigen::Vector3d(0, speed_mps / radius_m, 0));
+  const Eigen::Vector3d start = placed.target.p_WO();
+  const int steps = static_cast<int>(std::ceil(duration_s / world.time_step_s()));
+  const int window = static_cast<int>(std::ceil(0.1 / world.time_step_s()));
+  std::vector<Eigen::Vector3d> history{start};
+  RollReport report;
+  for (int k = 0; k < steps; ++k) {
+    if (auto problem = world.Step()) {
+      report.problem = "unstable: " + *problem;
+      return report;
+    }
+    history.push_back(placed.target.p_WO());
+    const std::size_t back = history.size() > static_cast<std::size_t>(window) ? history.size() - 1 - window : 0;
+    const double speed = (history.back() - history[back]).norm() / 0.1;
+    if (speed >= rest_speed_mps || history.size() <= static_cast<std::size_t>(window)) {
+      report.rest_time_s = -1.0;
+    } else if (report.rest_time_s < 0) {
+      report.rest_time_s = world.time_s() - 0.1;  // the window's start: when it stopped
+    }
+  }
+  report.distance_m = (history.back() - start).head<2>().norm();
+  if (report.rest_time_s < 0) report.problem = "still moving after " + std::to_string(duration_s) + " s";
   return report;
 }
 

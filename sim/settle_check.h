@@ -24,6 +24,18 @@ SettleReport CheckSettling(const ObjectSpec& object, double drop_height_m = 0.02
                            double duration_s = 2.0, double rest_speed_mps = 0.005,
                            double max_sink_m = 0.002);
 
+struct RollReport {
+  double rest_time_s = -1.0;  ///< from release until the centre stayed below the rest speed (-1: never)
+  double distance_m = 0.0;    ///< horizontal travel of the centre from release to the end
+  std::string problem;        ///< empty when it came to rest
+};
+
+/// Places `object` resting on the table at (0.3, 0) and releases it rolling along +X of W at
+/// `speed_mps` without slipping (angular velocity speed / `radius_m` about +Y of W); 0 releases it
+/// at rest. Simulates `duration_s`; at rest as in CheckSettling.
+RollReport RollOnTable(const ObjectSpec& object, double speed_mps, double radius_m, double duration_s,
+                       double rest_speed_mps = 0.002, const WorldConfig& world_config = {});
+
 /// Lowest point of a placed object's geometry in W [m].
 double LowestPoint(const ObjectSpec& object, const Eigen::Isometry3d& X_WO);
 

@@ -1,10 +1,12 @@
 #include "sim/triangle_mesh.h"
 
+#include <Eigen/Geometry>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <stdexcept>
 
@@ -69,6 +71,24 @@ TriangleMesh LoadTriangleMesh(const std::string& path, const Eigen::Vector3f& sc
     for (std::uint32_t i : part.indices) merged.indices.push_back(base + i);
   }
   return merged;
+}
+
+void WriteStl(const std::string& path, const TriangleMesh& mesh) {
+  std::ofstream out(path);
+  out << "solid nasgrasp\n";
+  for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
+    const Eigen::Vector3f& a = mesh.vertices[mesh.indices[3 * t]];
+    const Eigen::Vector3f& b = mesh.vertices[mesh.indices[3 * t + 1]];
+    const Eigen::Vector3f& c = mesh.vertices[mesh.indices[3 * t + 2]];
+    const Eigen::Vector3f ab = b - a, ac = c - a;
+    const Eigen::Vector3f n = ab.cross(ac).normalized();
+    out << " facet normal " << n.x() << ' ' << n.y() << ' ' << n.z() << "\n  outer loop\n";
+    for (const auto* v : {&a, &b, &c}) out << "   vertex " << v->x() << ' ' << v->y() << ' ' << v->z() << "\n";
+    out << "  endloop\n endfacet\n";
+  }
+  out << "endsolid nasgrasp\n";
+  out.flush();
+  if (!out) throw std::runtime_error(path + ": cannot write the STL file");
 }
 
 }  // namespace nasgrasp

@@ -30,4 +30,8 @@ TriangleMesh LoadTriangleMesh(const std::string& path,
 std::vector<TriangleMesh> LoadTriangleMeshParts(const std::string& path,
                                                 const Eigen::Vector3f& scale = Eigen::Vector3f::Ones());
 
+/// Writes `mesh` as ASCII STL (one solid). @throws std::runtime_error naming the file when it
+/// cannot be written.
+void WriteStl(const std::string& path, const TriangleMesh& mesh);
+
 }  // namespace nasgrasp

@@ -43,10 +43,20 @@ World::World(const WorldConfig& config) : config_(config), impl_(std::make_uniqu
   if (config.solver_iterations < 1) {
     throw std::invalid_argument("WorldConfig.solver_iterations must be >= 1");
   }
+  if (config.convex_multipoint_iterations < 0 || config.convex_multipoint_iterations > 16) {
+    throw std::invalid_argument("WorldConfig.convex_multipoint_iterations must be in 0..16");
+  }
   if (config.substeps < 1 || config.substeps > 64) {
     throw std::invalid_argument("WorldConfig.substeps must be in 1..64");
   }
   impl_->collision_config = std::make_unique<btSoftBodyRigidBodyCollisionConfiguration>();
+  // A round shape against a flat pad gives one contact point per step; perturbing it (Bullet's
+  // multipoint iterations) fills the manifold so a cylinder holds what the friction law says
+  // (docs/physics.md, friction law).
+  if (config.convex_multipoint_iterations > 0) {
+    impl_->collision_config->setConvexConvexMultipointIterations(config.convex_multipoint_iterations, 3);
+    impl_->collision_config->setPlaneConvexMultipointIterations(config.convex_multipoint_iterations, 3);
+  }
   impl_->dispatcher = std::make_unique<btCollisionDispatcher>(impl_->collision_config.get());
   impl_->broadphase = std::make_unique<btDbvtBroadphase>();
   impl_->deformable_solver =
@@ -96,6 +106,22 @@ World::~World() {
   world_.reset();
 }
 
+namespace {
+
+// A mesh part collides as the convex hull of its points. Against the pads, the table and other
+// hulls (all with polyhedral features) Bullet clips the two polyhedra and puts the contact on
+// their faces, margin not included, so the hull rests and is gripped on the mesh's surface.
+std::unique_ptr<btConvexHullShape> MakeHull(const TriangleMesh& mesh) {
+  auto hull = std::make_unique<btConvexHullShape>();
+  for (const auto& v : mesh.vertices) hull->addPoint(btVector3(v.x(), v.y(), v.z()), false);
+  hull->recalcLocalAabb();
+  hull->optimizeConvexHull();
+  hull->initializePolyhedralFeatures();
+  return hull;
+}
+
+}  // namespace
+
 btCollisionShape* World::MakeShape(const std::vector<ShapeDesc>& shapes,
                                    const Eigen::Isometry3d& X_FrameCompound) {
   auto make_one = [&](const ShapeDesc& shape) -> btCollisionShape* {
@@ -103,6 +129,10 @@ btCollisionShape* World::MakeShape(const std::vector<ShapeDesc>& shapes,
     switch (shape.kind) {
       case ShapeDesc::Kind::kBox:
         out = std::make_unique<btBoxShape>(ToBt(0.5 * shape.box_size));
+        // A box against a convex hull then uses polyhedral clipping (a full contact manifold)
+        // instead of GJK with perturbed extra points, which puts phantom deep contacts on thin
+        // hull parts (docs/physics.md, multipoint iterations).
+        static_cast<btBoxShape*>(out.get())->initializePolyhedralFeatures();
         break;
       case ShapeDesc::Kind::kCylinder:
         out = std::make_unique<btCylinderShapeZ>(
@@ -111,18 +141,10 @@ btCollisionShape* World::MakeShape(const std::vector<ShapeDesc>& shapes,
       case ShapeDesc::Kind::kSphere:
         out = std::make_unique<btSphereShape>(static_cast<btScalar>(shape.radius));
         break;
-      case ShapeDesc::Kind::kMesh: {
+      case ShapeDesc::Kind::kMesh:
         if (!shape.mesh) throw std::logic_error("ShapeDesc kMesh without a loaded mesh");
-        auto hull = std::make_unique<btConvexHullShape>();
-        for (const auto& v : shape.mesh->vertices) {
-          hull->addPoint(btVector3(v.x(), v.y(), v.z()), false);
-        }
-        hull->recalcLocalAabb();
-        hull->optimizeConvexHull();
-        hull->initializePolyhedralFeatures();
-        out = std::move(hull);
+        out = MakeHull(*shape.mesh);
         break;
-      }
     }
     out->setMargin(static_cast<btScalar>(config_.collision_margin_m));
     btCollisionShape* raw = out.get();
@@ -201,6 +223,12 @@ Eigen::Isometry3d World::RigidBodyPose(BodyId id) const {
 
 Eigen::Vector3d World::RigidBodyLinearVelocity(BodyId id) const {
   return ToEigen(FindRigidBody(id)->getLinearVelocity());
+}
+
+void World::SetRigidBodyVelocity(BodyId id, const Eigen::Vector3d& v_W, const Eigen::Vector3d& w_W) {
+  btRigidBody* body = FindRigidBody(id);
+  body->setLinearVelocity(ToBt(v_W));
+  body->setAngularVelocity(ToBt(w_W));
 }
 
 void World::SetRigidBodyPose(BodyId id, const Eigen::Isometry3d& X_WO) {

@@ -28,6 +28,10 @@ struct WorldConfig {
   double solver_residual_threshold = 1e-3;  ///< the solver stops early below this residual
   double gravity_mps2 = 9.81;           ///< [m/s^2], along -Z of W
   double collision_margin_m = 0.001;    ///< margin of every convex shape [m]
+  /// Bullet's multipoint iterations for convex pairs without a polyhedral clipping path (round
+  /// shapes against the pads): 0 = one contact point per step. 3 measured: the cylinder's
+  /// friction-law threshold at 20 N goes from 85 % to 99 % of the analytic one (docs/physics.md).
+  int convex_multipoint_iterations = 3;
   Eigen::Vector3d table_size_m{1.4, 1.2, 0.05};  ///< table slab extents [m]; its top is z = 0
   Eigen::Vector2d table_center_xy_m{0.4, 0.0};   ///< table centre in W [m]
   double table_friction = 0.8;
@@ -170,6 +174,8 @@ class World {
   Eigen::Isometry3d RigidBodyPose(BodyId id) const;
   Eigen::Vector3d RigidBodyLinearVelocity(BodyId id) const;
   void SetRigidBodyPose(BodyId id, const Eigen::Isometry3d& X_WO);
+  /// Sets a rigid body's velocity: linear [m/s] of its centre of mass and angular [rad/s], in W.
+  void SetRigidBodyVelocity(BodyId id, const Eigen::Vector3d& v_W, const Eigen::Vector3d& w_W);
 
   /// Total normal contact force [N] between two bodies during the last step.
   double NormalForceBetween(BodyId a, BodyId b) const;

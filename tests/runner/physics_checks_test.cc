@@ -1,28 +1,53 @@
-// Known-answer physics: the friction law of a parallel grip (held iff m g < 2 mu F) for the box
-// and the sphere at 20 N per pad, found by bisection on the mass in the trials' own simulation;
-// and the physics-check table's layout. The cylinder's row and the contact heights of meshes do
-// not pass yet (issue #10); `nasgrasp physics-check` reports them.
+// Known-answer physics in the trials' own simulation: the friction law of a parallel grip (held
+// iff m g < 2 mu F) for the three primitives at 20 N per pad, found by bisection on the mass; the
+// contact height of every catalogue rigid object and mesh twin; rest and rolling; and the
+// physics-check table's layout. The other forces and the mesh twins' friction law run in the
+// slow-labelled physics_check_all test (`nasgrasp physics-check`).
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "runner/physics_checks.h"
 
+#include <cmath>
+
 namespace nasgrasp {
 namespace {
 
-TEST(PhysicsChecksTest, FrictionLawHoldsForTheBoxAndTheSphereAt20N) {
+TEST(PhysicsChecksTest, FrictionLawHoldsForTheThreePrimitivesAt20N) {
   PhysicsCheckConfig config;
-  config.shapes = {"box", "sphere"};
+  config.shapes = {"box", "cylinder", "sphere"};
   config.forces_n = {20.0};
   const auto rows = FrictionLawRows(config);
-  ASSERT_EQ(rows.size(), 2u);
+  ASSERT_EQ(rows.size(), 3u);
   for (const auto& row : rows) {
     SCOPED_TRACE(row.scenario);
     EXPECT_NEAR(row.analytic, 2 * 0.8 * 20.0 / 9.81, 1e-9);  // mu = pad 1.0 x object 0.8
     EXPECT_TRUE(row.pass) << row.simulated << " kg " << row.note;
     EXPECT_NEAR(row.simulated, row.analytic, 0.15 * row.analytic);
   }
+}
+
+TEST(PhysicsChecksTest, EveryRigidObjectRestsOnTheTable) {
+  const auto rows = ContactHeightRows();
+  EXPECT_GE(rows.size(), 20u);  // 3 primitives, their 3 mesh twins and the catalogue's rigid objects
+  for (const auto& row : rows) {
+    SCOPED_TRACE(row.scenario);
+    EXPECT_TRUE(row.pass) << row.simulated << " mm " << row.note;
+    EXPECT_LE(std::abs(row.simulated), 0.3);
+  }
+}
+
+TEST(PhysicsChecksTest, RoundObjectsComeToRestAndRollAsFarAsTheirRollingResistanceSays) {
+  PhysicsCheckConfig config;
+  const auto rows = RestAndRollingRows(config);
+  ASSERT_EQ(rows.size(), 6u);  // sphere, sphere mesh, cylinder on its side: at rest, rolling
+  for (const auto& row : rows) {
+    SCOPED_TRACE(row.scenario);
+    EXPECT_TRUE(row.pass) << row.simulated << " " << row.note;
+  }
+  // The rolling distance is the law's, not merely finite: 0.2 m/s, b = 0.4 mm, r = 3 cm, sphere.
+  EXPECT_NEAR(rows[1].analytic, 0.04 * 1.4 * 0.03 / (2 * 0.0004 * 9.81), 1e-6);
 }
 
 TEST(PhysicsChecksTest, TableShowsEveryColumnAndFlagsFailures) {

@@ -7,3 +7,4 @@ nasgrasp_add_test(grasp_executor_test SOURCES grasp_executor_test.cc LIBS nasgra
 nasgrasp_add_test(renderer_test SOURCES renderer_test.cc LIBS nasgrasp_sim)
 nasgrasp_add_test(egl_context_test SOURCES egl_context_test.cc LIBS nasgrasp_sim)
 nasgrasp_add_test(world_soft_test SOURCES world_soft_test.cc LIBS nasgrasp_sim)
+nasgrasp_add_test(round_fit_test SOURCES round_fit_test.cc LIBS nasgrasp_sim)
