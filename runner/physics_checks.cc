@@ -201,14 +201,14 @@ std::vector<PhysicsCheckRow> RunPhysicsChecks(const PhysicsCheckConfig& config) 
 std::string FormatPhysicsTable(const std::vector<PhysicsCheckRow>& rows) {
   std::ostringstream out;
   char line[320];
-  std::snprintf(line, sizeof(line), "%-46s %-34s %10s %10s %12s  %s\n", "scenario", "quantity", "analytic",
+  std::snprintf(line, sizeof(line), "%-54s %-34s %10s %10s %12s  %s\n", "scenario", "quantity", "analytic",
                 "simulated", "error", "pass");
   out << line;
   for (const auto& r : rows) {
     char error[32];
     if (r.relative) std::snprintf(error, sizeof(error), "%.1f%% (%.0f%%)", 100 * r.error, 100 * r.tolerance);
     else std::snprintf(error, sizeof(error), "%.3f (%.1f)", r.error, r.tolerance);
-    std::snprintf(line, sizeof(line), "%-46s %-34s %10.4f %10.4f %12s  %s%s%s\n", r.scenario.c_str(),
+    std::snprintf(line, sizeof(line), "%-54s %-34s %10.4f %10.4f %12s  %s%s%s\n", r.scenario.c_str(),
                   r.quantity.c_str(), r.analytic, r.simulated, error, r.pass ? "yes" : "NO",
                   r.note.empty() ? "" : "  ", r.note.c_str());
     out << line;
