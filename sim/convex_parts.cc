@@ -69,6 +69,77 @@ void AddSweptTube(std::vector<TriangleMesh>* parts, const std::function<Eigen::V
 
 using ShapeTable = std::map<std::string, std::function<std::vector<TriangleMesh>()>>;
 
+std::vector<TriangleMesh> BottleParts() {
+  // Body, shoulder and neck as three parts: body and neck are exact cylinders, which
+  // sim/round_fit.h turns into Bullet cylinders (a neck grasp on a 24-sided hull slipped;
+  // docs/physics.md), the shoulder a frustum hull.
+  return std::vector<TriangleMesh>{
+      ConvexHullMesh(Join({RingPoints(0.032f, 0, 32), RingPoints(0.032f, 0.14f, 32)})),
+      ConvexHullMesh(Join({RingPoints(0.032f, 0.14f, 32), RingPoints(0.016f, 0.18f, 32)})),
+      ConvexHullMesh(Join({RingPoints(0.016f, 0.18f, 32), RingPoints(0.016f, 0.235f, 32)}))};
+}
+
+std::vector<TriangleMesh> MugParts() {
+  std::vector<TriangleMesh> parts;
+  AddVessel(&parts, 0.037f, 0.037f, 0.095f, 0.005f, 0.008f, 12);
+  // The handle: three bars on the +X side.
+  parts.push_back(ConvexHullMesh(BoxPoints({0.035f, -0.006f, 0.075f}, {0.065f, 0.006f, 0.085f})));
+  parts.push_back(ConvexHullMesh(BoxPoints({0.055f, -0.006f, 0.02f}, {0.065f, 0.006f, 0.085f})));
+  parts.push_back(ConvexHullMesh(BoxPoints({0.035f, -0.006f, 0.02f}, {0.065f, 0.006f, 0.03f})));
+  return parts;
+}
+
+std::vector<TriangleMesh> BananaParts() {
+  std::vector<TriangleMesh> parts;
+  AddSweptTube(
+      &parts,
+      [](float s) {
+        const float a = (s - 0.5f) * 1.6f;  // 92 degrees of arc, radius 0.11 m
+        return Eigen::Vector3f(0.11f * std::sin(a), 0.11f * (1 - std::cos(a)) - 0.03f, 0.018f);
+      },
+      [](float s) { return 0.018f * (0.45f + 0.55f * std::sin(kPi * s)); }, 1.0f, 8, 12);
+  return parts;
+}
+
+std::vector<TriangleMesh> HammerParts() {
+  // The handle lies along X; the head stands at its end.
+  std::vector<TriangleMesh> parts;
+  Points handle;
+  for (float x : {-0.09f, 0.06f}) {
+    for (int k = 0; k < 16; ++k) {
+      const float a = 2 * kPi * k / 16;
+      handle.emplace_back(x, 0.014f * std::cos(a), 0.014f + 0.014f * std::sin(a));
+    }
+  }
+  parts.push_back(ConvexHullMesh(handle));
+  parts.push_back(ConvexHullMesh(BoxPoints({0.06f, -0.055f, 0.0f}, {0.09f, 0.045f, 0.03f})));
+  return parts;
+}
+
+std::vector<TriangleMesh> BallParts() {
+  Points p;
+  for (int i = 0; i <= 12; ++i) {
+    for (int j = 0; j < 24; ++j) {
+      const float t = kPi * i / 12, f = 2 * kPi * j / 24;
+      p.emplace_back(0.0325f * std::sin(t) * std::cos(f), 0.0325f * std::sin(t) * std::sin(f),
+                     0.0325f + 0.0325f * std::cos(t));
+    }
+  }
+  return std::vector<TriangleMesh>{ConvexHullMesh(p)};
+}
+
+std::vector<TriangleMesh> ToyBlockParts() {
+  std::vector<TriangleMesh> parts;
+  parts.push_back(ConvexHullMesh(BoxPoints({-0.024f, -0.024f, 0}, {0.024f, 0.024f, 0.048f})));
+  // LEGO-like studs on top.
+  for (float x : {-0.012f, 0.012f}) {
+    for (float y : {-0.012f, 0.012f}) {
+      parts.push_back(ConvexHullMesh(Join({RingPoints(0.006f, 0.048f, 12, x, y), RingPoints(0.006f, 0.054f, 12, x, y)})));
+    }
+  }
+  return parts;
+}
+
 // The ten rigid targets.
 ShapeTable TargetShapes() {
   return {
@@ -78,74 +149,15 @@ ShapeTable TargetShapes() {
       {"can", [] {
          return std::vector<TriangleMesh>{ConvexHullMesh(Join({RingPoints(0.033f, 0, 32), RingPoints(0.033f, 0.12f, 32)}))};
        }},
-      {"bottle", [] {
-         // Body, shoulder and neck as three parts: body and neck are exact cylinders, which
-         // sim/round_fit.h turns into Bullet cylinders (a neck grasp on a 24-sided hull slipped;
-         // docs/physics.md), the shoulder a frustum hull.
-         return std::vector<TriangleMesh>{
-             ConvexHullMesh(Join({RingPoints(0.032f, 0, 32), RingPoints(0.032f, 0.14f, 32)})),
-             ConvexHullMesh(Join({RingPoints(0.032f, 0.14f, 32), RingPoints(0.016f, 0.18f, 32)})),
-             ConvexHullMesh(Join({RingPoints(0.016f, 0.18f, 32), RingPoints(0.016f, 0.235f, 32)}))};
-       }},
-      {"mug", [] {
-         std::vector<TriangleMesh> parts;
-         AddVessel(&parts, 0.037f, 0.037f, 0.095f, 0.005f, 0.008f, 12);
-         // The handle: three bars on the +X side.
-         parts.push_back(ConvexHullMesh(BoxPoints({0.035f, -0.006f, 0.075f}, {0.065f, 0.006f, 0.085f})));
-         parts.push_back(ConvexHullMesh(BoxPoints({0.055f, -0.006f, 0.02f}, {0.065f, 0.006f, 0.085f})));
-         parts.push_back(ConvexHullMesh(BoxPoints({0.035f, -0.006f, 0.02f}, {0.065f, 0.006f, 0.03f})));
-         return parts;
-       }},
-      {"banana", [] {
-         std::vector<TriangleMesh> parts;
-         AddSweptTube(
-             &parts,
-             [](float s) {
-               const float a = (s - 0.5f) * 1.6f;  // 92 degrees of arc, radius 0.11 m
-               return Eigen::Vector3f(0.11f * std::sin(a), 0.11f * (1 - std::cos(a)) - 0.03f, 0.018f);
-             },
-             [](float s) { return 0.018f * (0.45f + 0.55f * std::sin(kPi * s)); }, 1.0f, 8, 12);
-         return parts;
-       }},
-      {"hammer", [] {
-         // The handle lies along X; the head stands at its end.
-         std::vector<TriangleMesh> parts;
-         Points handle;
-         for (float x : {-0.09f, 0.06f}) {
-           for (int k = 0; k < 16; ++k) {
-             const float a = 2 * kPi * k / 16;
-             handle.emplace_back(x, 0.014f * std::cos(a), 0.014f + 0.014f * std::sin(a));
-           }
-         }
-         parts.push_back(ConvexHullMesh(handle));
-         parts.push_back(ConvexHullMesh(BoxPoints({0.06f, -0.055f, 0.0f}, {0.09f, 0.045f, 0.03f})));
-         return parts;
-       }},
-      {"ball", [] {
-         Points p;
-         for (int i = 0; i <= 12; ++i) {
-           for (int j = 0; j < 24; ++j) {
-             const float t = kPi * i / 12, f = 2 * kPi * j / 24;
-             p.emplace_back(0.0325f * std::sin(t) * std::cos(f), 0.0325f * std::sin(t) * std::sin(f),
-                            0.0325f + 0.0325f * std::cos(t));
-           }
-         }
-         return std::vector<TriangleMesh>{ConvexHullMesh(p)};
-       }},
+      {"bottle", BottleParts},
+      {"mug", MugParts},
+      {"banana", BananaParts},
+      {"hammer", HammerParts},
+      {"ball", BallParts},
       {"remote", [] {
          return std::vector<TriangleMesh>{ConvexHullMesh(BoxPoints({-0.09f, -0.025f, 0}, {0.09f, 0.025f, 0.022f}))};
        }},
-      {"toy_block", [] {
-         std::vector<TriangleMesh> parts;
-         parts.push_back(ConvexHullMesh(BoxPoints({-0.024f, -0.024f, 0}, {0.024f, 0.024f, 0.048f})));
-         // LEGO-like studs on top.
-         for (float x : {-0.012f, 0.012f}) {
-           for (float y : {-0.012f, 0.012f}) {
-             parts.push_back(ConvexHullMesh(Join({RingPoints(0.006f, 0.048f, 12, x, y), RingPoints(0.006f, 0.054f, 12, x, y)})));
-           }
-         }
-         return parts;
-       }},
+      {"toy_block", ToyBlockParts},
       {"cup", [] {
          std::vector<TriangleMesh> parts;
          AddVessel(&parts, 0.028f, 0.038f, 0.09f, 0.003f, 0.005f, 12);
