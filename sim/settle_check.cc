@@ -6,6 +6,18 @@
 #include <vector>
 
 namespace nasgrasp {
+namespace {
+
+constexpr double kSpeedWindow_s = 0.1;
+
+// The centre's speed as its displacement over the last kSpeedWindow_s (`window` steps), which the
+// solver's contact corrections do not inflate; over the whole history while it is shorter.
+double WindowSpeed(const std::vector<Eigen::Vector3d>& history, int window) {
+  const std::size_t back = history.size() > static_cast<std::size_t>(window) ? history.size() - 1 - window : 0;
+  return (history.back() - history[back]).norm() / kSpeedWindow_s;
+}
+
+}  // namespace
 
 double LowestPoint(const ObjectSpec& object, const Eigen::Isometry3d& X_WO) {
   double lowest = std::numeric_limits<double>::infinity();
@@ -49,7 +61,7 @@ SettleReport CheckSettling(const ObjectSpec& object, double drop_height_m, doubl
   };
   SettleReport report;
   const int steps = static_cast<int>(std::ceil(duration_s / world.time_step_s()));
-  const int window = static_cast<int>(std::ceil(0.1 / world.time_step_s()));
+  const int window = static_cast<int>(std::ceil(kSpeedWindow_s / world.time_step_s()));
   std::vector<Eigen::Vector3d> history;
   for (int k = 0; k < steps; ++k) {
     if (auto problem = world.Step()) {
@@ -57,10 +69,7 @@ SettleReport CheckSettling(const ObjectSpec& object, double drop_height_m, doubl
       return report;
     }
     history.push_back(placed.target.p_WO());
-    const std::size_t back = history.size() > static_cast<std::size_t>(window)
-                                 ? history.size() - 1 - window
-                                 : 0;
-    const double speed = (history.back() - history[back]).norm() / (0.1);
+    const double speed = WindowSpeed(history, window);
     if (speed < rest_speed_mps) {
       if (report.settle_time_s < 0) report.settle_time_s = world.time_s();
     } else {
@@ -90,7 +99,7 @@ RollReport RollOnTable(const ObjectSpec& object, double speed_mps, double radius
                              Eigen::Vector3d(0, speed_mps / radius_m, 0));
   const Eigen::Vector3d start = placed.target.p_WO();
   const int steps = static_cast<int>(std::ceil(duration_s / world.time_step_s()));
-  const int window = static_cast<int>(std::ceil(0.1 / world.time_step_s()));
+  const int window = static_cast<int>(std::ceil(kSpeedWindow_s / world.time_step_s()));
   std::vector<Eigen::Vector3d> history{start};
   RollReport report;
   for (int k = 0; k < steps; ++k) {
@@ -99,12 +108,11 @@ RollReport RollOnTable(const ObjectSpec& object, double speed_mps, double radius
       return report;
     }
     history.push_back(placed.target.p_WO());
-    const std::size_t back = history.size() > static_cast<std::size_t>(window) ? history.size() - 1 - window : 0;
-    const double speed = (history.back() - history[back]).norm() / 0.1;
+    const double speed = WindowSpeed(history, window);
     if (speed >= rest_speed_mps || history.size() <= static_cast<std::size_t>(window)) {
       report.rest_time_s = -1.0;
     } else if (report.rest_time_s < 0) {
-      report.rest_time_s = world.time_s() - 0.1;  // the window's start: when it stopped
+      report.rest_time_s = world.time_s() - kSpeedWindow_s;  // the window's start: when it stopped
     }
   }
   report.distance_m = (history.back() - start).head<2>().norm();

@@ -66,9 +66,9 @@ TEST(CatalogueTest, EveryObjectSettlesWithoutSinkingOrExploding) {
 }
 
 TEST(CatalogueTest, HandPickedGraspOfEachRigidTarget) {
-  // Each target at three yaws. Grasps on finely faceted round hulls (the bottle's neck, the ball)
-  // slip in this Bullet setup, unlike the same grasps on analytic shapes: a known problem
-  // (docs/objects.md), counted here, not required.
+  // Each target at three yaws. The bottle's neck and the ball slipped as faceted hulls; since
+  // #10 they collide as exact cylinders and spheres (docs/objects.md) and hold 8/10 and 10/10 on
+  // the target poses, but they stay counted here, not required.
   const std::set<std::string> known_problems{"bottle", "ball"};
   int known_problem_successes = 0;
   for (const auto& e : Catalogue::Default().entries()) {
