@@ -20,6 +20,7 @@
 #include "model/model_file.h"
 #include "model/preprocess.h"
 #include "runner/detector.h"
+#include "runner/grasp_depth_figure.h"
 #include "runner/pixel_grasp_command.h"
 #include "sim/camera.h"
 #include "sim/render_output.h"
@@ -130,6 +131,31 @@ cv::Mat OverlayBase(const cv::Mat& rgb, const cv::Mat& depth) {
   return overlay;
 }
 
+// One grasp in grasps.json: its pixels and, with a camera, its command in W as `nasgrasp run`
+// plans it (default trial settings), with "rejected" naming why when the finger check rejects it
+// (run then tries the next-ranked grasp) or no depth lies under it. With a
+// `figure_path`, the grasp-depth figure of its plan is written there.
+nlohmann::json GraspJson(const PixelGrasp& g, const CameraConfig* camera, const RgbdFrame& frame,
+                         const GripperConfig& gripper, const std::string& figure_path) {
+  nlohmann::json j{{"u", g.u}, {"v", g.v}, {"angle_rad", g.angle_rad}, {"opening_px", g.opening_px},
+                   {"jaw_px", g.jaw_px}, {"quality", g.quality}};
+  if (camera == nullptr) return j;
+  const GripperPlanning planning{gripper, {}};
+  const PixelGraspPlan plan = PlanPixelGrasp(*camera, frame, g, PixelGraspConfig{}, planning);
+  if (!figure_path.empty() && plan.planned) {
+    const cv::Mat figure = DrawGraspDepthFigure(*camera, frame, plan, planning);
+    WriteAtomically(figure_path, [&](const std::string& tmp) { return cv::imwrite(tmp, figure); });
+  }
+  if (!plan.planned) {
+    j["rejected"] = plan.problem;  // no depth under it
+    return j;
+  }
+  const GraspCommand& w = plan.candidate;
+  j["world"] = {{"x", w.p_WT.x()}, {"y", w.p_WT.y()}, {"z", w.p_WT.z()}, {"yaw", w.yaw}, {"width_m", w.width_m}};
+  if (!plan.command) j["rejected"] = plan.problem;  // the finger check: run tries the next grasp
+  return j;
+}
+
 void Run(const DetectFlags& flags) {
   const bool antipodal = flags.model == "antipodal";
   std::shared_ptr<GraspNetworkImpl> network;
@@ -185,13 +211,9 @@ void Run(const DetectFlags& flags) {
   if (!antipodal) cv::rectangle(overlay, cv::Rect(crop.u0, crop.v0, crop.size, crop.size), cv::Scalar(200, 200, 200), 1);
   for (std::size_t i = 0; i < grasps.size(); ++i) {
     const PixelGrasp& g = grasps[i];
-    nlohmann::json j{{"u", g.u}, {"v", g.v}, {"angle_rad", g.angle_rad}, {"opening_px", g.opening_px},
-                     {"jaw_px", g.jaw_px}, {"quality", g.quality}};
-    if (camera && !depth.empty()) {
-      // The command `nasgrasp run` would execute for this grasp (default trial settings).
-      const auto w = CommandFromPixelGrasp(*camera, frame, g, PixelGraspConfig{}, gripper.stroke_m);
-      if (w) j["world"] = {{"x", w->p_WT.x()}, {"y", w->p_WT.y()}, {"z", w->p_WT.z()}, {"yaw", w->yaw}, {"width_m", w->width_m}};
-    }
+    const bool planned = camera && !depth.empty();
+    const nlohmann::json j = GraspJson(g, planned ? &*camera : nullptr, frame, gripper,
+                                       i == 0 ? flags.out + "/grasp_depth.png" : "");
     out["grasps"].push_back(j);
     DrawGraspRectangle(&overlay, GraspRectangle::FromPixelGrasp(g),
                        i == 0 ? cv::Scalar(0, 0, 255) : cv::Scalar(0, 200, 255));
@@ -202,7 +224,7 @@ void Run(const DetectFlags& flags) {
   if (flags.json) {
     std::cout << out.dump(2) << "\n";
   } else {
-    std::cout << grasps.size() << " grasps; wrote grasps.json, overlay.png"
+    std::cout << grasps.size() << " grasps; wrote grasps.json, overlay.png" << (camera ? ", grasp_depth.png" : "")
               << (antipodal ? "" : ", network_view.png") << (out.contains("cam_layer") ? ", cam.png" : "") << " to " << flags.out << "\n";
   }
 }

@@ -107,7 +107,11 @@ struct TrialFields {
     a->Visit("shake_frequency_hz", &s.shake_frequency_hz, Positive{});
     a->Visit("approach_height_m", &s.approach_height_m, Positive{});
     a->Visit("settle_time_s", &trial->settle_time_s, AtLeast{0.0});
+    a->Visit("grasp_depth", &pixel_grasp->grasp_depth, OneOfText{{"footprints", "centre"}});
     a->Visit("descend_m", &pixel_grasp->descend_m, InRange{0.0, 0.1});
+    a->Visit("finger_clearance_m", &pixel_grasp->finger_clearance_m, InRange{0.0, 0.05});
+    a->Visit("finger_check", &pixel_grasp->finger_check);
+    a->Visit("finger_check_top_k", &pixel_grasp->finger_check_top_k, InRange{1.0, 50.0});
   }
 };
 

@@ -6,6 +6,7 @@ add_library(nasgrasp_runner
   experiment_run.cc
   physics_checks.cc
   pixel_grasp_command.cc
+  grasp_depth_figure.cc
   report.cc
   trial_record.cc
   trial_runner.cc

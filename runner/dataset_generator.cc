@@ -198,8 +198,9 @@ std::string LabelCandidates(const DatasetGeneratorConfig& config, const SceneDra
   const double median = MedianValidDepth(FloatImage{w, h, frame.depth});
   std::string attempts = "u,v,angle_rad,opening_px,jaw_px,outcome,reason,lift_m,detail\n";
   for (PixelGrasp g : candidates) {
-    const auto command =
-        CommandFromPixelGrasp(d.camera, frame, g, config.pixel_grasp, config.trial.robot.gripper.stroke_m);
+    const PixelGraspPlan plan = PlanPixelGrasp(d.camera, frame, g, config.pixel_grasp,
+                                               GripperPlanning{config.trial.robot.gripper, config.trial.sequence});
+    const auto& command = plan.command;
     const double z = frame.depth_at(std::clamp(static_cast<int>(std::lround(g.u)), 0, w - 1),
                                     std::clamp(static_cast<int>(std::lround(g.v)), 0, h - 1));
     g.jaw_px = 0.022 * d.camera.intrinsics.fx / (z > 0 ? z : median);
@@ -214,7 +215,7 @@ std::string LabelCandidates(const DatasetGeneratorConfig& config, const SceneDra
       lift = result.grasp.lift_height_m;
       if (result.grasp.success) positives->push_back(GraspRectangle::FromPixelGrasp(g));
     } else {
-      detail = "no depth at the grasp centre";
+      detail = plan.problem;  // no depth at the centre, or the finger check
     }
     ++summary->attempts;
     summary->successes += outcome == "success";

@@ -2,8 +2,95 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <stdexcept>
 
 namespace nasgrasp {
+namespace {
+
+constexpr double kMinOverlap_m = 0.01;      // fingertips at least this far below the top (or half its height)
+
+// The nearest valid depth in the window around the grasp centre, 0 when there is none.
+double CentreSurfaceDepth(const RgbdFrame& frame, const PixelGrasp& grasp, int window_px) {
+  const int u0 = static_cast<int>(std::lround(grasp.u)), v0 = static_cast<int>(std::lround(grasp.v));
+  double surface = 0.0;
+  for (int v = v0 - window_px; v <= v0 + window_px; ++v) {
+    for (int u = u0 - window_px; u <= u0 + window_px; ++u) {
+      if (u < 0 || v < 0 || u >= frame.width || v >= frame.height) continue;
+      const double d = frame.depth_at(u, v);
+      if (d > 0 && std::isfinite(d) && (surface == 0.0 || d < surface)) surface = d;
+    }
+  }
+  return surface;
+}
+
+std::string Mm(double metres) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.0f mm", 1000 * metres);
+  return text;
+}
+
+// Why the fingers or the palm cannot go where the command puts them ("" when they can): the
+// fingertips must stay `finger_clearance_m` above what is under each finger, the palm as far
+// above what is under it, and the fingertips must reach below the top of what lies between the
+// fingers (by 1 cm, or half of its height when it is lower than 2 cm).
+std::string FingerProblem(const PixelGraspPlan& plan, double tcp_z, const PixelGraspConfig& config,
+                          const GripperConfig& g) {
+  const double tips = tcp_z - g.tip_below_tcp_m;
+  const double top = plan.between_z_m;
+  const double reach = std::isfinite(top) ? top - std::min(kMinOverlap_m, 0.5 * std::max(0.0, top)) : INFINITY;
+  const double deepest = std::min(tips, reach) + 1e-9;  // where the fingertips must be able to go
+  const double finger = std::max(plan.finger_z_m[0], plan.finger_z_m[1]);
+  if (finger + config.finger_clearance_m > deepest) {
+    return "a finger would come down on a surface " + Mm(finger) + " high (the object between the fingers is " +
+           Mm(top) + " high)";
+  }
+  if (plan.palm_z_m + config.finger_clearance_m - g.palm_above_tcp_m - g.tip_below_tcp_m > deepest) {
+    return "the palm would come down on a surface " + Mm(plan.palm_z_m) + " high";
+  }
+  if (tips > reach + 1e-9) {
+    return "the fingertips (at " + Mm(tips) + ") would not reach below the top of what lies between them (" +
+           Mm(top) + ")";
+  }
+  return "";
+}
+
+}  // namespace
+
+double HighestSurface(const CameraConfig& camera, const RgbdFrame& frame, const Eigen::Vector2d& c,
+                      const Eigen::Vector2d& along, double half_along, double half_across) {
+  constexpr double kColumnTop_m = 0.35;  // pixels whose rays cross the column below this are read
+  const Eigen::Vector2d across(-along.y(), along.x());
+  const Eigen::Isometry3d X_CW = camera.X_WC.inverse();
+  Eigen::Vector2d lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
+  for (const double z : {0.0, kColumnTop_m}) {
+    for (const double sa : {-1.0, 1.0}) {
+      for (const double sc : {-1.0, 1.0}) {
+        const Eigen::Vector2d p = c + sa * half_along * along + sc * half_across * across;
+        const Eigen::Vector3d p_C = X_CW * Eigen::Vector3d(p.x(), p.y(), z);
+        if (p_C.z() <= 0) continue;
+        const Eigen::Vector2d px = Project(camera.intrinsics, p_C);
+        lo = lo.cwiseMin(px);
+        hi = hi.cwiseMax(px);
+      }
+    }
+  }
+  double highest = -INFINITY;
+  const int u0 = std::max(0, static_cast<int>(std::floor(lo.x()))), u1 = std::min(frame.width - 1, static_cast<int>(std::ceil(hi.x())));
+  const int v0 = std::max(0, static_cast<int>(std::floor(lo.y()))), v1 = std::min(frame.height - 1, static_cast<int>(std::ceil(hi.y())));
+  for (int v = v0; v <= v1; ++v) {
+    for (int u = u0; u <= u1; ++u) {
+      const double d = frame.depth_at(u, v);
+      if (!(d > 0) || !std::isfinite(d)) continue;
+      const Eigen::Vector3d p = BackProjectToWorld(camera, u, v, d);
+      const Eigen::Vector2d r = p.head<2>() - c;
+      if (std::abs(r.dot(along)) <= half_along && std::abs(r.dot(across)) <= half_across) {
+        highest = std::max(highest, p.z());
+      }
+    }
+  }
+  return highest;
+}
 
 GraspCommand ImageGraspToCommand(const CameraConfig& camera, const PixelGrasp& grasp, double surface_depth_m,
                                  const PixelGraspConfig& config, double stroke_m) {
@@ -21,20 +108,55 @@ GraspCommand ImageGraspToCommand(const CameraConfig& camera, const PixelGrasp& g
   return command;
 }
 
-std::optional<GraspCommand> CommandFromPixelGrasp(const CameraConfig& camera, const RgbdFrame& frame,
-                                                  const PixelGrasp& grasp, const PixelGraspConfig& config,
-                                                  double stroke_m) {
-  const int u0 = static_cast<int>(std::lround(grasp.u)), v0 = static_cast<int>(std::lround(grasp.v));
-  double surface = 0.0;
-  for (int v = v0 - config.window_px; v <= v0 + config.window_px; ++v) {
-    for (int u = u0 - config.window_px; u <= u0 + config.window_px; ++u) {
-      if (u < 0 || v < 0 || u >= frame.width || v >= frame.height) continue;
-      const double d = frame.depth_at(u, v);
-      if (d > 0 && std::isfinite(d) && (surface == 0.0 || d < surface)) surface = d;
-    }
+PixelGraspPlan PlanPixelGrasp(const CameraConfig& camera, const RgbdFrame& frame, const PixelGrasp& grasp,
+                              const PixelGraspConfig& config, const GripperPlanning& planning) {
+  PixelGraspPlan plan;
+  const double surface = CentreSurfaceDepth(frame, grasp, config.window_px);
+  if (surface <= 0.0) {
+    plan.problem = "no depth under the detected grasp";
+    return plan;
   }
-  if (surface <= 0.0) return std::nullopt;
-  return ImageGraspToCommand(camera, grasp, surface, config, stroke_m);
+  const GripperConfig& g = planning.gripper;
+  GraspCommand command = ImageGraspToCommand(camera, grasp, surface, config, g.stroke_m);
+  plan.centre_z_m = BackProjectToWorld(camera, grasp.u, grasp.v, surface).z();
+  const Eigen::Vector2d c = command.p_WT.head<2>();
+  const Eigen::Vector2d along(std::cos(command.yaw), std::sin(command.yaw));
+  const double opening = DescentOpening(planning.sequence, g.stroke_m, command.width_m);
+  const double offset = 0.5 * (opening + g.pad_thickness_m);
+  plan.between_z_m = HighestSurface(camera, frame, c, along, 0.5 * opening, 0.5 * g.pad_width_m);
+  for (int side = 0; side < 2; ++side) {
+    plan.finger_z_m[side] = HighestSurface(camera, frame, c + (side == 0 ? -offset : offset) * along, along,
+                                           0.5 * g.pad_thickness_m, 0.5 * g.pad_width_m);
+  }
+  plan.palm_z_m = HighestSurface(camera, frame, c, along, 0.5 * g.palm_size_m.y(), 0.5 * g.palm_size_m.x());
+  if (config.grasp_depth == "footprints") {
+    const double finger = std::max(plan.finger_z_m[0], plan.finger_z_m[1]);
+    command.p_WT.z() = std::max({config.min_tcp_z_m, finger + config.finger_clearance_m + g.tip_below_tcp_m,
+                                 plan.palm_z_m + config.finger_clearance_m - g.palm_above_tcp_m});
+  } else if (config.grasp_depth != "centre") {
+    throw std::invalid_argument("grasp_depth must be footprints or centre, got '" + config.grasp_depth + "'");
+  }
+  plan.candidate = command;
+  plan.planned = true;
+  if (config.finger_check) plan.problem = FingerProblem(plan, command.p_WT.z(), config, g);
+  if (plan.problem.empty()) plan.command = command;
+  return plan;
+}
+
+PixelGraspPlan ChooseRankedGrasp(const CameraConfig& camera, const RgbdFrame& frame,
+                                 const std::vector<PixelGrasp>& grasps, const PixelGraspConfig& config,
+                                 const GripperPlanning& gripper) {
+  if (grasps.empty()) throw std::invalid_argument("ChooseRankedGrasp: no grasps");
+  const int tries = config.finger_check ? std::clamp(config.finger_check_top_k, 1, static_cast<int>(grasps.size())) : 1;
+  PixelGraspPlan best;
+  for (int i = 0; i < tries; ++i) {
+    PixelGraspPlan plan = PlanPixelGrasp(camera, frame, grasps[i], config, gripper);
+    plan.rank = i;
+    if (plan.command) return plan;
+    if (i == 0) best = plan;
+  }
+  if (tries > 1) best.problem += " (and in the next " + std::to_string(tries - 1) + " ranked grasps)";
+  return best;
 }
 
 }  // namespace nasgrasp

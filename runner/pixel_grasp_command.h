@@ -1,30 +1,67 @@
 #pragma once
 // From a grasp found in a camera image to the top-down grasp command the robot executes, the one
-// place where that happens (trials, the dataset generator and `nasgrasp detect`): the surface
-// under the grasp centre is read from the depth image (the nearest valid return in a small window,
-// i.e. the object's top), the TCP goes a fixed depth below it, the closing line is projected onto
-// the table plane and the opening is clamped to the gripper's stroke.
+// place where that happens (trials, the dataset generator and `nasgrasp detect`). The surface at
+// the grasp centre is the nearest valid return in a small window (the object's top). The grasp
+// depth then comes from the finger footprints (docs/experiments.md, "Grasp depth"): the depth
+// image is read under each finger (pad thickness x width, at the opening the fingers have while
+// they descend) and under the palm, and the TCP goes as deep as those surfaces allow with a
+// clearance, never below the table limit. The finger check rejects a grasp whose fingers or palm
+// would come down on the object, and the next-ranked grasp is tried.
 
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "model/grasp_postprocess.h"
 #include "sim/camera.h"
 #include "sim/grasp_executor.h"
 #include "sim/renderer.h"
+#include "sim/robot.h"
 
 namespace nasgrasp {
+
+/// What the planner knows about the gripper: its fingers and palm and how it descends.
+struct GripperPlanning {
+  GripperConfig gripper;
+  GraspSequenceConfig sequence;
+};
+
+/// A pixel grasp as a command, or why there is none, with the surfaces it was planned from.
+struct PixelGraspPlan {
+  std::optional<GraspCommand> command;  ///< empty: `problem` says why
+  bool planned = false;           ///< a surface was seen at the centre and `candidate` is set
+  GraspCommand candidate;         ///< the command as planned, before the finger check
+  std::string problem;
+  double centre_z_m = 0.0;        ///< top of the surface at the grasp centre, in W [m]
+  double between_z_m = -INFINITY; ///< highest surface between the fingers (what they close on)
+  double finger_z_m[2] = {-INFINITY, -INFINITY};  ///< highest surface under each finger (-inf: none seen)
+  double palm_z_m = -INFINITY;    ///< highest surface under the palm
+  int rank = 0;                   ///< which of the detector's ranked grasps it is (0 = best)
+};
+
+/// The highest surface [m in W] in the vertical column over a horizontal rectangle (centre c,
+/// half-extents along the unit direction `along` and across it), from the frame's depth: every
+/// pixel whose back-projected point falls inside it counts. -inf when none has a valid return.
+double HighestSurface(const CameraConfig& camera, const RgbdFrame& frame, const Eigen::Vector2d& c,
+                      const Eigen::Vector2d& along, double half_along, double half_across);
 
 /// The grasp on a surface seen at `surface_depth_m` [m] as a command in W: the TCP
 /// config.descend_m below the back-projected surface point but not below config.min_tcp_z_m, the
 /// image closing line (angle from +u towards -v, see model/grasp_postprocess.h) projected onto
-/// the table, the opening in metres clamped to [0, stroke_m].
+/// the table, the opening in metres clamped to [0, stroke_m]. The "centre" depth rule.
 GraspCommand ImageGraspToCommand(const CameraConfig& camera, const PixelGrasp& grasp, double surface_depth_m,
                                  const PixelGraspConfig& config, double stroke_m);
 
-/// ImageGraspToCommand at the surface read from the frame's depth.
-/// @returns nothing when no valid depth lies in the window.
-std::optional<GraspCommand> CommandFromPixelGrasp(const CameraConfig& camera, const RgbdFrame& frame,
-                                                  const PixelGrasp& grasp, const PixelGraspConfig& config,
-                                                  double stroke_m);
+/// The grasp planned on the frame's depth with config.grasp_depth's rule and, when
+/// config.finger_check, rejected when a finger or the palm would come down on the object or the
+/// fingertips would not reach below the top of what lies between the fingers.
+PixelGraspPlan PlanPixelGrasp(const CameraConfig& camera, const RgbdFrame& frame, const PixelGrasp& grasp,
+                              const PixelGraspConfig& config, const GripperPlanning& gripper);
+
+/// The first of the ranked `grasps` (at most config.finger_check_top_k, 1 without the finger
+/// check) that plans to a command; the best one's plan when none does. `grasps` must not be empty.
+PixelGraspPlan ChooseRankedGrasp(const CameraConfig& camera, const RgbdFrame& frame,
+                                 const std::vector<PixelGrasp>& grasps, const PixelGraspConfig& config,
+                                 const GripperPlanning& gripper);
 
 }  // namespace nasgrasp

@@ -108,10 +108,11 @@ std::optional<GraspCommand> TrialWorker::ChooseGrasp(const TrialSpec& spec, cons
       r->detail = "the detector found no grasp";
       return std::nullopt;
     }
-    r->grasp = detection->grasps.front();
-    const auto command = CommandFromPixelGrasp(camera_, frame, r->grasp, experiment_.pixel_grasp, stroke_m);
-    if (!command) r->detail = "no depth under the detected grasp";
-    return command;
+    const PixelGraspPlan plan = ChooseRankedGrasp(camera_, frame, detection->grasps, experiment_.pixel_grasp,
+                                                  GripperPlanning{experiment_.trial.robot.gripper, experiment_.trial.sequence});
+    r->grasp = detection->grasps[plan.rank];
+    if (!plan.command) r->detail = plan.problem;
+    return plan.command;
   } catch (const std::exception& e) {
     r->detail = std::string("detector failed: ") + e.what();
     return std::nullopt;

@@ -61,9 +61,16 @@ Eigen::Vector3d BackProjectToWorld(const CameraConfig& camera, double u, double 
 /// How a grasp found in an image becomes a top-down grasp (runner/pixel_grasp_command.h): the
 /// TCP height from the depth seen at the grasp centre.
 struct PixelGraspConfig {
-  double descend_m = 0.02;     ///< TCP below the surface seen at the grasp centre [m]
+  /// "footprints": the TCP goes as deep as the surfaces under the fingers and the palm allow
+  /// (docs/experiments.md); "centre": descend_m below the surface at the grasp centre (before #10).
+  std::string grasp_depth = "footprints";
+  double descend_m = 0.02;     ///< "centre" rule: TCP below the surface seen at the grasp centre [m]
   double min_tcp_z_m = 0.017;  ///< never lower (the fingertips stop 15 mm below the TCP) [m]
   int window_px = 2;           ///< half-size of the window the surface depth is read from [px]
+  double finger_clearance_m = 0.005;  ///< fingertips and palm stay this far above what is under them [m]
+  /// Reject a grasp whose fingers would come down on the object, and try the detector's next one.
+  bool finger_check = true;
+  int finger_check_top_k = 5;  ///< how many of the detector's ranked grasps are tried
 };
 
 }  // namespace nasgrasp

@@ -7,6 +7,10 @@
 #include "sim/trajectory.h"
 
 namespace nasgrasp {
+
+double DescentOpening(const GraspSequenceConfig& config, double stroke_m, double width_m) {
+  return config.preshape_to_width ? std::min(stroke_m, width_m + config.preshape_margin_m) : stroke_m;
+}
 namespace {
 
 // Ends the sequence early with a recorded failure.
@@ -277,7 +281,7 @@ class Sequence {
     FollowJointMove(q_above, Phase::kApproach);
     FollowJointMove(q_pre, Phase::kApproach);
     if (config_.preshape_to_width) {
-      const double target = std::min(g.stroke_m, command_.width_m + config_.preshape_margin_m);
+      const double target = DescentOpening(config_, g.stroke_m, command_.width_m);
       gripper_speed_ = -g.close_speed_mps;
       const double dt = world_->time_step_s();
       for (int k = 0; k < static_cast<int>(1.0 / dt) && robot_->Opening() > target; ++k) {

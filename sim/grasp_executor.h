@@ -48,6 +48,10 @@ struct GraspSequenceConfig {
   bool elbow_up_only = true;
 };
 
+/// The opening [m] the fingers have while the TCP descends to a grasp of `width_m`: the stroke,
+/// or width + margin when the sequence preshapes.
+double DescentOpening(const GraspSequenceConfig& config, double stroke_m, double width_m);
+
 /// The grip as the executor measures it, handed to a target's damage check.
 struct GripState {
   double grip_force_n = 0.0;        ///< mean pad force now [N]

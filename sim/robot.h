@@ -32,6 +32,15 @@ struct GripperConfig {
   double pad_spinning_friction = 0.01;  ///< keeps round objects from twisting out [m]
   double stall_speed_mps = 0.002;    ///< a finger slower than this has stalled [m/s]
   int stall_steps = 12;              ///< consecutive slow steps that count as a stall
+  /// Finger and palm geometry as the grasp planner sees it (robots/gripper/parallel_gripper.urdf):
+  /// each pad's thickness along the closing line and width across it, how far the fingertips
+  /// reach below the TCP and the palm stands above it, and the palm's size (across, along the
+  /// closing line).
+  double pad_thickness_m = 0.012;
+  double pad_width_m = 0.022;
+  double tip_below_tcp_m = 0.015;
+  double palm_above_tcp_m = 0.040;
+  Eigen::Vector2d palm_size_m{0.06, 0.13};
 };
 
 struct RobotConfig {

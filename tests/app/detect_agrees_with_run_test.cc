@@ -48,7 +48,7 @@ TEST(DetectAgreesWithRunTest, SameGraspOnTheSameFrameForEveryDetectorKind) {
     const Detection in_run = detector->Detect(frame, camera, false);
     ASSERT_FALSE(in_run.grasps.empty());
     const PixelGrasp& g = in_run.grasps.front();
-    const auto command = CommandFromPixelGrasp(camera, frame, g, PixelGraspConfig{}, gripper.stroke_m);
+    const auto command = PlanPixelGrasp(camera, frame, g, PixelGraspConfig{}, GripperPlanning{gripper, {}}).command;
     ASSERT_TRUE(command.has_value());
 
     const fs::path out = dir / spec.name;

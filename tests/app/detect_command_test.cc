@@ -36,7 +36,7 @@ TEST(DetectCommandTest, RendersDetectsAndWritesGraspsOverlayAndCam) {
                                     scene + "/depth.tiff --camera " + scene + "/camera.json --mask " +
                                     scene + "/mask.png --out " + out);
   ASSERT_EQ(detect.exit_code, 0) << detect.text;
-  for (const char* name : {"grasps.json", "overlay.png", "network_view.png", "cam.png"}) {
+  for (const char* name : {"grasps.json", "overlay.png", "network_view.png", "cam.png", "grasp_depth.png"}) {
     EXPECT_TRUE(std::filesystem::exists(out + "/" + name)) << name;
   }
   std::ifstream file(out + "/grasps.json");

@@ -100,7 +100,8 @@ camera:
   noise: {enabled: true, sigma_base_m: 0.0015, sigma_per_m2: 0.003, edge_jump_m: 0.02, edge_hole_probability: 0.25,
           invalid_fraction: 0.01, transparent: behind}
 trial: {force_limit_n: 25.5, lift_height_m: 0.15, hold_time_s: 0.5, shake_amplitude_m: 0.01, shake_frequency_hz: 3,
-        approach_height_m: 0.2, settle_time_s: 0.3, descend_m: 0.03}
+        approach_height_m: 0.2, settle_time_s: 0.3, descend_m: 0.03, grasp_depth: centre,
+        finger_clearance_m: 0.004, finger_check: false, finger_check_top_k: 3}
 objects:
   - {name: box, scale: 1.2, mass_kg: 0.2, poses: random, count: 3, x: [0.45, 0.5], y: [0.0, 0.02], yaw: [0, 0.1]}
   - {name: mug, poses: [[0.5, 0.0, 0.3]]}
@@ -119,6 +120,9 @@ TEST(ExperimentFileTest, WhatARunWritesReadsBackToTheSameExperiment) {
   EXPECT_EQ(a.camera.intrinsics.far_m, 3.5);
   EXPECT_EQ(a.camera.intrinsics.cx, 159.5);  // the default follows the width
   EXPECT_EQ(a.pixel_grasp.descend_m, 0.03);
+  EXPECT_EQ(a.pixel_grasp.grasp_depth, "centre");
+  EXPECT_FALSE(a.pixel_grasp.finger_check);
+  EXPECT_EQ(a.pixel_grasp.finger_check_top_k, 3);
   EXPECT_EQ(a.outputs.max_strips, 7);
   // ... and survive a write and a read, exactly.
   const std::string written = Write("exp_unusual_written.yaml", ResolvedYaml(a));

@@ -7,6 +7,11 @@
 
 #include "runner/pixel_grasp_command.h"
 
+#include <gmock/gmock.h>
+
+#include "objects/catalogue.h"
+#include "sim/scene_object.h"
+
 namespace nasgrasp {
 namespace {
 
@@ -49,8 +54,11 @@ TEST(PixelGraspCommandTest, SurfaceIsTheNearestReturnInTheWindowAndHolesGiveNoth
   frame.height = 480;
   frame.depth.assign(640 * 480, 0.70f);
   frame.depth[240 * 640 + 321] = 0.65f;  // one pixel of an object's top, inside the 5 x 5 window
-  const PixelGraspConfig config;
-  const auto near = CommandFromPixelGrasp(camera, frame, At({320, 240}, 0, 20), config, 0.085);
+  PixelGraspConfig config;
+  config.grasp_depth = "centre";  // the surface rule alone, without footprints or finger check
+  config.finger_check = false;
+  const GripperPlanning gripper;
+  const auto near = PlanPixelGrasp(camera, frame, At({320, 240}, 0, 20), config, gripper).command;
   ASSERT_TRUE(near.has_value());
   const GraspCommand at_top = ImageGraspToCommand(camera, At({320, 240}, 0, 20), 0.65f, config, 0.085);
   EXPECT_EQ(near->p_WT, at_top.p_WT);
@@ -59,7 +67,92 @@ TEST(PixelGraspCommandTest, SurfaceIsTheNearestReturnInTheWindowAndHolesGiveNoth
   for (int v = 230; v <= 250; ++v) {
     for (int u = 310; u <= 330; ++u) frame.depth[v * 640 + u] = 0.0f;
   }
-  EXPECT_FALSE(CommandFromPixelGrasp(camera, frame, At({320, 240}, 0, 20), config, 0.085).has_value());
+  const PixelGraspPlan hole = PlanPixelGrasp(camera, frame, At({320, 240}, 0, 20), config, gripper);
+  EXPECT_FALSE(hole.command.has_value());
+  EXPECT_EQ(hole.problem, "no depth under the detected grasp");
+}
+
+// A catalogue object standing at (0.5, 0) seen by the default camera, and a grasp centred at
+// (x, y) on its top closing along Y of W.
+struct RenderedScene {
+  CameraConfig camera;
+  RgbdFrame frame;
+};
+
+RenderedScene Render(const std::string& object) {
+  World world;
+  PlaceObject(&world, Catalogue::Default().Spec(*Catalogue::Default().Find(object)), 0.5, 0.0, 0.0);
+  RenderedScene scene;
+  Renderer renderer(scene.camera.intrinsics);
+  scene.frame = renderer.Render(world, scene.camera.X_WC);
+  return scene;
+}
+
+PixelGrasp GraspAt(const RenderedScene& scene, double x, double y, double z) {
+  const Eigen::Vector2d px = Project(scene.camera.intrinsics, scene.camera.X_WC.inverse() * Eigen::Vector3d(x, y, z));
+  return At(px, 0.0, 40);  // image u is -Y of W: closing along Y
+}
+
+TEST(PixelGraspCommandTest, FootprintsGripTheBallNearItsEquatorAndTheCupAcrossItsWalls) {
+  const PixelGraspConfig config;  // footprints, finger check on
+  const GripperPlanning gripper;
+  const RenderedScene ball = Render("ball");  // 6.5 cm: equator at 32.5 mm
+  const PixelGraspPlan on_ball = PlanPixelGrasp(ball.camera, ball.frame, GraspAt(ball, 0.5, 0.0, 0.065), config, gripper);
+  ASSERT_TRUE(on_ball.command.has_value()) << on_ball.problem;
+  EXPECT_NEAR(on_ball.command->p_WT.z(), 0.0325, 0.01);
+  EXPECT_NEAR(on_ball.between_z_m, 0.065, 0.003);
+  EXPECT_LT(std::max(on_ball.finger_z_m[0], on_ball.finger_z_m[1]), 0.003);  // the table beside it
+
+  const RenderedScene cup = Render("cup");  // 9 cm tall, rim radius 38 mm, hollow
+  const PixelGraspPlan on_cup = PlanPixelGrasp(cup.camera, cup.frame, GraspAt(cup, 0.5, 0.0, 0.09), config, gripper);
+  ASSERT_TRUE(on_cup.command.has_value()) << on_cup.problem;
+  const double tips = on_cup.command->p_WT.z() - gripper.gripper.tip_below_tcp_m;
+  EXPECT_LT(tips, 0.09 - 0.03);  // the pads reach well down the walls, not onto the rim
+  EXPECT_GT(tips, 0.0);
+  // The "centre" rule puts the TCP 2 cm below the nearest return: on the cup that is the floor
+  // inside or the rim, never the walls' middle.
+  PixelGraspConfig centre = config;
+  centre.grasp_depth = "centre";
+  centre.finger_check = false;
+  const auto old = PlanPixelGrasp(cup.camera, cup.frame, GraspAt(cup, 0.5, 0.0, 0.09), centre, gripper).command;
+  ASSERT_TRUE(old.has_value());
+  EXPECT_GT(std::abs(old->p_WT.z() - on_cup.command->p_WT.z()), 0.005);
+}
+
+TEST(PixelGraspCommandTest, AFingerOnTheCanIsRejectedAndTheNextRankedGraspTried) {
+  const GripperPlanning gripper;
+  const RenderedScene can = Render("can");  // 6.6 cm wide, 12 cm tall
+  // 2 cm off the axis along the closing line: the open finger's footprint lands on the can's top.
+  const PixelGrasp off = GraspAt(can, 0.5, 0.02, 0.12), centred = GraspAt(can, 0.5, 0.0, 0.12);
+  PixelGraspConfig config;
+  const PixelGraspPlan rejected = PlanPixelGrasp(can.camera, can.frame, off, config, gripper);
+  EXPECT_FALSE(rejected.command.has_value());
+  EXPECT_THAT(rejected.problem, ::testing::HasSubstr("finger would come down on a surface"));
+  const PixelGraspPlan chosen = ChooseRankedGrasp(can.camera, can.frame, {off, centred}, config, gripper);
+  ASSERT_TRUE(chosen.command.has_value()) << chosen.problem;
+  EXPECT_EQ(chosen.rank, 1);
+  // The palm (40 mm above the TCP) stays above the 12 cm top.
+  EXPECT_NEAR(chosen.command->p_WT.z(), 0.12 + config.finger_clearance_m - gripper.gripper.palm_above_tcp_m, 0.003);
+  // Without the finger check the best grasp is executed as it is.
+  config.finger_check = false;
+  const PixelGraspPlan unchecked = ChooseRankedGrasp(can.camera, can.frame, {off, centred}, config, gripper);
+  EXPECT_EQ(unchecked.rank, 0);
+  EXPECT_TRUE(unchecked.command.has_value());
+}
+
+TEST(PixelGraspCommandTest, TheBottleIsGrippedOnItsNeckBecauseThePalmMustClearItsTop) {
+  const GripperPlanning gripper;
+  const RenderedScene bottle = Render("bottle");  // body to 14 cm, neck 18-23.5 cm
+  const PixelGraspPlan plan = PlanPixelGrasp(bottle.camera, bottle.frame, GraspAt(bottle, 0.5, 0.0, 0.235),
+                                             PixelGraspConfig{}, gripper);
+  ASSERT_TRUE(plan.command.has_value()) << plan.problem;
+  const double tips = plan.command->p_WT.z() - gripper.gripper.tip_below_tcp_m;
+  EXPECT_GT(tips, 0.18 - 0.005);  // on the neck, not the shoulder
+  EXPECT_LT(tips, 0.235 - 0.03);
+  // A grasp centred on the body beside the neck: the palm would come down on the neck.
+  const PixelGraspPlan beside = PlanPixelGrasp(bottle.camera, bottle.frame, GraspAt(bottle, 0.53, 0.0, 0.15),
+                                               PixelGraspConfig{}, gripper);
+  EXPECT_FALSE(beside.command.has_value());
 }
 
 }  // namespace

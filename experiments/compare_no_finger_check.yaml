@@ -1,0 +1,24 @@
+# experiments/compare.yaml without the finger check (trial.finger_check: false): each detector's
+# best grasp is executed as planned even when a finger or the palm would come down on the object,
+# so the two runs together show what the check is worth. Same poses, seed and noise.
+name: compare_no_finger_check
+seed: 1
+detectors:
+  - {name: model_ii,  model: ../results/models/model_ii.pt}
+  - {name: ggcnn,     model: ../results/models/ggcnn.pt}
+  - {name: grconvnet, model: ../results/models/grconvnet.pt}
+  - {name: antipodal, baseline: antipodal}
+camera: {position: [0.5, 0.0, 0.70], target: [0.5, 0.0, 0.0], noise: {enabled: true}}
+trial: {finger_check: false, force_limit_n: 40, lift_height_m: 0.20, hold_time_s: 1.0}
+objects:
+  - {name: carton,    poses: random, count: 10, x: [0.45, 0.55], y: [-0.05, 0.05], yaw: [-3.1416, 3.1416]}
+  - {name: can,       poses: random, count: 10, x: [0.45, 0.55], y: [-0.05, 0.05], yaw: [-3.1416, 3.1416]}
+  - {name: bottle,    poses: random, count: 10, x: [0.45, 0.55], y: [-0.05, 0.05], yaw: [-3.1416, 3.1416]}
+  - {name: mug,       poses: random, count: 10, x: [0.45, 0.55], y: [-0.05, 0.05], yaw: [-3.1416, 3.1416]}
+  - {name: banana,    poses: random, count: 10, x: [0.45, 0.55], y: [-0.05, 0.05], yaw: [-3.1416, 3.1416]}
+  - {name: hammer,    poses: random, count: 10, x: [0.45, 0.55], y: [-0.05, 0.05], yaw: [-3.1416, 3.1416]}
+  - {name: ball,      poses: random, count: 10, x: [0.45, 0.55], y: [-0.05, 0.05], yaw: [-3.1416, 3.1416]}
+  - {name: remote,    poses: random, count: 10, x: [0.45, 0.55], y: [-0.05, 0.05], yaw: [-3.1416, 3.1416]}
+  - {name: toy_block, poses: random, count: 10, x: [0.45, 0.55], y: [-0.05, 0.05], yaw: [-3.1416, 3.1416]}
+  - {name: cup,       poses: random, count: 10, x: [0.45, 0.55], y: [-0.05, 0.05], yaw: [-3.1416, 3.1416]}
+outputs: {strips: none}
