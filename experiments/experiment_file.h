@@ -110,6 +110,7 @@ struct TrialFields {
     a->Visit("grasp_depth", &pixel_grasp->grasp_depth, OneOfText{{"footprints", "centre"}});
     a->Visit("descend_m", &pixel_grasp->descend_m, InRange{0.0, 0.1});
     a->Visit("finger_clearance_m", &pixel_grasp->finger_clearance_m, InRange{0.0, 0.05});
+    a->Visit("footprint_margin_m", &pixel_grasp->footprint_margin_m, InRange{0.0, 0.02});
     a->Visit("finger_check", &pixel_grasp->finger_check);
     a->Visit("finger_check_top_k", &pixel_grasp->finger_check_top_k, InRange{1.0, 50.0});
   }

@@ -125,8 +125,9 @@ PixelGraspPlan PlanPixelGrasp(const CameraConfig& camera, const RgbdFrame& frame
   const double offset = 0.5 * (opening + g.pad_thickness_m);
   plan.between_z_m = HighestSurface(camera, frame, c, along, 0.5 * opening, 0.5 * g.pad_width_m);
   for (int side = 0; side < 2; ++side) {
-    plan.finger_z_m[side] = HighestSurface(camera, frame, c + (side == 0 ? -offset : offset) * along, along,
-                                           0.5 * g.pad_thickness_m, 0.5 * g.pad_width_m);
+    plan.finger_z_m[side] =
+        HighestSurface(camera, frame, c + (side == 0 ? -offset : offset) * along, along,
+                       0.5 * g.pad_thickness_m + config.footprint_margin_m, 0.5 * g.pad_width_m + config.footprint_margin_m);
   }
   plan.palm_z_m = HighestSurface(camera, frame, c, along, 0.5 * g.palm_size_m.y(), 0.5 * g.palm_size_m.x());
   if (config.grasp_depth == "footprints") {

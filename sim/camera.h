@@ -68,6 +68,9 @@ struct PixelGraspConfig {
   double min_tcp_z_m = 0.017;  ///< never lower (the fingertips stop 15 mm below the TCP) [m]
   int window_px = 2;           ///< half-size of the window the surface depth is read from [px]
   double finger_clearance_m = 0.005;  ///< fingertips and palm stay this far above what is under them [m]
+  /// The finger footprints are read this much wider on every side [m]. 0 measured best on the
+  /// target trials (docs/experiments.md): wider rejects more good grasps than it saves.
+  double footprint_margin_m = 0.0;
   /// Reject a grasp whose fingers would come down on the object, and try the detector's next one.
   bool finger_check = true;
   int finger_check_top_k = 5;  ///< how many of the detector's ranked grasps are tried
