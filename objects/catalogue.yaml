@@ -19,7 +19,7 @@ objects:
 
   # ---- 3 adversarial distractors (thin edges, strong curvature, concavities) ----
   - {name: thin_plate, category: distractor, mesh: meshes/thin_plate.obj, mass_kg: 0.08, friction: 0.7, color: [0.70, 0.70, 0.75], grasp: {z: 0.017, yaw: 1.5708}}
-  - {name: ring,       category: distractor, mesh: meshes/ring.obj,       mass_kg: 0.05, friction: 0.7, color: [0.95, 0.55, 0.10], grasp: {x: 0.03, z: 0.015, yaw: 1.5708}}
+  - {name: ring,       category: distractor, mesh: meshes/ring.obj,       mass_kg: 0.05, friction: 0.7, color: [0.95, 0.55, 0.10], grasp: {z: 0.017, yaw: 0.0}}
   - {name: star,       category: distractor, mesh: meshes/star.obj,       mass_kg: 0.06, friction: 0.7, color: [0.55, 0.25, 0.75], grasp: {x: 0.032, z: 0.022, yaw: 1.5708}}
 
   # ---- unseen categories (paper table 8): transparent ----
