@@ -67,7 +67,9 @@ void CheckObjects(const fs::path& dir, Experiment* ex, std::vector<std::string>*
     ExperimentObject& obj = ex->objects[i];
     const std::string where = "objects[" + std::to_string(i) + "].";
     if (!obj.name.empty()) {
-      const std::string resolved = obj.name.find('/') != std::string::npos ? Resolve(dir, obj.name) : obj.name;
+      // A mesh file (or anything with a folder in it) is relative to the experiment file.
+      const bool path = IsMeshPath(obj.name) || obj.name.find('/') != std::string::npos;
+      const std::string resolved = path ? Resolve(dir, obj.name) : obj.name;
       try {
         ResolveObject(resolved, obj.scale, obj.mass_kg);
         obj.name = resolved;

@@ -89,13 +89,14 @@ void CheckEntry(const std::filesystem::path& dir, const std::string& where, std:
   }
 }
 
+
+}  // namespace
+
 bool IsMeshPath(const std::string& text) {
   std::string ext = std::filesystem::path(text).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
   return ext == ".obj" || ext == ".stl" || ext == ".ply";
 }
-
-}  // namespace
 
 template <typename Archive>
 void CatalogueEntry::Serialize(Archive* a) {

@@ -59,6 +59,9 @@ class Catalogue {
 /// The fields in which two entries differ, each "field: a -> b" (empty when the same).
 std::vector<std::string> EntryDifferences(const CatalogueEntry& a, const CatalogueEntry& b);
 
+/// Whether `text` names a mesh file (ends in .obj, .stl or .ply, any case).
+bool IsMeshPath(const std::string& text);
+
 /// What an `--object` value names: "box" / "cylinder" / "sphere", a catalogue name, or a path
 /// ending in .obj/.stl/.ply (with `scale` and `mass_kg`, 0 = catalogue/primitive default).
 /// @throws std::invalid_argument listing the valid names, or std::runtime_error naming the file.

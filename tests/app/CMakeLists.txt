@@ -11,3 +11,6 @@ add_dependencies(run_command_test nasgrasp)
 nasgrasp_add_test(detect_agrees_with_run_test SOURCES detect_agrees_with_run_test.cc
   LIBS nasgrasp_runner nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 add_dependencies(detect_agrees_with_run_test nasgrasp)
+nasgrasp_add_test(user_sphere_mesh_test SOURCES user_sphere_mesh_test.cc
+  LIBS nasgrasp_sim nlohmann_json::nlohmann_json TIMEOUT 300)
+add_dependencies(user_sphere_mesh_test nasgrasp)
