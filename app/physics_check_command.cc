@@ -22,6 +22,8 @@ void Run(const PhysicsCheckFlags& flags) {
     config.forces_n = {20.0};
     config.contact_heights = false;
     config.rolling = false;
+    config.torsion_forces_n.clear();
+    config.squeeze_plate_masses_kg.clear();
   }
   const std::vector<PhysicsCheckRow> rows = RunPhysicsChecks(config);
   bool all = true;

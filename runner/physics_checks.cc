@@ -7,6 +7,7 @@
 
 #include "objects/catalogue.h"
 #include "sim/settle_check.h"
+#include "sim/squeeze_check.h"
 #include "sim/single_trial.h"
 
 namespace nasgrasp {
@@ -187,6 +188,96 @@ std::vector<PhysicsCheckRow> RestAndRollingRows(const PhysicsCheckConfig& config
   return rows;
 }
 
+namespace {
+
+// Mean distance from the centre of a uniformly pressed a x b rectangle [m] (midpoint sum).
+double MeanPatchRadius(double a, double b) {
+  constexpr int n = 200;
+  double sum = 0.0;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) sum += std::hypot(a * ((i + 0.5) / n - 0.5), b * ((j + 0.5) / n - 0.5));
+  }
+  return sum / (n * n);
+}
+
+// The 20 cm bar gripped 5 cm off its centre of mass (see TorsionRows): whether it is still held
+// and has turned less than 5 degrees, at two of three grips mirrored about the bar's centre line.
+bool HeldUpright(const PhysicsCheckConfig& config, double mass_kg, double force_n) {
+  PrimitiveObjectSpec bar = DefaultPrimitive("box");
+  bar.size_m = Eigen::Vector3d(config.bar_length_m, 0.03, 0.03);
+  bar.mass_kg = mass_kg;
+  TrialConfig trial;
+  trial.robot.gripper.force_limit_n = force_n;
+  trial.sequence.lift_speed_mps = config.lift_speed_mps;
+  trial.sequence.lift_height_m = 0.05;
+  int held = 0;
+  for (const double yaw : {0.0, M_PI, 2 * M_PI}) {
+    ObjectPlacement placement;
+    placement.yaw = yaw;
+    GraspCommand command;  // across the bar, its pads over the bar's upper half
+    command.p_WT = Eigen::Vector3d(placement.x + config.bar_offset_m, placement.y, bar.size_m.z());
+    command.yaw = M_PI / 2;
+    const TrialResult r = RunPrimitiveTrial(trial, bar, placement, command);
+    held += r.grasp.success && r.object_tilt_final_rad < 5.0 * M_PI / 180.0;
+  }
+  return held >= 2;
+}
+
+}  // namespace
+
+std::vector<PhysicsCheckRow> TorsionRows(const PhysicsCheckConfig& config) {
+  // The pads (22 mm wide) overlap the 3 cm bar's upper 15 mm (the TCP at its top, the fingertips
+  // 15 mm below): a 22 x 15 mm patch per pad under uniform pressure resists turning about the
+  // closing axis with at most mu F r_mean; the bar's weight turns it with m g d.
+  const GripperConfig gripper;
+  const double mu = gripper.pad_friction * DefaultPrimitive("box").friction;
+  const double r_mean = MeanPatchRadius(gripper.pad_width_m, 0.015);
+  std::vector<PhysicsCheckRow> rows;
+  for (const double force : config.torsion_forces_n) {
+    const double analytic = 2.0 * mu * force * r_mean / (kGravity * config.bar_offset_m);
+    double lo = 0.05 * analytic, hi = 6.0 * analytic;
+    std::string note;
+    if (!HeldUpright(config, lo, force)) note = "turned even at 5 % of the analytic mass";
+    if (HeldUpright(config, hi, force)) note = "still upright at 6x the analytic mass";
+    for (int k = 0; note.empty() && k < config.bisection_steps; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (HeldUpright(config, mid, force) ? lo : hi) = mid;
+    }
+    char scenario[128];
+    std::snprintf(scenario, sizeof(scenario), "torsion: %.0f cm bar %.0f cm off centre, %.0f N, patch r %.1f mm",
+                  100 * config.bar_length_m, 100 * config.bar_offset_m, force, 1000 * r_mean);
+    const double simulated = note.empty() ? 0.5 * (lo + hi) : NAN;
+    // One-sided: the bar must not turn out of the grip at a load the patch estimate says it holds.
+    PhysicsCheckRow row = Row(scenario, "upright up to mass [kg]", analytic, simulated, config.tolerance, true);
+    row.pass = std::isfinite(simulated) && simulated >= (1.0 - config.tolerance) * analytic;
+    row.note = note.empty() ? "one-sided: simulated >= 85 % of the estimate" : note;
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::vector<PhysicsCheckRow> SqueezeStiffnessRows(const PhysicsCheckConfig& config) {
+  const Catalogue& catalogue = Catalogue::Default();
+  const ObjectSpec sponge = catalogue.Spec(*catalogue.Find("sponge"));
+  const SoftObjectSpec& soft = *sponge.soft;
+  const double area = soft.size_m.x() * soft.size_m.y(), height = soft.size_m.z();
+  const double analytic = soft.youngs_modulus_pa * area / height;
+  // Least-squares slope through the origin of force against compression.
+  double f_d = 0.0, d_d = 0.0, worst_strain = 0.0;
+  for (const double mass : config.squeeze_plate_masses_kg) {
+    const double d = CompressionUnderPlate(sponge, mass);
+    f_d += mass * kGravity * d;
+    d_d += d * d;
+    worst_strain = std::max(worst_strain, d / height);
+  }
+  char scenario[128];
+  std::snprintf(scenario, sizeof(scenario), "squeeze: sponge under a plate, E %.0f kPa, strain <= %.1f %%",
+                soft.youngs_modulus_pa / 1000, 100 * worst_strain);
+  PhysicsCheckRow row = Row(scenario, "stiffness E A / L [N/m]", analytic, d_d > 0 ? f_d / d_d : NAN, 0.25, true);
+  if (worst_strain > 0.1) row.note = "strain above 10 %: not the small-strain regime";
+  return {row};
+}
+
 std::vector<PhysicsCheckRow> RunPhysicsChecks(const PhysicsCheckConfig& config) {
   std::vector<PhysicsCheckRow> rows = FrictionLawRows(config);
   if (config.contact_heights) {
@@ -194,6 +285,10 @@ std::vector<PhysicsCheckRow> RunPhysicsChecks(const PhysicsCheckConfig& config) 
   }
   if (config.rolling) {
     for (auto& row : RestAndRollingRows(config)) rows.push_back(std::move(row));
+  }
+  for (auto& row : TorsionRows(config)) rows.push_back(std::move(row));
+  if (!config.squeeze_plate_masses_kg.empty()) {
+    for (auto& row : SqueezeStiffnessRows(config)) rows.push_back(std::move(row));
   }
   return rows;
 }

@@ -31,6 +31,11 @@ struct PhysicsCheckConfig {
   bool contact_heights = true;   ///< the catalogue's rigid objects and the primitives at rest
   bool rolling = true;           ///< rest and rolling rows
   double roll_speed_mps = 0.2;   ///< the rolling rows' release speed
+  std::vector<double> torsion_forces_n{20.0, 40.0};  ///< grip forces of the torsion rows (none: no rows)
+  double bar_length_m = 0.20;    ///< the torsion bar (3 x 3 cm section)
+  double bar_offset_m = 0.05;    ///< how far from its centre of mass it is gripped
+  /// Plates pressed on the sponge for the stiffness row (none: no row) [kg]; strain stays < 10 %.
+  std::vector<double> squeeze_plate_masses_kg{0.1, 0.3, 0.6};
 };
 
 /// Friction law of a parallel grip: held iff m g < 2 mu F, mu the combined (product) friction of
@@ -46,6 +51,15 @@ std::vector<PhysicsCheckRow> ContactHeightRows();
 /// `roll_speed_mps`, the distance until they stop against the analytic one for the configured
 /// rolling resistance.
 std::vector<PhysicsCheckRow> RestAndRollingRows(const PhysicsCheckConfig& config);
+
+/// Torsional hold: a 20 cm bar gripped 5 cm off its centre of mass, lifted: the largest mass it
+/// stays held at with less than 5 degrees of turn (bisection), against the estimate
+/// m = 2 mu F r_mean / (g d) for a uniformly pressed 22 x 15 mm pad patch. One-sided.
+std::vector<PhysicsCheckRow> TorsionRows(const PhysicsCheckConfig& config);
+
+/// Squeeze stiffness: the catalogue sponge (its E and size) under rigid plates covering its top:
+/// the force-compression slope against E A / L, tolerance 25 %.
+std::vector<PhysicsCheckRow> SqueezeStiffnessRows(const PhysicsCheckConfig& config);
 
 /// All rows the config asks for.
 std::vector<PhysicsCheckRow> RunPhysicsChecks(const PhysicsCheckConfig& config);

@@ -1,5 +1,6 @@
 #include "sim/squeeze_check.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -54,6 +55,42 @@ SqueezeReport SqueezeSoftObject(const ObjectSpec& object, double force_limit_n,
   report.residual_stretch = world.SoftBodyMaxLinkStretch(id);
   report.steps = settle_steps + grasp.steps + release_steps;
   return report;
+}
+
+double CompressionUnderPlate(const ObjectSpec& object, double plate_mass_kg, double duration_s) {
+  if (!object.soft) throw std::invalid_argument("object '" + object.name + "' is not a soft object");
+  World world(WorldConfigFor(object, WorldConfig{}));
+  const PlacedObject placed = PlaceObject(&world, object, 0.5, 0.0, 0.0);
+  const BodyId id = placed.body_ids.front();
+  auto step = [&]() {
+    if (auto problem = world.Step()) throw std::runtime_error("simulation unstable: " + *problem);
+  };
+  for (int k = 0; k < static_cast<int>(std::ceil(0.5 / world.time_step_s())); ++k) step();
+  Eigen::Vector3d lo, hi;
+  world.SoftBodyBounds(id, &lo, &hi);
+  ShapeDesc plate;
+  plate.kind = ShapeDesc::Kind::kBox;
+  plate.box_size = Eigen::Vector3d(hi.x() - lo.x() + 0.04, hi.y() - lo.y() + 0.04, 0.01);
+  Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
+  // Its bottom one soft margin above the top nodes: resting on the surface without a drop.
+  const double rest_z = hi.z() + object.soft->margin_m + 0.5 * plate.box_size.z();
+  X_WP.translation() = Eigen::Vector3d(0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()), rest_z);
+  ContactMaterial material;
+  material.friction = 0.8;
+  const BodyId plate_id = world.AddRigidBody("plate", {plate}, plate_mass_kg, X_WP, material);
+  // The plate settles with a slow oscillation (the material's damping is light): its height is
+  // averaged over the second half of the run.
+  const int steps = static_cast<int>(std::ceil(duration_s / world.time_step_s()));
+  double sum = 0.0;
+  int counted = 0;
+  for (int k = 0; k < steps; ++k) {
+    step();
+    if (2 * k >= steps) {
+      sum += world.RigidBodyPose(plate_id).translation().z();
+      ++counted;
+    }
+  }
+  return rest_z - sum / counted;
 }
 
 }  // namespace nasgrasp

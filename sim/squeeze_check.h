@@ -32,4 +32,12 @@ struct SqueezeReport {
 SqueezeReport SqueezeSoftObject(const ObjectSpec& object, double force_limit_n,
                                 double release_time_s = 1.0, TrialConfig config = {});
 
+/// Compresses a soft object standing on the table under a rigid plate of `plate_mass_kg` that
+/// covers its whole top, set onto it at rest: how far the plate goes down [m], averaged over the
+/// second half of `duration_s`. The known-answer stiffness check: at small strain the force m g
+/// over it is E A / L.
+/// @throws std::invalid_argument when the object is not soft, std::runtime_error when the
+/// simulation goes unstable.
+double CompressionUnderPlate(const ObjectSpec& object, double plate_mass_kg, double duration_s = 3.0);
+
 }  // namespace nasgrasp

@@ -203,8 +203,12 @@ BodyId World::AddSoftObject(const std::string& name, const SoftObjectSpec& spec,
     const double E = spec.youngs_modulus_pa, nu = spec.poisson_ratio;
     const double mu = E / (2 * (1 + nu));
     const double lambda = E * nu / ((1 + nu) * (1 - 2 * nu));
+    // Bullet's force is the stable Neo-Hookean energy of Smith et al. (2018), which matches linear
+    // elasticity at small strain only with its own parameters mu' = 4/3 mu and lambda' = lambda +
+    // 5/6 mu. Given the plain Lame parameters, a sponge of E = 30 kPa was 0.68x as stiff as
+    // E A / L under a plate (docs/physics.md, squeeze stiffness).
     add_force(std::make_unique<btDeformableNeoHookeanForce>(
-        static_cast<btScalar>(mu), static_cast<btScalar>(lambda),
+        static_cast<btScalar>(4.0 / 3.0 * mu), static_cast<btScalar>(lambda + 5.0 / 6.0 * mu),
         static_cast<btScalar>(spec.elastic_damping)));
   } else {
     add_force(std::make_unique<btDeformableMassSpringForce>(
