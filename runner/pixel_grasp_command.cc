@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "common/text_format.h"
+
 namespace nasgrasp {
 namespace {
 
@@ -24,11 +26,6 @@ double CentreSurfaceDepth(const RgbdFrame& frame, const PixelGrasp& grasp, int w
   return surface;
 }
 
-std::string Mm(double metres) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.0f mm", 1000 * metres);
-  return text;
-}
 
 // Why the fingers or the palm cannot go where the command puts them ("" when they can): the
 // fingertips must stay `finger_clearance_m` above what is under each finger, the palm as far
@@ -42,15 +39,15 @@ std::string FingerProblem(const PixelGraspPlan& plan, double tcp_z, const PixelG
   const double deepest = std::min(tips, reach) + 1e-9;  // where the fingertips must be able to go
   const double finger = std::max(plan.finger_z_m[0], plan.finger_z_m[1]);
   if (finger + config.finger_clearance_m > deepest) {
-    return "a finger would come down on a surface " + Mm(finger) + " high (the object between the fingers is " +
-           Mm(top) + " high)";
+    return "a finger would come down on a surface " + Millimetres(finger, 0) + " high (the object between the fingers is " +
+           Millimetres(top, 0) + " high)";
   }
   if (plan.palm_z_m + config.finger_clearance_m - g.palm_above_tcp_m - g.tip_below_tcp_m > deepest) {
-    return "the palm would come down on a surface " + Mm(plan.palm_z_m) + " high";
+    return "the palm would come down on a surface " + Millimetres(plan.palm_z_m, 0) + " high";
   }
   if (tips > reach + 1e-9) {
-    return "the fingertips (at " + Mm(tips) + ") would not reach below the top of what lies between them (" +
-           Mm(top) + ")";
+    return "the fingertips (at " + Millimetres(tips, 0) + ") would not reach below the top of what lies between them (" +
+           Millimetres(top, 0) + ")";
   }
   return "";
 }

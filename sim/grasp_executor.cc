@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/text_format.h"
 #include "sim/trajectory.h"
 
 namespace nasgrasp {
@@ -25,11 +26,6 @@ double WrapHalfTurn(double yaw) {
   return yaw <= -M_PI / 2 ? yaw + M_PI : yaw;
 }
 
-std::string Fmt(double value, int decimals = 3) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.*f", decimals, value);
-  return buffer;
-}
 
 class Sequence {
  public:
@@ -54,7 +50,7 @@ class Sequence {
     try {
       RunPhases();
       result.success = true;
-      result.detail = "lifted " + Fmt(Rise()) + " m and held for " + Fmt(config_.hold_time_s, 2) +
+      result.detail = "lifted " + FormatFixed(Rise()) + " m and held for " + FormatFixed(config_.hold_time_s, 2) +
                       " s";
     } catch (const Abort& abort) {
       result.success = false;
@@ -85,8 +81,8 @@ class Sequence {
         robot_->kinematics().InverseClosest(FlangeFor(X_WT), q_near, robot_->limits(), accept_);
     if (!q) {
       const Eigen::Vector3d p = X_WT.translation();
-      throw Abort{FailureReason::kUnreachable, what + " (" + Fmt(p.x()) + ", " + Fmt(p.y()) +
-                                                   ", " + Fmt(p.z()) +
+      throw Abort{FailureReason::kUnreachable, what + " (" + FormatFixed(p.x()) + ", " + FormatFixed(p.y()) +
+                                                   ", " + FormatFixed(p.z()) +
                                                    ") m has no IK solution within joint limits"};
     }
     return *q;
@@ -154,8 +150,8 @@ class Sequence {
         if (phase != Phase::kApproach || force <= config_.collision_force_n) continue;
         const std::string part = (is_finger ? "a finger (" : "the arm or gripper body (") +
                                  world_->BodyName(robot_part) + ")";
-        if (other == table) collision = part + " hit the table (" + Fmt(force, 1) + " N)";
-        if (IsTarget(other)) collision = part + " pushed the object (" + Fmt(force, 1) + " N)";
+        if (other == table) collision = part + " hit the table (" + FormatFixed(force, 1) + " N)";
+        if (IsTarget(other)) collision = part + " pushed the object (" + FormatFixed(force, 1) + " N)";
       }
     });
     fingers_on_object_ = pad_force[0] > 0.0 && pad_force[1] > 0.0;
@@ -176,7 +172,7 @@ class Sequence {
       const double force = world_->NormalForceBetween(part, world_->table());
       if (force > config_.collision_force_n) {
         throw Abort{FailureReason::kCollision, "the arm or gripper body (" + world_->BodyName(part) +
-                                                   ") hit the table (" + Fmt(force, 1) + " N)"};
+                                                   ") hit the table (" + FormatFixed(force, 1) + " N)"};
       }
     }
   }
@@ -207,7 +203,7 @@ class Sequence {
       const double error = (robot_->X_WT().translation() - X_ref.translation()).norm();
       if (phase == Phase::kApproach && error > config_.tracking_error_m) {
         throw Abort{FailureReason::kCollision,
-                    "the descent was blocked (TCP " + Fmt(error) + " m off its path)"};
+                    "the descent was blocked (TCP " + FormatFixed(error) + " m off its path)"};
       }
     }
   }
@@ -224,8 +220,8 @@ class Sequence {
       q_ref_ = q;
       StepOnce(Phase::kCarry);
       if (Rise() < config_.success_lift_fraction * config_.lift_height_m) {
-        throw Abort{FailureReason::kDropped, "lost the object after " + Fmt(k * dt, 2) +
-                                                 " s of holding (rise " + Fmt(Rise()) + " m)"};
+        throw Abort{FailureReason::kDropped, "lost the object after " + FormatFixed(k * dt, 2) +
+                                                 " s of holding (rise " + FormatFixed(Rise()) + " m)"};
       }
     }
   }
@@ -253,7 +249,7 @@ class Sequence {
       if (slow >= g.stall_steps) break;
     }
     if (robot_->Opening() < config_.missed_opening_m || !fingers_on_object_) {
-      throw Abort{FailureReason::kMissed, "the fingers closed to " + Fmt(robot_->Opening()) +
+      throw Abort{FailureReason::kMissed, "the fingers closed to " + FormatFixed(robot_->Opening()) +
                                               " m without holding the object"};
     }
   }
@@ -296,8 +292,8 @@ class Sequence {
     FollowLine(X_grasp, X_lift, config_.lift_speed_mps, Phase::kCarry);
     if (Rise() < config_.success_lift_fraction * config_.lift_height_m) {
       throw Abort{FailureReason::kSlipped,
-                  "the object rose only " + Fmt(Rise()) + " m while the gripper lifted " +
-                      Fmt(config_.lift_height_m) + " m"};
+                  "the object rose only " + FormatFixed(Rise()) + " m while the gripper lifted " +
+                      FormatFixed(config_.lift_height_m) + " m"};
     }
     Hold(X_lift, config_.hold_time_s);
     if (!fingers_on_object_) {

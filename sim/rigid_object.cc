@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/text_format.h"
 #include "sim/mass_properties.h"
 #include "sim/robot.h"
 #include "sim/round_fit.h"
@@ -17,13 +18,6 @@ std::vector<TriangleMesh> Copies(const RigidObjectSpec& spec) {
   std::vector<TriangleMesh> parts;
   for (const auto& part : spec.parts) parts.push_back(*part);
   return parts;
-}
-
-std::string Millimetres(double metres) {
-  std::ostringstream out;
-  out.precision(1);
-  out << std::fixed << metres * 1000.0 << " mm";
-  return out.str();
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "sim/scene_object.h"
 
+#include "common/text_format.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -9,27 +11,22 @@ namespace nasgrasp {
 
 namespace {
 
-std::string Fmt(double value, int decimals) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.*f", decimals, value);
-  return buffer;
-}
 
 // The damage criteria of a soft object, checked every step after the pads close.
 std::function<std::optional<std::string>(const GripState&)> SoftDamageCheck(
     World* world, BodyId id, const SoftObjectSpec& soft) {
   return [world, id, soft](const GripState& grip) -> std::optional<std::string> {
     if (soft.max_grip_force_n > 0 && grip.grip_force_n > soft.max_grip_force_n) {
-      return "grip force " + Fmt(grip.grip_force_n, 1) + " N exceeds the object's limit of " +
-             Fmt(soft.max_grip_force_n, 1) + " N";
+      return "grip force " + FormatFixed(grip.grip_force_n, 1) + " N exceeds the object's limit of " +
+             FormatFixed(soft.max_grip_force_n, 1) + " N";
     }
     if (soft.max_compression > 0 && grip.contact_opening_m > 0) {
       // The pads touch the surface one collision margin away from it.
       const double gap = 2.0 * soft.margin_m;
       const double squeeze = 1.0 - (grip.opening_m - gap) / (grip.contact_opening_m - gap);
       if (squeeze > soft.max_compression) {
-        return "squeezed by " + Fmt(100 * squeeze, 0) + "% of its width (limit " +
-               Fmt(100 * soft.max_compression, 0) + "%)";
+        return "squeezed by " + FormatFixed(100 * squeeze, 0) + "% of its width (limit " +
+               FormatFixed(100 * soft.max_compression, 0) + "%)";
       }
     }
     if (soft.max_principal_strain > 0) {
@@ -37,8 +34,8 @@ std::function<std::optional<std::string>(const GripState&)> SoftDamageCheck(
       const double strain = world->SoftBodyMaxStrain(id, &inverted);
       if (inverted) return std::string("a tetrahedron of the material turned inside out");
       if (strain > soft.max_principal_strain) {
-        return "material strain " + Fmt(strain, 2) + " exceeds its limit of " +
-               Fmt(soft.max_principal_strain, 2);
+        return "material strain " + FormatFixed(strain, 2) + " exceeds its limit of " +
+               FormatFixed(soft.max_principal_strain, 2);
       }
     }
     return std::nullopt;
