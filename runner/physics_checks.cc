@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <sstream>
 
 #include "objects/catalogue.h"
@@ -30,6 +31,29 @@ PhysicsCheckRow Row(std::string scenario, std::string quantity, double analytic,
                        : std::abs(simulated - analytic);
   row.pass = std::isfinite(simulated) && row.error <= tolerance;
   return row;
+}
+
+// The mass at which `holds` turns false, by bisection between lo_factor and hi_factor times the
+// analytic one (`steps` halvings); NaN with `note` set when it does not turn inside that bracket.
+double BisectMass(const std::function<bool(double)>& holds, double analytic, double lo_factor, double hi_factor,
+                  int steps, std::string* note) {
+  double lo = lo_factor * analytic, hi = hi_factor * analytic;
+  char text[96];
+  if (!holds(lo)) {
+    std::snprintf(text, sizeof(text), "fails even at %.0f %% of the analytic mass", 100 * lo_factor);
+    *note = text;
+    return NAN;
+  }
+  if (holds(hi)) {
+    std::snprintf(text, sizeof(text), "still holds at %.0fx the analytic mass", hi_factor);
+    *note = text;
+    return NAN;
+  }
+  for (int k = 0; k < steps; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (holds(mid) ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
 }
 
 // "box", "cylinder", "sphere" or one of them followed by " mesh" (its mesh twin).
@@ -93,19 +117,12 @@ std::vector<PhysicsCheckRow> FrictionLawRows(const PhysicsCheckConfig& config) {
     const double mu = pad_friction * object.primitive.friction;  // Bullet combines frictions as their product
     for (const double force : config.forces_n) {
       const double analytic = 2.0 * mu * force / kGravity;
-      // Held at lo, dropped at hi; the threshold lies between.
-      double lo = 0.02 * analytic, hi = 3.0 * analytic;
       std::string note;
-      if (!Held(config, object, lo, force)) note = "not held even at 2 % of the analytic mass";
-      if (Held(config, object, hi, force)) note = "still held at 3x the analytic mass";
-      for (int k = 0; note.empty() && k < config.bisection_steps; ++k) {
-        const double mid = 0.5 * (lo + hi);
-        (Held(config, object, mid, force) ? lo : hi) = mid;
-      }
+      const double simulated = BisectMass([&](double m) { return Held(config, object, m, force); }, analytic, 0.02,
+                                          3.0, config.bisection_steps, &note);
       char scenario[96];
       std::snprintf(scenario, sizeof(scenario), "friction law: %s, %.0f N per pad, mu %.2f", shape.c_str(), force, mu);
-      PhysicsCheckRow row = Row(scenario, "held mass [kg]", analytic, note.empty() ? 0.5 * (lo + hi) : NAN,
-                                config.tolerance, true);
+      PhysicsCheckRow row = Row(scenario, "held mass [kg]", analytic, simulated, config.tolerance, true);
       row.note = note;
       rows.push_back(row);
     }
@@ -235,18 +252,12 @@ std::vector<PhysicsCheckRow> TorsionRows(const PhysicsCheckConfig& config) {
   std::vector<PhysicsCheckRow> rows;
   for (const double force : config.torsion_forces_n) {
     const double analytic = 2.0 * mu * force * r_mean / (kGravity * config.bar_offset_m);
-    double lo = 0.05 * analytic, hi = 6.0 * analytic;
     std::string note;
-    if (!HeldUpright(config, lo, force)) note = "turned even at 5 % of the analytic mass";
-    if (HeldUpright(config, hi, force)) note = "still upright at 6x the analytic mass";
-    for (int k = 0; note.empty() && k < config.bisection_steps; ++k) {
-      const double mid = 0.5 * (lo + hi);
-      (HeldUpright(config, mid, force) ? lo : hi) = mid;
-    }
+    const double simulated = BisectMass([&](double m) { return HeldUpright(config, m, force); }, analytic, 0.05, 6.0,
+                                        config.bisection_steps, &note);
     char scenario[128];
     std::snprintf(scenario, sizeof(scenario), "torsion: %.0f cm bar %.0f cm off centre, %.0f N, patch r %.1f mm",
                   100 * config.bar_length_m, 100 * config.bar_offset_m, force, 1000 * r_mean);
-    const double simulated = note.empty() ? 0.5 * (lo + hi) : NAN;
     // One-sided: the bar must not turn out of the grip at a load the patch estimate says it holds.
     PhysicsCheckRow row = Row(scenario, "upright up to mass [kg]", analytic, simulated, config.tolerance, true);
     row.pass = std::isfinite(simulated) && simulated >= (1.0 - config.tolerance) * analytic;
