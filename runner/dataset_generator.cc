@@ -203,7 +203,7 @@ std::string LabelCandidates(const DatasetGeneratorConfig& config, const SceneDra
     const auto& command = plan.command;
     const double z = frame.depth_at(std::clamp(static_cast<int>(std::lround(g.u)), 0, w - 1),
                                     std::clamp(static_cast<int>(std::lround(g.v)), 0, h - 1));
-    g.jaw_px = 0.022 * d.camera.intrinsics.fx / (z > 0 ? z : median);
+    g.jaw_px = config.trial.robot.gripper.pad_width_m * d.camera.intrinsics.fx / (z > 0 ? z : median);
     std::string outcome = "failure", reason = "none", detail;
     double lift = 0.0;
     if (command) {

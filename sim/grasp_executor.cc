@@ -12,6 +12,7 @@ namespace nasgrasp {
 double DescentOpening(const GraspSequenceConfig& config, double stroke_m, double width_m) {
   return config.preshape_to_width ? std::min(stroke_m, width_m + config.preshape_margin_m) : stroke_m;
 }
+
 namespace {
 
 // Ends the sequence early with a recorded failure.
@@ -25,7 +26,6 @@ double WrapHalfTurn(double yaw) {
   yaw = std::remainder(yaw, M_PI);
   return yaw <= -M_PI / 2 ? yaw + M_PI : yaw;
 }
-
 
 class Sequence {
  public:
