@@ -54,6 +54,7 @@ struct TrialCase {
   const char* object;
   Eigen::Vector3d p_WT;
   int multipoint_iterations = WorldConfig{}.convex_multipoint_iterations;  ///< 0: before issue #10
+  bool separating_axis_test = WorldConfig{}.separating_axis_test;          ///< false: before issue #10
 };
 
 }  // namespace
@@ -79,6 +80,7 @@ int main(int argc, char** argv) {
       // The cost of the multipoint contacts (docs/physics.md): the same trials without them.
       {"box, no multipoint contacts", "box", {0.5, 0.0, 0.025}, 0},
       {"cylinder, no multipoint contacts", "cylinder", {0.5, 0.0, 0.07}, 0},
+      {"box, no separating-axis test", "box", {0.5, 0.0, 0.025}, 3, false},
   };
   for (const auto& c : cases) {
     int steps = 0;
@@ -88,6 +90,7 @@ int main(int argc, char** argv) {
       command.p_WT = c.p_WT;
       TrialConfig config;
       config.world.convex_multipoint_iterations = c.multipoint_iterations;
+      config.world.separating_axis_test = c.separating_axis_test;
       const TrialResult r = RunPrimitiveTrial(config, DefaultPrimitive(c.object), ObjectPlacement{}, command);
       steps = r.grasp.steps + static_cast<int>(TrialConfig{}.settle_time_s * 240);
       reason = ReasonName(r.grasp.reason);

@@ -8,7 +8,7 @@ objects:
   # ---- 10 rigid targets (paper: 10 target objects x 10 poses) ----
   - {name: carton,    category: target, mesh: meshes/carton.obj,    mass_kg: 0.15, friction: 0.7, color: [0.85, 0.75, 0.45], grasp: {z: 0.07,  yaw: 0.0}}
   - {name: can,       category: target, mesh: meshes/can.obj,       mass_kg: 0.35, friction: 0.6, rolling_friction: 0.0015, color: [0.80, 0.15, 0.15], grasp: {z: 0.09,  yaw: 0.0}}
-  - {name: bottle,    category: target, mesh: meshes/bottle.obj,    mass_kg: 0.15, friction: 0.6, color: [0.20, 0.60, 0.35], grasp: {z: 0.212, yaw: 0.0}}
+  - {name: bottle,    category: target, mesh: meshes/bottle.obj,    mass_kg: 0.15, friction: 0.6, color: [0.20, 0.60, 0.35], grasp: {z: 0.200, yaw: 0.0}}
   - {name: mug,       category: target, mesh: meshes/mug.obj,       mass_kg: 0.30, friction: 0.7, color: [0.95, 0.95, 0.92], grasp: {z: 0.065, yaw: 1.5708}}
   - {name: banana,    category: target, mesh: meshes/banana.obj,    mass_kg: 0.12, friction: 0.8, color: [0.95, 0.85, 0.20], grasp: {x: 0.0, y: -0.03, z: 0.02, yaw: 1.5708}}
   - {name: hammer,    category: target, mesh: meshes/hammer.obj,    mass_kg: 0.30, friction: 0.8, color: [0.55, 0.35, 0.20], grasp: {x: 0.03, z: 0.02, yaw: 1.5708}}

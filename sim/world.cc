@@ -81,6 +81,7 @@ World::World(const WorldConfig& config) : config_(config), impl_(std::make_uniqu
   world_->setLineSearch(false);
   // Reproducible runs: contact pairs in a fixed order.
   world_->getDispatchInfo().m_deterministicOverlappingPairs = true;
+  world_->getDispatchInfo().m_enableSatConvex = config.separating_axis_test;
 
   ShapeDesc slab;
   slab.kind = ShapeDesc::Kind::kBox;

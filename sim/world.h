@@ -32,6 +32,11 @@ struct WorldConfig {
   /// shapes against the pads): 0 = one contact point per step. 3 measured: the cylinder's
   /// friction-law threshold at 20 N goes from 85 % to 99 % of the analytic one (docs/physics.md).
   int convex_multipoint_iterations = 3;
+  /// Polyhedral pairs (pads, table, hulls) find their contact normal by Bullet's separating-axis
+  /// test instead of GJK/EPA. With EPA a pad closing on a thin or many-sided hull (the 5 mm
+  /// plate, a 2 cm 32-gon) got a vertical normal, rode over it and pushed it into the table:
+  /// the distractors' hand-picked grasps held 15/30, with the test 30/30 (docs/physics.md).
+  bool separating_axis_test = true;
   Eigen::Vector3d table_size_m{1.4, 1.2, 0.05};  ///< table slab extents [m]; its top is z = 0
   Eigen::Vector2d table_center_xy_m{0.4, 0.0};   ///< table centre in W [m]
   double table_friction = 0.8;
