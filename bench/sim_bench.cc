@@ -55,6 +55,7 @@ struct TrialCase {
   Eigen::Vector3d p_WT;
   int multipoint_iterations = WorldConfig{}.convex_multipoint_iterations;  ///< 0: before issue #10
   bool separating_axis_test = WorldConfig{}.separating_axis_test;          ///< false: before issue #10
+  bool warm_starting = WorldConfig{}.articulated_warm_starting;            ///< false: before issue #10
 };
 
 }  // namespace
@@ -81,6 +82,8 @@ int main(int argc, char** argv) {
       {"box, no multipoint contacts", "box", {0.5, 0.0, 0.025}, 0},
       {"cylinder, no multipoint contacts", "cylinder", {0.5, 0.0, 0.07}, 0},
       {"box, no separating-axis test", "box", {0.5, 0.0, 0.025}, 3, false},
+      {"box, no articulated warm starting", "box", {0.5, 0.0, 0.025}, 3, true, false},
+      {"cylinder, no articulated warm start", "cylinder", {0.5, 0.0, 0.07}, 3, true, false},
   };
   for (const auto& c : cases) {
     int steps = 0;
@@ -91,6 +94,7 @@ int main(int argc, char** argv) {
       TrialConfig config;
       config.world.convex_multipoint_iterations = c.multipoint_iterations;
       config.world.separating_axis_test = c.separating_axis_test;
+      config.world.articulated_warm_starting = c.warm_starting;
       const TrialResult r = RunPrimitiveTrial(config, DefaultPrimitive(c.object), ObjectPlacement{}, command);
       steps = r.grasp.steps + static_cast<int>(TrialConfig{}.settle_time_s * 240);
       reason = ReasonName(r.grasp.reason);

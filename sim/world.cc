@@ -82,6 +82,9 @@ World::World(const WorldConfig& config) : config_(config), impl_(std::make_uniqu
   // Reproducible runs: contact pairs in a fixed order.
   world_->getDispatchInfo().m_deterministicOverlappingPairs = true;
   world_->getDispatchInfo().m_enableSatConvex = config.separating_axis_test;
+  if (config.articulated_warm_starting) {
+    world_->getSolverInfo().m_solverMode |= SOLVER_USE_ARTICULATED_WARMSTARTING;
+  }
 
   ShapeDesc slab;
   slab.kind = ShapeDesc::Kind::kBox;

@@ -37,6 +37,11 @@ struct WorldConfig {
   /// plate, a 2 cm 32-gon) got a vertical normal, rode over it and pushed it into the table:
   /// the distractors' hand-picked grasps held 15/30, with the test 30/30 (docs/physics.md).
   bool separating_axis_test = true;
+  /// Start each step's solve of the arm's and fingers' constraint rows (motors, contacts) from
+  /// the last step's impulses (SOLVER_USE_ARTICULATED_WARMSTARTING). The solver then reaches
+  /// solver_residual_threshold in fewer iterations: a box trial 7.7 -> 11.9 trials/s, the
+  /// known-answer table unchanged but one row (docs/physics.md, speed).
+  bool articulated_warm_starting = true;
   Eigen::Vector3d table_size_m{1.4, 1.2, 0.05};  ///< table slab extents [m]; its top is z = 0
   Eigen::Vector2d table_center_xy_m{0.4, 0.0};   ///< table centre in W [m]
   double table_friction = 0.8;
