@@ -35,7 +35,7 @@ objects:
     friction: 1.0
     color: [0.95, 0.85, 0.30]
     grasp: {z: 0.025, yaw: 0.0}
-    soft: {model: volume, shape: box, size: [0.05, 0.08, 0.04], cells: [3, 5, 2], youngs_modulus_pa: 3.0e+4, poisson_ratio: 0.3, damping: 0.01, substeps: 16, damage: {max_strain: 0.6}}
+    soft: {model: volume, shape: box, size: [0.05, 0.08, 0.04], cells: [3, 5, 2], youngs_modulus_pa: 3.0e+4, poisson_ratio: 0.3, damping: 0.01, substeps: 16, damage: {max_strain: 0.45}}
   - name: bubble_wrap
     category: deformable
     mass_kg: 0.008
@@ -63,7 +63,7 @@ objects:
     friction: 0.7
     color: [0.70, 0.55, 0.40]
     grasp: {z: 0.075, yaw: 0.0}
-    soft: {model: shell, shape: tube, size: [0.045, 0.0, 0.10], cells: [12, 1, 4], spring_stiffness: 30000.0, bending_stiffness: 10000.0, substeps: 48, damage: {max_compression: 0.25}}
+    soft: {model: shell, shape: tube, size: [0.045, 0.0, 0.10], cells: [12, 1, 4], spring_stiffness: 30000.0, bending_stiffness: 10000.0, substeps: 48, damage: {max_compression: 0.30}}
 
   # ---- unseen flexible: a cable lying on the table ----
   - name: cable

@@ -24,10 +24,10 @@ namespace nasgrasp {
 
 struct WorldConfig {
   double time_step_s = 1.0 / 240.0;     ///< fixed physics step [s], (0, 0.01]
-  /// Most constraint solver iterations per step, >= 1. 50 since warm starting (below): the
-  /// known-answer table is the same as at 150 but for the torsion row at 40 N (1.46 -> 1.37 kg),
-  /// and a box trial runs 11.9 -> 16 trials/s (docs/physics.md, speed).
-  int solver_iterations = 50;
+  /// Most constraint solver iterations per step, >= 1. Not fewer: at 50 the toy block gripped
+  /// 30-45 degrees off its faces drops (12/20 grips; 20/20 at 100, 150 and 300), although a box
+  /// trial runs 16 instead of 12 trials/s (docs/physics.md, setting 9).
+  int solver_iterations = 150;
   double solver_residual_threshold = 1e-3;  ///< the solver stops early below this residual
   double gravity_mps2 = 9.81;           ///< [m/s^2], along -Z of W
   double collision_margin_m = 0.001;    ///< margin of every convex shape [m]

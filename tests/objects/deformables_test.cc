@@ -26,7 +26,7 @@ TEST(DeformablesTest, SpongeCompressesUnderTenNewtonsAndRecovers) {
 }
 
 TEST(DeformablesTest, SqueezePastTheThresholdIsDamaged) {
-  // bubble_wrap: grip force limit 12 N; paper_core: 25 % compression.
+  // bubble_wrap: grip force limit 12 N; paper_core: 30 % compression.
   for (const char* name : {"bubble_wrap", "paper_core"}) {
     const SqueezeReport r = SqueezeSoftObject(Named(name), 30.0);
     EXPECT_TRUE(r.damaged) << name << ": " << r.outcome << ", " << r.detail;
@@ -43,7 +43,7 @@ TEST(DeformablesTest, GentleGraspLiftsAndHardGraspTearsTheSponge) {
   config.robot.gripper.force_limit_n = 40.0;
   const TrialResult hard = RunTrial(config, Named("sponge"), ObjectPlacement{}, std::nullopt);
   EXPECT_EQ(hard.grasp.reason, FailureReason::kDamaged) << hard.grasp.detail;
-  // The material criterion: strain past 0.6 or a tetrahedron turned inside out.
+  // The material criterion: strain past 0.45 or a tetrahedron turned inside out.
   const bool material = hard.grasp.detail.find("strain") != std::string::npos ||
                         hard.grasp.detail.find("tetrahedron") != std::string::npos;
   EXPECT_TRUE(material) << hard.grasp.detail;
