@@ -42,8 +42,8 @@ struct WorldConfig {
   bool separating_axis_test = true;
   /// Start each step's solve of the arm's and fingers' constraint rows (motors, contacts) from
   /// the last step's impulses (SOLVER_USE_ARTICULATED_WARMSTARTING). The solver then reaches
-  /// solver_residual_threshold in fewer iterations: a box trial 7.7 -> 11.9 trials/s, the
-  /// known-answer table unchanged but one row (docs/physics.md, speed).
+  /// solver_residual_threshold in fewer iterations: a box trial 7.9 -> 12.1 trials/s; in the
+  /// known-answer table the sphere at 20 N and the torsion rows moved (docs/physics.md, setting 9).
   bool articulated_warm_starting = true;
   Eigen::Vector3d table_size_m{1.4, 1.2, 0.05};  ///< table slab extents [m]; its top is z = 0
   Eigen::Vector2d table_center_xy_m{0.4, 0.0};   ///< table centre in W [m]
