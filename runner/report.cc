@@ -89,10 +89,12 @@ void WriteConfusion(const fs::path& dir, const std::string& stem, const std::vec
   const cv::Scalar black(0, 0, 0);
   cv::putText(img, title, {10, 22}, cv::FONT_HERSHEY_SIMPLEX, 0.6, black, 1, cv::LINE_AA);
   for (std::size_t k = 0; k < columns.size(); ++k) {
-    cv::putText(img, columns[k], {left + static_cast<int>(k) * cell_w + 4, top - 10}, cv::FONT_HERSHEY_SIMPLEX, 0.4,
+    // Alternate rows, so long names ("unreachable" beside "collision") do not run into each other.
+    const int row = (k % 2 == 0) ? top - 24 : top - 8;
+    cv::putText(img, columns[k], {left + static_cast<int>(k) * cell_w + 4, row}, cv::FONT_HERSHEY_SIMPLEX, 0.4,
                 black, 1, cv::LINE_AA);
   }
-  cv::putText(img, "success/trials", {left + static_cast<int>(columns.size()) * cell_w + 4, top - 10},
+  cv::putText(img, "success/trials", {left + static_cast<int>(columns.size()) * cell_w + 4, top - 8},
               cv::FONT_HERSHEY_SIMPLEX, 0.4, black, 1, cv::LINE_AA);
   for (std::size_t i = 0; i < objects.size(); ++i) {
     const Counts& c = by_object[objects[i]];
