@@ -89,7 +89,6 @@ void CheckEntry(const std::filesystem::path& dir, const std::string& where, std:
   }
 }
 
-
 }  // namespace
 
 bool IsMeshPath(const std::string& text) {

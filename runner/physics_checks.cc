@@ -261,7 +261,10 @@ std::vector<PhysicsCheckRow> TorsionRows(const PhysicsCheckConfig& config) {
     // One-sided: the bar must not turn out of the grip at a load the patch estimate says it holds.
     PhysicsCheckRow row = Row(scenario, "upright up to mass [kg]", analytic, simulated, config.tolerance, true);
     row.pass = std::isfinite(simulated) && simulated >= (1.0 - config.tolerance) * analytic;
-    row.note = note.empty() ? "one-sided: simulated >= 85 % of the estimate" : note;
+    char one_sided[64];
+    std::snprintf(one_sided, sizeof(one_sided), "one-sided: simulated >= %.0f %% of the estimate",
+                  100 * (1.0 - config.tolerance));
+    row.note = note.empty() ? one_sided : note;
     rows.push_back(row);
   }
   return rows;

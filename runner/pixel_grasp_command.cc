@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 #include "common/text_format.h"
@@ -25,7 +24,6 @@ double CentreSurfaceDepth(const RgbdFrame& frame, const PixelGrasp& grasp, int w
   }
   return surface;
 }
-
 
 // Why the fingers or the palm cannot go where the command puts them ("" when they can): the
 // fingertips must stay `finger_clearance_m` above what is under each finger, the palm as far

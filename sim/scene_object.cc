@@ -1,16 +1,14 @@
 #include "sim/scene_object.h"
 
-#include "common/text_format.h"
-
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
+
+#include "common/text_format.h"
 
 namespace nasgrasp {
 
 namespace {
-
 
 // The damage criteria of a soft object, checked every step after the pads close.
 std::function<std::optional<std::string>(const GripState&)> SoftDamageCheck(
