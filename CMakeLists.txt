@@ -23,7 +23,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 set(OpenGL_GL_PREFERENCE GLVND)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
-find_package(OpenCV REQUIRED COMPONENTS core imgcodecs imgproc photo)
+find_package(OpenCV REQUIRED COMPONENTS core dnn imgcodecs imgproc photo)
 find_package(Torch REQUIRED)
 
 # Debian's BulletConfig gives paths relative to its root.

@@ -1,8 +1,9 @@
 # Infrastructure every library shares (no torch, no Bullet): seeding, atomic files and logs, worker
-# processes, folder locks, statistics and the config field tables.
+# processes and line-speaking child processes, folder locks, statistics and the config field tables.
 find_package(yaml-cpp REQUIRED)
 add_library(nasgrasp_common
   atomic_file.cc
+  child_process.cc
   config_fields.cc
   file_lock.cc
   statistics.cc

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <random>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 
 #include "common/config_fields.h"
@@ -34,23 +35,46 @@ std::string Resolve(const fs::path& dir, const std::string& p) {
   return fs::path(p).is_absolute() ? p : (dir / p).lexically_normal().string();
 }
 
+// The default name of a `command:` detector: the stem of the first argument that names a file
+// (the script), else the first word.
+std::string CommandName(const fs::path& dir, const std::string& command) {
+  std::istringstream words(command);
+  std::string first, word;
+  words >> first;
+  while (words >> word) {
+    if (fs::exists(fs::path(Resolve(dir, word)))) return fs::path(word).stem().string();
+  }
+  return first.empty() ? "command" : fs::path(first).stem().string();
+}
+
 void CheckDetectors(const fs::path& dir, Experiment* ex, std::vector<std::string>* problems) {
-  if (ex->detectors.empty()) problems->push_back("detectors: missing (a model file or a baseline: antipodal, hint)");
+  if (ex->detectors.empty()) {
+    problems->push_back("detectors: missing (a model, torchscript or onnx file, a command or a baseline: antipodal, hint)");
+  }
   std::set<std::string> names;
   for (std::size_t i = 0; i < ex->detectors.size(); ++i) {
     DetectorSpec& spec = ex->detectors[i];
     const std::string where = "detectors[" + std::to_string(i) + "].";
-    if (spec.model.empty() == spec.baseline.empty()) {
-      problems->push_back(where + "model: give exactly one of `model` (a model file) or `baseline` (antipodal, hint)");
+    const int kinds = !spec.model.empty() + !spec.torchscript.empty() + !spec.onnx.empty() + !spec.command.empty() +
+                      !spec.baseline.empty();
+    if (kinds != 1) {
+      problems->push_back(where + "model: give exactly one of `model`, `torchscript`, `onnx` (a model file), "
+                          "`command` (an external detector) or `baseline` (antipodal, hint)");
     }
     if (!spec.baseline.empty() && spec.baseline != "antipodal" && spec.baseline != "hint") {
       problems->push_back(where + "baseline: unknown baseline '" + spec.baseline + "' (valid: antipodal, hint)");
     }
-    if (!spec.model.empty()) {
-      spec.model = Resolve(dir, spec.model);
-      if (!fs::exists(spec.model)) problems->push_back(where + "model: no such model file: " + spec.model);
+    for (auto [field, path] : {std::pair{"model", &spec.model}, {"torchscript", &spec.torchscript}, {"onnx", &spec.onnx}}) {
+      if (path->empty()) continue;
+      *path = Resolve(dir, *path);
+      if (!fs::exists(*path)) problems->push_back(where + field + ": no such model file: " + *path);
     }
-    if (spec.name.empty()) spec.name = spec.model.empty() ? spec.baseline : fs::path(spec.model).stem().string();
+    if (!spec.command.empty()) spec.command_dir = dir.empty() ? "." : dir.string();
+    if (spec.name.empty()) {
+      if (!spec.command.empty()) spec.name = CommandName(dir, spec.command);
+      else if (!spec.baseline.empty()) spec.name = spec.baseline;
+      else spec.name = fs::path(spec.model + spec.torchscript + spec.onnx).stem().string();
+    }
     if (!names.insert(spec.name).second) problems->push_back(where + "name: duplicate detector name '" + spec.name + "'");
   }
 }

@@ -14,22 +14,55 @@
 #include <vector>
 
 #include "common/field_checks.h"
+#include "model/map_conventions.h"
 #include "sim/camera.h"
 #include "sim/depth_sensor.h"
 #include "sim/single_trial.h"
 
 namespace nasgrasp {
 
+/// One detector of an experiment: exactly one of a model file of this project (`model`), a
+/// network exported by other people (`torchscript` or `onnx`, with its conventions), an external
+/// process (`command`) or a baseline.
 struct DetectorSpec {
-  std::string name;      ///< label in the results (default: the model's file stem or the baseline)
-  std::string model;     ///< a model file (resolved path), empty for a baseline
-  std::string baseline;  ///< antipodal | hint (the catalogue's hand-picked grasp; an upper bound)
+  std::string name;         ///< label in the results (default: the file's stem or the baseline)
+  std::string model;        ///< a model file of this project (resolved path)
+  std::string torchscript;  ///< a TorchScript file (torch.jit.trace / script), resolved path
+  std::string onnx;         ///< an ONNX file, run with OpenCV's DNN module, resolved path
+  /// A shell command started once per worker in the experiment file's folder, speaking the
+  /// line-delimited JSON protocol of docs/detectors.md on its stdin/stdout.
+  std::string command;
+  double timeout_s = 30.0;  ///< `command`: longest wait for one reply [s]
+  std::string baseline;     ///< antipodal | hint (the catalogue's hand-picked grasp; an upper bound)
+  /// `torchscript` / `onnx`: ggcnn | grconvnet (model/map_conventions.h); `input:` and
+  /// `output:` override single fields of it.
+  std::string preset;
+  MapConventions conventions;
+  std::string command_dir;  ///< where `command` runs: the experiment file's folder (not a field)
+
+  bool is_map_file() const { return !torchscript.empty() || !onnx.empty(); }
 
   template <typename Archive>
   void Serialize(Archive* a) {
     a->Visit("name", &name);
     a->Visit("model", &model);
+    // The newer kinds are written only when used, so older run folders compare equal.
+    if (Archive::kReading || !torchscript.empty()) a->Visit("torchscript", &torchscript);
+    if (Archive::kReading || !onnx.empty()) a->Visit("onnx", &onnx);
+    if (Archive::kReading || !command.empty()) a->Visit("command", &command);
+    if (Archive::kReading || !command.empty()) a->Visit("timeout_s", &timeout_s, Positive{});
+    a->Require(!a->Has("timeout_s") || !command.empty(), "timeout_s", "only for `command` detectors");
     a->Visit("baseline", &baseline);
+    for (const char* field : {"preset", "input", "output"}) {
+      a->Require(!a->Has(field) || is_map_file(), field, "only for `torchscript` and `onnx` detectors");
+    }
+    if (Archive::kReading || is_map_file()) {
+      const auto names = MapPresetNames();
+      a->Visit("preset", &preset, OneOfText{{"", names[0], names[1]}});
+      if (Archive::kReading && (preset == names[0] || preset == names[1])) conventions = MapPreset(preset);
+      a->Visit("input", &conventions.input);
+      a->Visit("output", &conventions.output);
+    }
   }
 };
 

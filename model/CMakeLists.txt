@@ -8,6 +8,7 @@ add_library(nasgrasp_model
   dataset_split.cc
   detect_in_crop.cc
   evaluation.cc
+  exported_network.cc
   flops.cc
   grasp_dataset.cc
   grasp_drawing.cc

@@ -13,6 +13,7 @@
 
 #include "model/grasp_network.h"
 #include "model/grasp_postprocess.h"
+#include "model/map_conventions.h"
 
 namespace nasgrasp {
 
@@ -36,6 +37,13 @@ CropBox CropAround(int image_width, int image_height, double u, double v, int si
 ///   wrong type or size.
 torch::Tensor PrepareInput(const cv::Mat& rgb, const cv::Mat& depth, const ArchSpec& spec,
                            const CropBox& crop, const PreprocessConfig& config = {});
+
+/// The input of a network exported by other people ([1,C,size,size] float32, channels in
+/// config.channels order), from the crop as MapInputConfig says. Images as PrepareInput.
+/// @throws std::invalid_argument when an image the channels need is missing, of the wrong type,
+///   or smaller than the crop.
+torch::Tensor PrepareMapInput(const cv::Mat& rgb, const cv::Mat& depth, const CropBox& crop,
+                              const MapInputConfig& config);
 
 /// Copies channel `c` of a [1,C,H,W] tensor into a FloatImage.
 FloatImage ToFloatImage(const torch::Tensor& maps, int channel = 0);

@@ -1,6 +1,7 @@
 # The experiment runner: ties the simulated robot (sim/), the catalogue (objects/) and the
 # detectors (model/) together. app/ -> runner -> sim + model.
 add_library(nasgrasp_runner
+  command_detector.cc
   dataset_generator.cc
   detector.cc
   experiment_run.cc

@@ -8,7 +8,9 @@
 #include "model/antipodal_detector.h"
 #include "model/cam.h"
 #include "model/detect_in_crop.h"
+#include "model/exported_network.h"
 #include "model/model_file.h"
+#include "runner/command_detector.h"
 #include "runner/pixel_grasp_command.h"
 
 namespace nasgrasp {
@@ -40,6 +42,30 @@ class NetworkDetector : public Detector {
   int crop_size_;
   PreprocessConfig pre_;
   PostprocessConfig post_;
+};
+
+// A TorchScript or ONNX network with its conventions (model/map_conventions.h).
+class ExportedMapDetector : public Detector {
+ public:
+  ExportedMapDetector(const DetectorSpec& spec, int crop_size)
+      : network_(spec.torchscript.empty() ? LoadOnnxNetwork(spec.onnx) : LoadTorchScriptNetwork(spec.torchscript)),
+        conventions_(spec.conventions),
+        crop_size_(spec.conventions.input.crop_px > 0 ? spec.conventions.input.crop_px : crop_size) {}
+
+  Detection Detect(const RgbdFrame& frame, const CameraConfig& camera, bool) override {
+    Detection d;
+    const auto t0 = Clock::now();
+    const Point2 c = ObjectCentre(frame, camera);
+    d.crop = CropAround(frame.width, frame.height, c.u, c.v, crop_size_);
+    d.grasps = DetectWithExportedNetwork(*network_, conventions_, FrameRgb(frame), FrameDepth(frame), d.crop).grasps;
+    d.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    return d;
+  }
+
+ private:
+  std::unique_ptr<ExportedNetwork> network_;
+  MapConventions conventions_;
+  int crop_size_;
 };
 
 class AntipodalBaseline : public Detector {
@@ -90,6 +116,15 @@ Point2 ObjectCentre(const RgbdFrame& frame, const CameraConfig& camera, double h
 
 std::unique_ptr<Detector> MakeDetector(const DetectorSpec& spec, int crop_size, double stroke_m) {
   if (!spec.model.empty()) return std::make_unique<NetworkDetector>(spec.model, crop_size);
+  if (spec.is_map_file()) return std::make_unique<ExportedMapDetector>(spec, crop_size);
+  if (!spec.command.empty()) {
+    CommandDetectorConfig config;
+    config.command = spec.command;
+    config.working_dir = spec.command_dir;
+    config.timeout_s = spec.timeout_s;
+    config.crop_size = crop_size;
+    return std::make_unique<CommandDetector>(config);
+  }
   if (spec.baseline == "antipodal") return std::make_unique<AntipodalBaseline>(stroke_m);
   throw std::invalid_argument("detector '" + spec.name + "': no image detector for baseline '" + spec.baseline + "'");
 }

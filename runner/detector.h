@@ -32,8 +32,10 @@ class Detector {
   virtual Detection Detect(const RgbdFrame& frame, const CameraConfig& camera, bool want_cam) = 0;
 };
 
-/// A detector for `spec` (a model file or the antipodal baseline, sized for a gripper of
-/// `stroke_m`; not `hint`, which needs the scene). @throws std::runtime_error naming a bad model file.
+/// A detector for `spec` (a model file of this project, a TorchScript or ONNX file, an external
+/// command, or the antipodal baseline sized for a gripper of `stroke_m`; not `hint`, which needs
+/// the scene). A command's child starts at its first detection.
+/// @throws std::runtime_error naming a bad model file.
 std::unique_ptr<Detector> MakeDetector(const DetectorSpec& spec, int crop_size, double stroke_m);
 
 /// Image centre of the pixels more than `height_m` above the table plane z = 0; the image centre

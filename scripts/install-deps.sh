@@ -16,6 +16,9 @@ PACKAGES=(
   libtorch-dev libopenblas0-openmp libjemalloc2
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev bc
+  # bring-your-own detector: the examples/ scripts and the tests that check them (Python
+  # detectors, a PyTorch network exported to TorchScript and ONNX); about 19 MB to download
+  python3-numpy python3-opencv python3-torch
   # optional: MPI for distributed search and trials
   libopenmpi-dev openmpi-bin
 )

@@ -1,0 +1,188 @@
+#include "model/exported_network.h"
+
+#include <torch/script.h>
+
+#include <opencv2/dnn.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+namespace nasgrasp {
+namespace {
+
+FloatImage PlaneOf(const float* data, int height, int width) {
+  FloatImage image;
+  image.width = width;
+  image.height = height;
+  image.data.assign(data, data + static_cast<std::size_t>(width) * height);
+  return image;
+}
+
+// The maps of one output tensor: [H,W], [1,H,W], [K,H,W] or [1,K,H,W], channel by channel.
+void AppendTensorMaps(const torch::Tensor& raw, const std::string& path, std::vector<FloatImage>* maps) {
+  torch::Tensor t = raw.detach().to(torch::kFloat32).contiguous();
+  if (t.dim() == 4 && t.size(0) == 1) t = t[0];
+  if (t.dim() == 2) t = t.unsqueeze(0);
+  if (t.dim() != 3) {
+    throw std::runtime_error(path + ": the network returned a tensor of " + std::to_string(raw.dim()) +
+                             " dimensions (expected maps [1,K,H,W], [K,H,W] or [H,W])");
+  }
+  for (long k = 0; k < t.size(0); ++k) {
+    maps->push_back(PlaneOf(t[k].data_ptr<float>(), static_cast<int>(t.size(1)), static_cast<int>(t.size(2))));
+  }
+}
+
+class TorchScriptNetwork : public ExportedNetwork {
+ public:
+  explicit TorchScriptNetwork(const std::string& path) : ExportedNetwork(path) {
+    try {
+      module_ = torch::jit::load(path, torch::kCPU);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(path + ": cannot load as TorchScript (torch.jit.trace or torch.jit.script, then .save): " +
+                               FirstLine(e.what()));
+    }
+    module_.eval();
+  }
+
+  std::vector<FloatImage> Run(const torch::Tensor& input) override {
+    torch::NoGradGuard no_grad;
+    torch::jit::IValue out;
+    try {
+      out = module_.forward({input});
+    } catch (const std::exception& e) {
+      throw std::runtime_error(path_ + ": the network failed on a " + Shape(input) + " input: " + FirstLine(e.what()));
+    }
+    std::vector<FloatImage> maps;
+    if (out.isTensor()) {
+      AppendTensorMaps(out.toTensor(), path_, &maps);
+    } else if (out.isTuple() || out.isList()) {
+      const auto items = out.isTuple() ? out.toTupleRef().elements().vec() : out.toListRef().vec();
+      for (const auto& item : items) {
+        if (!item.isTensor()) throw std::runtime_error(path_ + ": the network returned a tuple holding a non-tensor");
+        AppendTensorMaps(item.toTensor(), path_, &maps);
+      }
+    } else {
+      throw std::runtime_error(path_ + ": the network returned " + out.tagKind() + " (expected a tensor or a tuple of them)");
+    }
+    return maps;
+  }
+
+ private:
+  static std::string FirstLine(const std::string& text) { return text.substr(0, text.find('\n')); }
+  static std::string Shape(const torch::Tensor& t) {
+    std::string s = "[";
+    for (long k = 0; k < t.dim(); ++k) s += (k ? "," : "") + std::to_string(t.size(k));
+    return s + "]";
+  }
+  torch::jit::script::Module module_;
+};
+
+class OnnxNetwork : public ExportedNetwork {
+ public:
+  explicit OnnxNetwork(const std::string& path) : ExportedNetwork(path) {
+    try {
+      net_ = cv::dnn::readNetFromONNX(path);
+    } catch (const cv::Exception& e) {
+      throw std::runtime_error(path + ": OpenCV cannot read it as ONNX: " + e.msg);
+    }
+    if (net_.empty()) throw std::runtime_error(path + ": OpenCV read an empty ONNX network");
+    net_.setPreferableBackend(cv::dnn::DNN_BACKEND_OPENCV);
+    net_.setPreferableTarget(cv::dnn::DNN_TARGET_CPU);
+    outputs_ = net_.getUnconnectedOutLayersNames();
+  }
+
+  std::vector<FloatImage> Run(const torch::Tensor& input) override {
+    const torch::Tensor x = input.to(torch::kFloat32).contiguous();
+    const int shape[4] = {static_cast<int>(x.size(0)), static_cast<int>(x.size(1)), static_cast<int>(x.size(2)),
+                          static_cast<int>(x.size(3))};
+    const cv::Mat blob(4, shape, CV_32F, const_cast<float*>(x.data_ptr<float>()));  // [1,C,S,S]
+    std::vector<cv::Mat> outs;
+    try {
+      net_.setInput(blob);
+      net_.forward(outs, outputs_);
+    } catch (const cv::Exception& e) {
+      throw std::runtime_error(path_ + ": the network failed: " + e.msg);
+    }
+    std::vector<FloatImage> maps;
+    for (const cv::Mat& m : outs) {
+      std::vector<long> sizes(m.size.p, m.size.p + m.dims);
+      const torch::Tensor t = torch::from_blob(const_cast<float*>(m.ptr<float>()), sizes, torch::kFloat32);
+      AppendTensorMaps(t, path_, &maps);
+    }
+    return maps;
+  }
+
+ private:
+  cv::dnn::Net net_;
+  std::vector<std::string> outputs_;  // OpenCV's order of the graph's outputs
+};
+
+FloatImage Apply(const FloatImage& in, float (*f)(float)) {
+  FloatImage out = in;
+  for (float& x : out.data) x = f(x);
+  return out;
+}
+
+}  // namespace
+
+std::unique_ptr<ExportedNetwork> LoadTorchScriptNetwork(const std::string& path) {
+  return std::make_unique<TorchScriptNetwork>(path);
+}
+
+std::unique_ptr<ExportedNetwork> LoadOnnxNetwork(const std::string& path) { return std::make_unique<OnnxNetwork>(path); }
+
+GraspMaps DecodeMaps(const std::vector<FloatImage>& raw, const MapOutputConfig& output) {
+  if (raw.size() != output.order.size()) {
+    throw std::runtime_error("the network returned " + std::to_string(raw.size()) + " maps, its output order names " +
+                             std::to_string(output.order.size()));
+  }
+  std::map<std::string, const FloatImage*> by_name;
+  for (std::size_t k = 0; k < raw.size(); ++k) {
+    if (raw[k].width != raw[0].width || raw[k].height != raw[0].height) {
+      throw std::runtime_error("the network's maps differ in size");
+    }
+    by_name[output.order[k]] = &raw[k];
+  }
+  FloatImage quality = *by_name.at("quality"), cos2, sin2;
+  if (output.quality_activation == "sigmoid") {
+    quality = Apply(quality, [](float x) { return 1.0f / (1.0f + std::exp(-x)); });
+  }
+  if (output.angle_encoding == "angle") {
+    cos2 = Apply(*by_name.at("angle"), [](float a) { return std::cos(2.0f * a); });
+    sin2 = Apply(*by_name.at("angle"), [](float a) { return std::sin(2.0f * a); });
+  } else {
+    cos2 = *by_name.at("cos2");
+    sin2 = *by_name.at("sin2");
+  }
+  auto tensor = [](const FloatImage& m) {
+    return torch::from_blob(const_cast<float*>(m.data.data()), {1, 1, m.height, m.width}, torch::kFloat32).clone();
+  };
+  return GraspMaps{tensor(quality), tensor(cos2), tensor(sin2), tensor(*by_name.at("width"))};
+}
+
+CropDetection DetectWithExportedNetwork(ExportedNetwork& network, const MapConventions& conventions,
+                                        const cv::Mat& rgb, const cv::Mat& depth, const CropBox& crop,
+                                        PostprocessConfig post) {
+  CropDetection d;
+  d.input = PrepareMapInput(rgb, depth, crop, conventions.input);
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    d.maps = DecodeMaps(network.Run(d.input), conventions.output);
+  } catch (const std::out_of_range&) {
+    throw std::runtime_error(network.path() + ": output.order does not name every map");
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    throw std::runtime_error(what.rfind(network.path(), 0) == 0 ? what : network.path() + ": " + what);
+  }
+  post.width_scale_px = conventions.output.width_scale_px;
+  for (const auto& g : ExtractGrasps(ToFloatImage(d.maps.quality), ToFloatImage(d.maps.cos2),
+                                     ToFloatImage(d.maps.sin2), ToFloatImage(d.maps.width), post)) {
+    d.grasps.push_back(CropToImage(g, crop, static_cast<int>(d.maps.quality.size(3))));
+  }
+  d.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return d;
+}
+
+}  // namespace nasgrasp
