@@ -5,9 +5,9 @@
 Writes, for each network NAME:
   NAME.pt              TorchScript (torch.jit.trace), for `torchscript: NAME.pt` in an experiment file
   NAME.onnx            ONNX (opset 11), for `onnx: NAME.onnx`
-  NAME.reference.json  a fixed input and the PyTorch model's maps on it (NAME.input.f32,
-                       NAME.maps.f32: raw float32, shapes in the JSON), so a test can check that
-                       both exported files give the same maps as the Python model
+  NAME.reference.json  with --test-networks: a fixed input and the PyTorch model's maps on it
+                       (NAME.input.f32, NAME.maps.f32: raw float32, shapes in the JSON), so a test
+                       can check that both exported files give the same maps as the Python model
 
 Networks (examples/networks.py):
   grconvnet_style   a GR-ConvNet-style RGB-D network with seeded random weights (a template for
@@ -15,6 +15,8 @@ Networks (examples/networks.py):
   ggcnn_cornell     the GG-CNN authors' released weights (trained on real Cornell images), when
                     --ggcnn-weights names the state dict (default: the one in ../shared/models,
                     skipped when it is not there); preset `ggcnn`
+  ggcnn_random      with --test-networks: GG-CNN with seeded random weights (its four maps as a
+                    tuple, where grconvnet_style returns one 4-channel tensor), for the tests
 
 Needs only Debian's python3-torch (no onnx package: torch.onnx.export writes the file itself).
 """
@@ -50,7 +52,7 @@ def maps_of(output):
     return output[0]
 
 
-def export(model, name, channels, size, out_dir, output_names):
+def export(model, name, channels, size, out_dir, output_names, reference):
     model.eval()
     x = reference_input(channels, size)
     with torch.no_grad():
@@ -60,6 +62,9 @@ def export(model, name, channels, size, out_dir, output_names):
     onnx = os.path.join(out_dir, name + ".onnx")
     traced.save(pt)
     torch.onnx.export(model, x, onnx, opset_version=11, input_names=["input"], output_names=output_names)
+    if not reference:
+        print(f"export_networks: {name}: {pt}, {onnx}")
+        return
     x.numpy().tofile(os.path.join(out_dir, name + ".input.f32"))
     maps.numpy().tofile(os.path.join(out_dir, name + ".maps.f32"))
     with open(os.path.join(out_dir, name + ".reference.json"), "w") as f:
@@ -67,7 +72,7 @@ def export(model, name, channels, size, out_dir, output_names):
                    "maps": name + ".maps.f32", "maps_shape": list(maps.shape),
                    "torchscript": name + ".pt", "onnx": name + ".onnx",
                    "parameters": sum(p.numel() for p in model.parameters())}, f, indent=1)
-    print(f"export_networks: {name}: {pt}, {onnx} ({sum(p.numel() for p in model.parameters())} parameters)")
+    print(f"export_networks: {name}: {pt}, {onnx} and the reference maps")
 
 
 def main():
@@ -76,20 +81,24 @@ def main():
     parser.add_argument("--ggcnn-weights", default=DEFAULT_WEIGHTS)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--only", choices=["grconvnet_style", "ggcnn_cornell"])
+    parser.add_argument("--test-networks", action="store_true")
     args = parser.parse_args()
     os.makedirs(args.out, exist_ok=True)
     torch.set_num_threads(2)
 
     if args.only in (None, "grconvnet_style"):
         torch.manual_seed(args.seed)
-        export(GRConvNetStyle(), "grconvnet_style", 4, 224, args.out, ["maps"])
+        export(GRConvNetStyle(), "grconvnet_style", 4, 224, args.out, ["maps"], args.test_networks)
+    if args.test_networks:
+        torch.manual_seed(args.seed)
+        export(GGCNN(), "ggcnn_random", 1, 300, args.out, ["quality", "cos2", "sin2", "width"], True)
     if args.only in (None, "ggcnn_cornell"):
         if not os.path.exists(args.ggcnn_weights):
             print(f"export_networks: no GG-CNN weights at {args.ggcnn_weights}: ggcnn_cornell skipped")
             return 0 if args.only is None else 1
         model = GGCNN()
         model.load_state_dict(torch.load(args.ggcnn_weights, map_location="cpu"))
-        export(model, "ggcnn_cornell", 1, 300, args.out, ["quality", "cos2", "sin2", "width"])
+        export(model, "ggcnn_cornell", 1, 300, args.out, ["quality", "cos2", "sin2", "width"], args.test_networks)
     return 0
 
 

@@ -4,8 +4,12 @@
 
 #include <opencv2/dnn.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <stdexcept>
 
@@ -79,6 +83,63 @@ class TorchScriptNetwork : public ExportedNetwork {
   torch::jit::script::Module module_;
 };
 
+// Protocol-buffer wire format, just enough to walk an ONNX file's fields.
+struct WireReader {
+  const unsigned char* p;
+  const unsigned char* end;
+  bool Varint(std::uint64_t* v) {
+    *v = 0;
+    for (int shift = 0; p < end && shift < 64; shift += 7) {
+      const unsigned char b = *p++;
+      *v |= static_cast<std::uint64_t>(b & 0x7F) << shift;
+      if (!(b & 0x80)) return true;
+    }
+    return false;
+  }
+  // The next field: its number and, for length-delimited ones, its bytes; false at the end.
+  bool Next(int* field, WireReader* bytes) {
+    std::uint64_t key = 0, n = 0;
+    if (p >= end || !Varint(&key)) return false;
+    *field = static_cast<int>(key >> 3);
+    *bytes = WireReader{p, p};
+    switch (key & 7) {
+      case 0: return Varint(&n);
+      case 1: p += 8; return p <= end;
+      case 5: p += 4; return p <= end;
+      case 2:
+        if (!Varint(&n) || n > static_cast<std::uint64_t>(end - p)) return false;
+        *bytes = WireReader{p, p + n};
+        p += n;
+        return true;
+      default: return false;
+    }
+  }
+};
+
+// The graph's output names in the file's order (ModelProto.graph = 7, GraphProto.output = 12,
+// ValueInfoProto.name = 1). OpenCV lists them sorted by name, which would shuffle a network's
+// tuple of maps. Empty when the file cannot be walked.
+std::vector<std::string> OnnxGraphOutputs(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto* begin = reinterpret_cast<const unsigned char*>(data.data());
+  WireReader model{begin, begin + data.size()}, field_bytes{begin, begin};
+  std::vector<std::string> names;
+  int field = 0;
+  while (model.Next(&field, &field_bytes)) {
+    if (field != 7) continue;
+    WireReader graph = field_bytes, output{begin, begin};
+    while (graph.Next(&field, &output)) {
+      if (field != 12) continue;
+      WireReader info = output, name{begin, begin};
+      while (info.Next(&field, &name)) {
+        if (field == 1) names.emplace_back(reinterpret_cast<const char*>(name.p), name.end - name.p);
+      }
+    }
+  }
+  return names;
+}
+
 class OnnxNetwork : public ExportedNetwork {
  public:
   explicit OnnxNetwork(const std::string& path) : ExportedNetwork(path) {
@@ -91,6 +152,10 @@ class OnnxNetwork : public ExportedNetwork {
     net_.setPreferableBackend(cv::dnn::DNN_BACKEND_OPENCV);
     net_.setPreferableTarget(cv::dnn::DNN_TARGET_CPU);
     outputs_ = net_.getUnconnectedOutLayersNames();
+    std::vector<std::string> ordered = OnnxGraphOutputs(path), sorted_a = ordered, sorted_b = outputs_;
+    std::sort(sorted_a.begin(), sorted_a.end());
+    std::sort(sorted_b.begin(), sorted_b.end());
+    if (sorted_a == sorted_b) outputs_ = ordered;  // else OpenCV renamed them: keep its order
   }
 
   std::vector<FloatImage> Run(const torch::Tensor& input) override {
@@ -116,7 +181,7 @@ class OnnxNetwork : public ExportedNetwork {
 
  private:
   cv::dnn::Net net_;
-  std::vector<std::string> outputs_;  // OpenCV's order of the graph's outputs
+  std::vector<std::string> outputs_;  // the graph's outputs in the file's order
 };
 
 FloatImage Apply(const FloatImage& in, float (*f)(float)) {

@@ -17,7 +17,8 @@ class ExportedNetwork {
  public:
   virtual ~ExportedNetwork() = default;
   /// The network's raw output maps, in its output order: a tuple or list of tensors is taken
-  /// in order, a [1,K,H,W] tensor channel by channel. input: [1,C,S,S] float32.
+  /// in order (an ONNX file's outputs in the graph's order, not OpenCV's sorted one), a
+  /// [1,K,H,W] tensor channel by channel. input: [1,C,S,S] float32.
   /// @throws std::runtime_error naming the file when the network fails or returns something
   ///   that is not maps.
   virtual std::vector<FloatImage> Run(const torch::Tensor& input) = 0;

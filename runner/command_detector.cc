@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -107,9 +108,10 @@ std::vector<PixelGrasp> ParseCommandReply(const std::string& line, long id, cons
     if (!list[k].is_object()) throw std::runtime_error("grasp " + std::to_string(k) + " is not an object");
     PixelGrasp g = world ? WorldToPixel(list[k], index, camera) : PixelFromJson(list[k], index);
     if (g.u < -0.5 || g.v < -0.5 || g.u >= w - 0.5 || g.v >= h - 0.5) {
-      throw std::runtime_error("grasp " + std::to_string(k) + " at (" + std::to_string(g.u) + ", " +
-                               std::to_string(g.v) + ") px is outside the " + std::to_string(w) + " x " +
-                               std::to_string(h) + " image");
+      char where[96];
+      std::snprintf(where, sizeof(where), "grasp %d at (%.1f, %.1f) px is outside the %d x %d image", index, g.u,
+                    g.v, w, h);
+      throw std::runtime_error(where);
     }
     if (!(g.opening_px > 0)) throw std::runtime_error("grasp " + std::to_string(k) + ": opening must be positive");
     grasps.push_back(g);

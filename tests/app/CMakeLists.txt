@@ -14,3 +14,5 @@ add_dependencies(detect_agrees_with_run_test nasgrasp)
 nasgrasp_add_test(user_sphere_mesh_test SOURCES user_sphere_mesh_test.cc
   LIBS nasgrasp_sim nlohmann_json::nlohmann_json TIMEOUT 300)
 add_dependencies(user_sphere_mesh_test nasgrasp)
+nasgrasp_add_test(run_external_detectors_test SOURCES run_external_detectors_test.cc LIBS nasgrasp_runner TIMEOUT 300)
+add_dependencies(run_external_detectors_test nasgrasp)

@@ -6,3 +6,4 @@ nasgrasp_add_test(physics_checks_test SOURCES physics_checks_test.cc LIBS nasgra
 # only when every row passes. About 40 s on 2 cores.
 add_test(NAME PhysicsCheck.all_rows COMMAND $<TARGET_FILE:nasgrasp> physics-check --json)
 set_tests_properties(PhysicsCheck.all_rows PROPERTIES TIMEOUT 600)
+nasgrasp_add_test(command_detector_test SOURCES command_detector_test.cc LIBS nasgrasp_runner)

@@ -24,16 +24,38 @@ struct CommandOutput {
   std::string text;  ///< stdout and stderr together
 };
 
-/// Runs the built `nasgrasp` binary with `args` (a shell word list).
-inline CommandOutput RunNasgrasp(const std::string& args) {
-  const std::string command = std::string(NASGRASP_BINARY_DIR) + "/nasgrasp " + args + " 2>&1";
+/// Runs a shell command; its exit code and its stdout and stderr together.
+inline CommandOutput RunShell(const std::string& command) {
   CommandOutput out;
-  FILE* pipe = popen(command.c_str(), "r");
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
   if (pipe == nullptr) return out;
   std::array<char, 4096> buffer;
   while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) out.text += buffer.data();
   out.exit_code = WEXITSTATUS(pclose(pipe));
   return out;
+}
+
+/// Runs the built `nasgrasp` binary with `args` (a shell word list).
+inline CommandOutput RunNasgrasp(const std::string& args) {
+  return RunShell(std::string(NASGRASP_BINARY_DIR) + "/nasgrasp " + args);
+}
+
+/// Debian's Python (the examples' interpreter) when it can import torch, numpy and cv2; "" when
+/// not (the tests that need it skip, saying so).
+inline std::string PythonWithTorch() {
+  static const std::string python = [] {
+    const std::string p = "/usr/bin/python3";
+    return RunShell(p + " -c 'import torch, numpy, cv2'").exit_code == 0 ? p : std::string();
+  }();
+  return python;
+}
+
+/// Runs examples/export_networks.py --test-networks into `dir`: grconvnet_style, ggcnn_random
+/// and, when ../shared has the weights, ggcnn_cornell. The script's output when it fails, else "".
+inline std::string ExportExampleNetworks(const std::string& dir) {
+  const CommandOutput out = RunShell(PythonWithTorch() + " " + NASGRASP_SOURCE_ROOT +
+                                     "/examples/export_networks.py --test-networks --out " + dir);
+  return out.exit_code == 0 ? "" : out.text;
 }
 
 }  // namespace nasgrasp::testing
