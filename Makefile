@@ -28,6 +28,7 @@ bench: build
 	@$(BUILD)/bench/sim_bench
 	@$(BUILD)/bench/render_bench
 	@$(BUILD)/bench/soft_bench
+	@$(BUILD)/bench/detector_bench
 
 clean:
 	rm -rf $(BUILD)

@@ -15,10 +15,13 @@
 #include "common/atomic_file.h"
 #include "model/antipodal_detector.h"
 #include "model/detect_in_crop.h"
+#include "model/exported_network.h"
 #include "model/cam.h"
 #include "model/grasp_drawing.h"
 #include "model/model_file.h"
 #include "model/preprocess.h"
+#include "experiments/experiment_file.h"
+#include "runner/command_detector.h"
 #include "runner/detector.h"
 #include "runner/grasp_depth_figure.h"
 #include "runner/pixel_grasp_command.h"
@@ -29,22 +32,29 @@ namespace nasgrasp::app {
 namespace {
 
 struct DetectFlags {
-  std::string model, rgb, depth, camera, out, center, cam_layer, mask, depth_scaling;
+  std::string model, detector, rgb, depth, camera, out, center, cam_layer, mask, depth_scaling;
   int object_id = -1;
   int crop = 224;
   int top_k = 5;
   bool json = false;
 };
 
-// What the network saw and said: its depth input (first channel, grey, [0, 1]) and its quality
-// map (JET, 0..1), both at the network's input size, beside each other in network_view.png.
+// What the network saw and said: its first input channel (grey: [0, 1] as is, another range
+// stretched to it) and its quality map (JET, 0..1), both at the network's input size, beside each
+// other in network_view.png.
 void WriteNetworkView(const std::string& out_dir, const torch::Tensor& input, const GraspMaps& maps) {
   auto to8 = [](const torch::Tensor& t) {
     const auto c = t.squeeze().clamp(0.0, 1.0).mul(255.0).to(torch::kUInt8).contiguous();
     return cv::Mat(static_cast<int>(c.size(0)), static_cast<int>(c.size(1)), CV_8UC1, c.data_ptr<std::uint8_t>()).clone();
   };
-  cv::Mat first = to8(input.select(1, 0)), quality = to8(maps.quality), first_bgr, quality_bgr, view;
-  if (input.size(1) == 3) first = to8(input.select(1, 0) + 0.5);  // RGB only: the red channel
+  torch::Tensor channel = input.select(1, 0);
+  const double lo = channel.min().item<double>(), hi = channel.max().item<double>();
+  if (input.size(1) == 3 && lo >= -0.5 && hi <= 0.5) {
+    channel = channel + 0.5;  // this project's RGB-only input: the red channel
+  } else if (lo < 0.0 || hi > 1.0) {
+    channel = (channel - lo) / std::max(1e-9, hi - lo);  // another network's scaling, stretched to show
+  }
+  cv::Mat first = to8(channel), quality = to8(maps.quality), first_bgr, quality_bgr, view;
   cv::cvtColor(first, first_bgr, cv::COLOR_GRAY2BGR);
   cv::applyColorMap(quality, quality_bgr, cv::COLORMAP_JET);
   cv::hconcat(first_bgr, quality_bgr, view);
@@ -156,18 +166,84 @@ nlohmann::json GraspJson(const PixelGrasp& g, const CameraConfig* camera, const 
   return j;
 }
 
-void Run(const DetectFlags& flags) {
-  const bool antipodal = flags.model == "antipodal";
-  std::shared_ptr<GraspNetworkImpl> network;
-  ArchSpec spec;
-  if (antipodal) {
-    spec.arch = "antipodal";
-    spec.input = "depth";
-  } else {
-    network = LoadModel(flags.model);
-    OverrideDepthScaling(flags.depth_scaling, network.get());
-    spec = network->spec;
+// What a detector found, and what a network saw (empty for the antipodal baseline and commands).
+struct Found {
+  std::vector<PixelGrasp> grasps;  // in image pixels
+  torch::Tensor input;             // [1,C,S,S] float32
+  GraspMaps maps;
+  std::shared_ptr<GraspNetworkImpl> network;  // this project's network (for the CAM)
+  std::string arch;                // what grasps.json calls the detector
+  CropBox crop;
+  bool network_crop = false;       // draw the crop on the overlay
+};
+
+Found DetectWithModel(const DetectFlags& flags, const cv::Mat& rgb, const cv::Mat& depth, const CropBox& crop,
+                      const std::optional<CameraConfig>& camera, double stroke_m) {
+  Found f;
+  f.crop = crop;
+  if (flags.model == "antipodal") {
+    if (depth.empty()) throw std::invalid_argument("the antipodal detector needs --depth");
+    FloatImage d{depth.cols, depth.rows, std::vector<float>(depth.begin<float>(), depth.end<float>())};
+    AntipodalConfig config;
+    config.top_k = flags.top_k;
+    // Without a camera the stroke in pixels is unknown: the config's default.
+    f.grasps = camera ? DetectAntipodalGraspsForStroke(d, camera->intrinsics.fx, stroke_m, config)
+                      : DetectAntipodalGrasps(d, config);
+    f.arch = "antipodal";
+    return f;
   }
+  f.network = LoadModel(flags.model);
+  OverrideDepthScaling(flags.depth_scaling, f.network.get());
+  PostprocessConfig post;
+  post.top_k = flags.top_k;
+  const CropDetection found = DetectInCrop(*f.network, rgb, depth, crop, PreprocessConfig{}, post);
+  f.input = found.input;
+  f.maps = found.maps;
+  f.grasps = found.grasps;
+  f.arch = f.network->spec.Serialize();
+  f.network_crop = true;
+  return f;
+}
+
+// `--detector`: a TorchScript/ONNX file with its conventions, or a command (which crops itself).
+Found DetectWithSpec(const DetectFlags& flags, const DetectorSpec& spec, const cv::Mat& rgb, const cv::Mat& depth,
+                     const std::optional<CameraConfig>& camera, const RgbdFrame& frame) {
+  Found f;
+  f.arch = spec.name;
+  if (spec.is_map_file()) {
+    const int side = spec.conventions.input.crop_px > 0 ? spec.conventions.input.crop_px : flags.crop;
+    DetectFlags sized = flags;
+    sized.crop = side;
+    f.crop = CropFor(sized, rgb.empty() ? depth : rgb, camera, frame);
+    const auto network = spec.torchscript.empty() ? LoadOnnxNetwork(spec.onnx) : LoadTorchScriptNetwork(spec.torchscript);
+    PostprocessConfig post;
+    post.top_k = flags.top_k;
+    const CropDetection found = DetectWithExportedNetwork(*network, spec.conventions, rgb, depth, f.crop, post);
+    f.input = found.input;
+    f.maps = found.maps;
+    f.grasps = found.grasps;
+    f.network_crop = true;
+    return f;
+  }
+  if (spec.command.empty()) throw std::invalid_argument("--detector: give torchscript, onnx or command (or use --model)");
+  if (!camera || rgb.empty() || depth.empty()) throw std::invalid_argument("a command detector needs --rgb, --depth and --camera");
+  CommandDetectorConfig config;
+  config.command = spec.command;
+  config.timeout_s = spec.timeout_s;
+  config.crop_size = flags.crop;
+  config.top_k = flags.top_k;
+  CommandDetector detector(config);
+  RgbdFrame full = frame;
+  full.rgb.assign(rgb.data, rgb.data + rgb.total() * 3);
+  const Detection d = detector.Detect(full, *camera, false);
+  f.grasps = d.grasps;
+  if (static_cast<int>(f.grasps.size()) > flags.top_k) f.grasps.resize(flags.top_k);
+  f.crop = d.crop;
+  return f;
+}
+
+void Run(const DetectFlags& flags) {
+  if (flags.model.empty() == flags.detector.empty()) throw std::invalid_argument("give --model or --detector");
   cv::Mat rgb, depth;  // CV_8UC3 RGB, CV_32FC1 metres
   ReadImages(flags, &rgb, &depth);
   const cv::Mat& any = rgb.empty() ? depth : rgb;
@@ -179,53 +255,39 @@ void Run(const DetectFlags& flags) {
     frame.height = depth.rows;
     frame.depth.assign(depth.begin<float>(), depth.end<float>());
   }
-  const CropBox crop = CropFor(flags, any, camera, frame);
-  PreprocessConfig pre;
-  std::vector<PixelGrasp> grasps;  // in image pixels
-  const GripperConfig gripper;     // the trials' default gripper
-  torch::Tensor input;
-  if (antipodal) {
-    if (depth.empty()) throw std::invalid_argument("the antipodal detector needs --depth");
-    FloatImage d{depth.cols, depth.rows, std::vector<float>(depth.begin<float>(), depth.end<float>())};
-    AntipodalConfig config;
-    config.top_k = flags.top_k;
-    // Without a camera the stroke in pixels is unknown: the config's default.
-    grasps = camera ? DetectAntipodalGraspsForStroke(d, camera->intrinsics.fx, gripper.stroke_m, config)
-                    : DetectAntipodalGrasps(d, config);
-  } else {
-    PostprocessConfig post;
-    post.top_k = flags.top_k;
-    const CropDetection found = DetectInCrop(*network, rgb, depth, crop, pre, post);
-    input = found.input;
-    WriteNetworkView(flags.out, input, found.maps);
-    grasps = found.grasps;
-  }
-
+  const GripperConfig gripper;  // the trials' default gripper
+  const Found found = flags.detector.empty()
+                          ? DetectWithModel(flags, rgb, depth, CropFor(flags, any, camera, frame), camera, gripper.stroke_m)
+                          : DetectWithSpec(flags, ParseDetectorSpec(flags.detector), rgb, depth, camera, frame);
   std::filesystem::create_directories(flags.out);
+  if (found.input.defined()) WriteNetworkView(flags.out, found.input, found.maps);
   nlohmann::json out;
-  out["model"] = flags.model;
-  out["arch"] = spec.Serialize();
-  out["crop"] = {{"u0", crop.u0}, {"v0", crop.v0}, {"size", crop.size}};
+  out["model"] = flags.detector.empty() ? flags.model : flags.detector;
+  out["arch"] = found.arch;
+  out["crop"] = {{"u0", found.crop.u0}, {"v0", found.crop.v0}, {"size", found.crop.size}};
   out["grasps"] = nlohmann::json::array();
   cv::Mat overlay = OverlayBase(rgb, depth);
-  if (!antipodal) cv::rectangle(overlay, cv::Rect(crop.u0, crop.v0, crop.size, crop.size), cv::Scalar(200, 200, 200), 1);
-  for (std::size_t i = 0; i < grasps.size(); ++i) {
-    const PixelGrasp& g = grasps[i];
+  const CropBox& crop = found.crop;
+  if (found.network_crop) cv::rectangle(overlay, cv::Rect(crop.u0, crop.v0, crop.size, crop.size), cv::Scalar(200, 200, 200), 1);
+  for (std::size_t i = 0; i < found.grasps.size(); ++i) {
+    const PixelGrasp& g = found.grasps[i];
     const bool planned = camera && !depth.empty();
-    const nlohmann::json j = GraspJson(g, planned ? &*camera : nullptr, frame, gripper,
-                                       i == 0 ? flags.out + "/grasp_depth.png" : "");
-    out["grasps"].push_back(j);
+    out["grasps"].push_back(GraspJson(g, planned ? &*camera : nullptr, frame, gripper,
+                                      i == 0 ? flags.out + "/grasp_depth.png" : ""));
     DrawGraspRectangle(&overlay, GraspRectangle::FromPixelGrasp(g),
                        i == 0 ? cv::Scalar(0, 0, 255) : cv::Scalar(0, 200, 255));
   }
   WriteAtomically(flags.out + "/overlay.png", [&](const std::string& tmp) { return cv::imwrite(tmp, overlay); });
-  if (network && !network->LayerNames().empty()) WriteCam(flags, *network, input, crop, any.size(), overlay, &out);
+  if (found.network && !found.network->LayerNames().empty()) {
+    WriteCam(flags, *found.network, found.input, crop, any.size(), overlay, &out);
+  }
   WriteFileAtomically(flags.out + "/grasps.json", out.dump(2) + "\n");
   if (flags.json) {
     std::cout << out.dump(2) << "\n";
   } else {
-    std::cout << grasps.size() << " grasps; wrote grasps.json, overlay.png" << (camera ? ", grasp_depth.png" : "")
-              << (antipodal ? "" : ", network_view.png") << (out.contains("cam_layer") ? ", cam.png" : "") << " to " << flags.out << "\n";
+    std::cout << found.grasps.size() << " grasps; wrote grasps.json, overlay.png" << (camera ? ", grasp_depth.png" : "")
+              << (found.input.defined() ? ", network_view.png" : "") << (out.contains("cam_layer") ? ", cam.png" : "")
+              << " to " << flags.out << "\n";
   }
 }
 
@@ -233,9 +295,12 @@ void Run(const DetectFlags& flags) {
 
 void RegisterDetectCommand(CLI::App* app) {
   auto flags = std::make_shared<DetectFlags>();
-  auto* cmd = app->add_subcommand("detect", "Detect grasps in an RGB-D image with a model file");
-  cmd->add_option("--model", flags->model, "Model file, or `antipodal` for the non-learned detector")
-      ->required();
+  auto* cmd = app->add_subcommand("detect", "Detect grasps in an RGB-D image with a model file or another detector");
+  cmd->add_option("--model", flags->model, "Model file, or `antipodal` for the non-learned detector");
+  cmd->add_option("--detector", flags->detector,
+                  "Instead of --model: a detector entry as in an experiment file, inline YAML or a YAML file, e.g. "
+                  "\"{torchscript: g.pt, preset: ggcnn}\", \"{onnx: g.onnx, preset: grconvnet}\", "
+                  "\"{command: 'python3 my_detector.py'}\"");
   cmd->add_option("--rgb", flags->rgb, "RGB image (PNG)");
   cmd->add_option("--depth", flags->depth, "Depth image (float32 TIFF, metres)");
   cmd->add_option("--camera", flags->camera, "camera.json (as written by `nasgrasp render`): adds grasps in W");

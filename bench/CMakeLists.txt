@@ -9,3 +9,14 @@ target_compile_options(render_bench PRIVATE -Wall -Wextra)
 add_executable(soft_bench soft_bench.cc)
 target_link_libraries(soft_bench PRIVATE nasgrasp_objects)
 target_compile_options(soft_bench PRIVATE -Wall -Wextra)
+
+add_executable(protocol_antipodal_server protocol_antipodal_server.cc)
+target_link_libraries(protocol_antipodal_server PRIVATE nasgrasp_model nlohmann_json::nlohmann_json)
+target_compile_options(protocol_antipodal_server PRIVATE -Wall -Wextra)
+
+add_executable(detector_bench detector_bench.cc)
+target_link_libraries(detector_bench PRIVATE nasgrasp_runner)
+target_compile_definitions(detector_bench PRIVATE NASGRASP_BENCH_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+                           NASGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(detector_bench PRIVATE -Wall -Wextra)
+add_dependencies(detector_bench protocol_antipodal_server)

@@ -202,6 +202,29 @@ Experiment LoadExperiment(const std::string& path) {
   return ex;
 }
 
+DetectorSpec ParseDetectorSpec(const std::string& text) {
+  const bool file = !text.empty() && text.front() != '{' && fs::exists(text);
+  YAML::Node node;
+  try {
+    node = file ? LoadYamlFile(text, "detector file") : YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error("--detector: not YAML: " + std::string(e.what()));
+  }
+  const std::string where = file ? text : "--detector";
+  if (!node.IsMap()) throw std::runtime_error(where + ": expected a map such as {onnx: FILE.onnx, preset: ggcnn}");
+  Experiment ex;
+  ex.detectors.emplace_back();
+  std::vector<std::string> problems;
+  ReadFields(node, &ex.detectors[0], &problems);
+  CheckDetectors(file ? fs::path(text).parent_path() : fs::path(), &ex, &problems);
+  const std::string prefix = "detectors[0].";
+  for (auto& p : problems) {
+    if (p.rfind(prefix, 0) == 0) p = p.substr(prefix.size());
+  }
+  ThrowIfProblems(where, "detector", problems);
+  return ex.detectors[0];
+}
+
 std::string ResolvedYaml(const Experiment& experiment) { return EmitYaml(WriteFields(experiment)); }
 
 std::vector<std::string> ExperimentDifferences(const Experiment& a, const Experiment& b) { return DiffFields(a, b); }

@@ -171,6 +171,11 @@ struct Experiment {
 /// @throws std::runtime_error with every problem found, each naming the file and the field.
 Experiment LoadExperiment(const std::string& path);
 
+/// One detector entry as an experiment file writes it (`{onnx: g.onnx, preset: ggcnn}`), given
+/// inline or as the path of a YAML file; relative paths are resolved against that file's folder,
+/// or the current folder for inline text. @throws std::runtime_error naming every problem.
+DetectorSpec ParseDetectorSpec(const std::string& text);
+
 /// The experiment as YAML with every field written (the run folder's experiment.yaml):
 /// LoadExperiment of it gives the same experiment.
 std::string ResolvedYaml(const Experiment& experiment);

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -169,19 +170,23 @@ std::string CommandDetector::Exchange(const std::string& request) {
 Detection CommandDetector::Detect(const RgbdFrame& frame, const CameraConfig& camera, bool) {
   Detection d;
   const auto t0 = Clock::now();
-  const Point2 c = ObjectCentre(frame, camera);
-  d.crop = CropAround(frame.width, frame.height, c.u, c.v, config_.crop_size);
-  cv::Mat bgr;
-  cv::cvtColor(FrameRgb(frame), bgr, cv::COLOR_RGB2BGR);
   const std::string rgb_path = scratch_dir_ + "/rgb.png", depth_path = scratch_dir_ + "/depth.tiff",
                     camera_path = scratch_dir_ + "/camera.json";
-  WriteOrThrow(rgb_path, bgr, {cv::IMWRITE_PNG_COMPRESSION, 1});  // fast: the child reads it at once
+  // The PNG (5 ms at level 1; 7 ms stored) is encoded beside the rest of the request.
+  auto rgb_written = std::async(std::launch::async, [&] {
+    cv::Mat bgr;
+    cv::cvtColor(FrameRgb(frame), bgr, cv::COLOR_RGB2BGR);
+    WriteOrThrow(rgb_path, bgr, {cv::IMWRITE_PNG_COMPRESSION, 1});
+  });
+  const Point2 c = ObjectCentre(frame, camera);
+  d.crop = CropAround(frame.width, frame.height, c.u, c.v, config_.crop_size);
   WriteOrThrow(depth_path, FrameDepth(frame));
   {
     std::ofstream out(camera_path);
     out << CameraJson(camera);
     if (!out.flush()) throw std::runtime_error("cannot write " + camera_path + " (disk full?)");
   }
+  rgb_written.get();  // rethrows a failed write
   const long id = next_id_++;
   const json request = {{"id", id},
                         {"rgb", rgb_path},
