@@ -177,11 +177,13 @@ struct Found {
   bool network_crop = false;       // draw the crop on the overlay
 };
 
-Found DetectWithModel(const DetectFlags& flags, const cv::Mat& rgb, const cv::Mat& depth, const CropBox& crop,
-                      const std::optional<CameraConfig>& camera, double stroke_m) {
+// `network`: the loaded --model file, null for the antipodal baseline.
+Found DetectWithModel(const DetectFlags& flags, std::shared_ptr<GraspNetworkImpl> network, const cv::Mat& rgb,
+                      const cv::Mat& depth, const CropBox& crop, const std::optional<CameraConfig>& camera,
+                      double stroke_m) {
   Found f;
   f.crop = crop;
-  if (flags.model == "antipodal") {
+  if (!network) {
     if (depth.empty()) throw std::invalid_argument("the antipodal detector needs --depth");
     FloatImage d{depth.cols, depth.rows, std::vector<float>(depth.begin<float>(), depth.end<float>())};
     AntipodalConfig config;
@@ -192,8 +194,7 @@ Found DetectWithModel(const DetectFlags& flags, const cv::Mat& rgb, const cv::Ma
     f.arch = "antipodal";
     return f;
   }
-  f.network = LoadModel(flags.model);
-  OverrideDepthScaling(flags.depth_scaling, f.network.get());
+  f.network = network;
   PostprocessConfig post;
   post.top_k = flags.top_k;
   const CropDetection found = DetectInCrop(*f.network, rgb, depth, crop, PreprocessConfig{}, post);
@@ -225,7 +226,6 @@ Found DetectWithSpec(const DetectFlags& flags, const DetectorSpec& spec, const c
     f.network_crop = true;
     return f;
   }
-  if (spec.command.empty()) throw std::invalid_argument("--detector: give torchscript, onnx or command (or use --model)");
   if (!camera || rgb.empty() || depth.empty()) throw std::invalid_argument("a command detector needs --rgb, --depth and --camera");
   CommandDetectorConfig config;
   config.command = spec.command;
@@ -244,6 +244,20 @@ Found DetectWithSpec(const DetectFlags& flags, const DetectorSpec& spec, const c
 
 void Run(const DetectFlags& flags) {
   if (flags.model.empty() == flags.detector.empty()) throw std::invalid_argument("give --model or --detector");
+  // --detector {model: F} or {baseline: antipodal} is --model F / antipodal. Model files are
+  // checked before the images are read.
+  std::string model = flags.model;
+  std::optional<DetectorSpec> spec;
+  if (!flags.detector.empty()) {
+    spec = ParseDetectorSpec(flags.detector);
+    if (spec->baseline == "hint") throw std::invalid_argument("--detector: `hint` needs a scene; use `nasgrasp run`");
+    model = spec->baseline.empty() ? spec->model : spec->baseline;
+  }
+  std::shared_ptr<GraspNetworkImpl> network;
+  if (!model.empty() && model != "antipodal") {
+    network = LoadModel(model);
+    OverrideDepthScaling(flags.depth_scaling, network.get());
+  }
   cv::Mat rgb, depth;  // CV_8UC3 RGB, CV_32FC1 metres
   ReadImages(flags, &rgb, &depth);
   const cv::Mat& any = rgb.empty() ? depth : rgb;
@@ -256,9 +270,9 @@ void Run(const DetectFlags& flags) {
     frame.depth.assign(depth.begin<float>(), depth.end<float>());
   }
   const GripperConfig gripper;  // the trials' default gripper
-  const Found found = flags.detector.empty()
-                          ? DetectWithModel(flags, rgb, depth, CropFor(flags, any, camera, frame), camera, gripper.stroke_m)
-                          : DetectWithSpec(flags, ParseDetectorSpec(flags.detector), rgb, depth, camera, frame);
+  const Found found = model.empty() ? DetectWithSpec(flags, *spec, rgb, depth, camera, frame)
+                                    : DetectWithModel(flags, network, rgb, depth, CropFor(flags, any, camera, frame),
+                                                      camera, gripper.stroke_m);
   std::filesystem::create_directories(flags.out);
   if (found.input.defined()) WriteNetworkView(flags.out, found.input, found.maps);
   nlohmann::json out;

@@ -87,3 +87,44 @@ TEST(DetectCommandTest, MissingAndCorruptModelFilesAreReported) {
 }
 
 }  // namespace
+
+namespace {
+
+// `detect --detector`: the experiment file's entry for other people's detectors. The released
+// GG-CNN (exported into results/models) through TorchScript and ONNX finds the same best grasp on
+// the mug, within the mug's outline in the image; the Python antipodal example through the
+// command protocol finds the C++ baseline's best grasp.
+TEST(DetectCommandTest, OtherPeoplesDetectorsThroughDetector) {
+  const auto dir = std::filesystem::temp_directory_path() / "nasgrasp_detect_external_test";
+  std::filesystem::remove_all(dir);
+  const std::string scene = (dir / "scene").string();
+  ASSERT_EQ(RunNasgrasp("render --object mug --object-pose 0.5,0.02,0.7 --out " + scene).exit_code, 0);
+  const std::string frame = " --rgb " + scene + "/rgb.png --depth " + scene + "/depth.tiff --camera " + scene +
+                            "/camera.json --center object --json --out ";
+  const std::string models = std::string(NASGRASP_SOURCE_ROOT) + "/results/models/ggcnn_cornell_released/";
+  auto best = [&](const std::string& detector, const std::string& out) {
+    const Output o = RunNasgrasp("detect --detector \"" + detector + "\"" + frame + (dir / out).string());
+    EXPECT_EQ(o.exit_code, 0) << o.text;
+    const auto j = nlohmann::json::parse(o.text.substr(o.text.find('{')));
+    EXPECT_FALSE(j["grasps"].empty()) << o.text;
+    return j["grasps"].empty() ? nlohmann::json() : j["grasps"][0];
+  };
+  const auto ts = best("{torchscript: " + models + "ggcnn_cornell.pt, preset: ggcnn}", "ts");
+  const auto onnx = best("{onnx: " + models + "ggcnn_cornell.onnx, preset: ggcnn}", "onnx");
+  EXPECT_EQ(ts["u"], onnx["u"]);
+  EXPECT_EQ(ts["v"], onnx["v"]);
+  EXPECT_NEAR(ts["angle_rad"].get<double>(), onnx["angle_rad"].get<double>(), 1e-3);
+  EXPECT_TRUE(std::filesystem::exists(dir / "ts" / "network_view.png"));
+  EXPECT_NEAR(ts["world"]["x"].get<double>(), 0.5, 0.06);  // on the mug (8 cm across, with handle)
+  EXPECT_NEAR(ts["world"]["y"].get<double>(), 0.02, 0.06);
+  if (nasgrasp::testing::PythonWithTorch().empty()) GTEST_SKIP() << "no /usr/bin/python3 with numpy and cv2";
+  const auto py = best("{command: '/usr/bin/python3 " + std::string(NASGRASP_SOURCE_ROOT) +
+                           "/examples/antipodal_detector.py'}",
+                       "py");
+  const auto c = best("{baseline: antipodal}", "cpp");
+  EXPECT_NEAR(py["u"].get<double>(), c["u"].get<double>(), 1.0);
+  EXPECT_NEAR(py["v"].get<double>(), c["v"].get<double>(), 1.0);
+  EXPECT_NEAR(py["angle_rad"].get<double>(), c["angle_rad"].get<double>(), M_PI / 180);
+}
+
+}  // namespace

@@ -72,7 +72,7 @@ TEST(ExperimentFileTest, MalformedYamlNamesTheLine) {
 }
 
 TEST(ExperimentFileTest, ShippedExperimentsLoad) {
-  for (const char* name : {"targets", "targets_hint", "distractors", "deformables", "unseen", "compare"}) {
+  for (const char* name : {"targets", "targets_hint", "distractors", "deformables", "unseen", "compare", "ggcnn_released"}) {
     const fs::path path = fs::path(NASGRASP_SOURCE_ROOT) / "experiments" / (std::string(name) + ".yaml");
     EXPECT_EQ(ErrorOf([&] { LoadExperiment(path.string()); }), "") << name;
   }
@@ -154,7 +154,7 @@ TEST(ExperimentFileTest, DifferencesNameEveryChangedField) {
 }
 
 TEST(ExperimentFileTest, ShippedExperimentsRoundTrip) {
-  for (const char* name : {"targets", "targets_hint", "distractors", "deformables", "unseen", "compare"}) {
+  for (const char* name : {"targets", "targets_hint", "distractors", "deformables", "unseen", "compare", "ggcnn_released"}) {
     const Experiment a = LoadExperiment((fs::path(NASGRASP_SOURCE_ROOT) / "experiments" / (std::string(name) + ".yaml")).string());
     const Experiment b = LoadExperiment(Write(std::string("exp_rt_") + name + ".yaml", ResolvedYaml(a)));
     EXPECT_THAT(ExperimentDifferences(a, b), ::testing::IsEmpty()) << name;
@@ -175,6 +175,73 @@ outputs: {strips: some}
   EXPECT_THAT(message, HasSubstr("objects[0].poses[0]: bad value a list (expected 3 numbers)"));
   EXPECT_THAT(message, HasSubstr("objects[0].count: unknown field"));
   EXPECT_THAT(message, HasSubstr("outputs.strips: must be one of all, failures, none (got 'some')"));
+}
+
+
+// Other people's detectors: a TorchScript file with a preset and an override, an ONNX file with
+// its own output order, a command; the preset's fields are kept where the file does not override
+// them, and everything reads back from what a run writes.
+TEST(ExperimentFileTest, ExternalDetectorKindsResolveAndRoundTrip) {
+  const fs::path dir = fs::temp_directory_path() / "nasgrasp_exp_external";
+  fs::create_directories(dir);
+  std::ofstream(dir / "net.pt") << "x";
+  std::ofstream(dir / "net.onnx") << "x";
+  std::ofstream(dir / "mine.py") << "x";
+  std::ofstream(dir / "exp.yaml") << R"(detectors:
+  - {torchscript: net.pt, preset: ggcnn, input: {size: 320}}
+  - {name: net_onnx, onnx: net.onnx, preset: grconvnet, output: {order: [width, quality, sin2, cos2], quality_activation: sigmoid}}
+  - {command: "/usr/bin/python3 mine.py --fast", timeout_s: 5}
+objects:
+  - {name: box, poses: [[0.5, 0.0, 0.0]]}
+)";
+  const Experiment a = LoadExperiment((dir / "exp.yaml").string());
+  ASSERT_EQ(a.detectors.size(), 3u);
+  EXPECT_EQ(a.detectors[0].name, "net");
+  EXPECT_EQ(a.detectors[0].torchscript, (dir / "net.pt").string());
+  EXPECT_EQ(a.detectors[0].conventions.input.size, 320);                 // overridden
+  EXPECT_EQ(a.detectors[0].conventions.input.crop_px, 300);              // from the preset
+  EXPECT_EQ(a.detectors[0].conventions.input.channels, std::vector<std::string>{"depth"});
+  EXPECT_EQ(a.detectors[1].conventions.output.order, (std::vector<std::string>{"width", "quality", "sin2", "cos2"}));
+  EXPECT_EQ(a.detectors[1].conventions.input.rgb_mean_mode, "image");
+  EXPECT_EQ(a.detectors[2].name, "mine");
+  EXPECT_EQ(a.detectors[2].timeout_s, 5.0);
+  EXPECT_EQ(a.detectors[2].command_dir, dir.string());
+  const Experiment b = LoadExperiment(Write("exp_external_rt.yaml", ResolvedYaml(a)));
+  EXPECT_THAT(ExperimentDifferences(a, b), ::testing::IsEmpty());
+  EXPECT_EQ(b.detectors[0].conventions.input.size, 320);
+  // What a baseline writes has no fields of the newer kinds.
+  EXPECT_THAT(ResolvedYaml(Unusual()), ::testing::Not(HasSubstr("torchscript")));
+  EXPECT_THAT(ResolvedYaml(Unusual()), ::testing::Not(HasSubstr("preset")));
+}
+
+TEST(ExperimentFileTest, BadExternalDetectorsAreNamed) {
+  const std::string path = Write("exp_bad_external.yaml", R"(detectors:
+  - {torchscript: a.pt, onnx: b.onnx}
+  - {baseline: antipodal, preset: ggcnn}
+  - {command: "python3 x.py", input: {size: 100}}
+  - {onnx: c.onnx, preset: yolo, timeout_s: 3, input: {channels: [depth, depth]}, output: {order: [quality, angle]}}
+objects:
+  - {name: box, poses: [[0.5, 0.0, 0.0]]}
+)");
+  const std::string e = ErrorOf([&] { LoadExperiment(path); });
+  EXPECT_THAT(e, HasSubstr("detectors[0].model: give exactly one of `model`, `torchscript`, `onnx`"));
+  EXPECT_THAT(e, HasSubstr("detectors[0].torchscript: no such model file"));
+  EXPECT_THAT(e, HasSubstr("detectors[1].preset: only for `torchscript` and `onnx` detectors"));
+  EXPECT_THAT(e, HasSubstr("detectors[2].input: only for `torchscript` and `onnx` detectors"));
+  EXPECT_THAT(e, HasSubstr("detectors[3].preset: must be one of ggcnn, grconvnet (got 'yolo')"));
+  EXPECT_THAT(e, HasSubstr("detectors[3].timeout_s: only for `command` detectors"));
+  EXPECT_THAT(e, HasSubstr("detectors[3].input.channels: must list depth, r, g, b"));
+  EXPECT_THAT(e, HasSubstr("detectors[3].output.order: must be a permutation"));
+}
+
+TEST(ExperimentFileTest, OneDetectorEntryParsesInline) {
+  const DetectorSpec spec = ParseDetectorSpec("{command: 'sh -c true', timeout_s: 2}");
+  EXPECT_EQ(spec.command, "sh -c true");
+  EXPECT_EQ(spec.timeout_s, 2.0);
+  EXPECT_THAT(ErrorOf([] { ParseDetectorSpec("{onnx: missing.onnx, input: {size: 1}}"); }),
+              ::testing::AllOf(HasSubstr("--detector: invalid detector"), HasSubstr("onnx: no such model file"),
+                               HasSubstr("input.size: must be in [8, 2048]")));
+  EXPECT_THAT(ErrorOf([] { ParseDetectorSpec("[1, 2]"); }), HasSubstr("expected a map"));
 }
 
 }  // namespace
