@@ -2,7 +2,7 @@
 BUILD ?= build
 JOBS ?= 2
 
-.PHONY: all deps build run test test-all bench clean
+.PHONY: all deps build run test test-all bench examples clean
 
 all: build
 
@@ -29,6 +29,13 @@ bench: build
 	@$(BUILD)/bench/render_bench
 	@$(BUILD)/bench/soft_bench
 	@$(BUILD)/bench/detector_bench
+
+# Bring your own detector (README, "Evaluate your own detector"): export the PyTorch examples to
+# TorchScript and ONNX, run them and the Python antipodal detector through experiment files.
+examples: build
+	@/usr/bin/python3 examples/export_networks.py
+	@$(BUILD)/nasgrasp run examples/grconvnet_style.yaml --out runs/grconvnet_style --jobs $(JOBS)
+	@$(BUILD)/nasgrasp run examples/antipodal_python.yaml --out runs/antipodal_python --jobs $(JOBS)
 
 clean:
 	rm -rf $(BUILD)
