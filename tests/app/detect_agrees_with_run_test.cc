@@ -42,7 +42,11 @@ TEST(DetectAgreesWithRunTest, SameGraspOnTheSameFrameForEveryDetectorKind) {
   LoadScene(dir / "scene", &frame, &camera);
   const GripperConfig gripper;
   const std::string model = std::string(NASGRASP_SOURCE_ROOT) + "/results/models/model_ii.pt";
-  for (const DetectorSpec& spec : {DetectorSpec{"antipodal", "", "antipodal"}, DetectorSpec{"model_ii", model, ""}}) {
+  DetectorSpec antipodal, model_ii;
+  antipodal.name = antipodal.baseline = "antipodal";
+  model_ii.name = "model_ii";
+  model_ii.model = model;
+  for (const DetectorSpec& spec : {antipodal, model_ii}) {
     SCOPED_TRACE(spec.name);
     const auto detector = MakeDetector(spec, 224, gripper.stroke_m);
     const Detection in_run = detector->Detect(frame, camera, false);

@@ -77,6 +77,10 @@ TEST(ExperimentFileTest, ShippedExperimentsLoad) {
     EXPECT_EQ(ErrorOf([&] { LoadExperiment(path.string()); }), "") << name;
   }
   EXPECT_EQ(LoadExperiment((fs::path(NASGRASP_SOURCE_ROOT) / "experiments/deformables.yaml").string()).TrialCount(), 50);
+  // The example that needs no generated files (grconvnet_style.yaml names exported ones).
+  const Experiment example =
+      LoadExperiment((fs::path(NASGRASP_SOURCE_ROOT) / "examples" / "antipodal_python.yaml").string());
+  EXPECT_EQ(example.detectors[1].command_dir, (fs::path(NASGRASP_SOURCE_ROOT) / "examples").lexically_normal().string());
 }
 
 }  // namespace

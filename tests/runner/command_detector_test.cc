@@ -84,6 +84,8 @@ struct Fault {
   int starts;  // children started over the four requests
 };
 
+void PrintTo(const Fault& f, std::ostream* os) { *os << f.quirk; }
+
 class CommandFaults : public ::testing::TestWithParam<Fault> {};
 
 TEST_P(CommandFaults, FailOneRequestAndTheNextOneWorks) {
