@@ -13,8 +13,8 @@ Networks (examples/networks.py):
   grconvnet_style   a GR-ConvNet-style RGB-D network with seeded random weights (a template for
                     your own: train it, then export it the same way); preset `grconvnet`
   ggcnn_cornell     the GG-CNN authors' released weights (trained on real Cornell images), when
-                    --ggcnn-weights names the state dict (default: the one in ../shared/models,
-                    skipped when it is not there); preset `ggcnn`
+                    --ggcnn-weights names the state dict (default: the one in ../shared/models
+                    beside the checkout or in /work/shared; skipped when there is none); preset `ggcnn`
   ggcnn_random      with --test-networks: GG-CNN with seeded random weights (its four maps as a
                     tuple, where grconvnet_style returns one 4-channel tensor), for the tests
 
@@ -31,8 +31,11 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from networks import GGCNN, GRConvNetStyle  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-DEFAULT_WEIGHTS = os.path.join(HERE, "..", "..", "shared", "models", "ggcnn_cornell",
-                               "ggcnn_epoch_23_cornell_statedict.pt")
+WEIGHTS_FILE = os.path.join("models", "ggcnn_cornell", "ggcnn_epoch_23_cornell_statedict.pt")
+# ../shared beside the checkout, else the workplace's /work/shared (as the tests look for data)
+DEFAULT_WEIGHTS = next((p for p in (os.path.join(HERE, "..", "..", "shared", WEIGHTS_FILE),
+                                    os.path.join("/work/shared", WEIGHTS_FILE)) if os.path.exists(p)),
+                       os.path.join(HERE, "..", "..", "shared", WEIGHTS_FILE))
 
 
 def reference_input(channels, size):
