@@ -7,6 +7,7 @@
 #include "app/commands.h"
 #include "sim/depth_sensor.h"
 #include "app/object_flags.h"
+#include "experiments/experiment_file.h"
 #include "sim/grasp_executor.h"
 #include "sim/primitive_object.h"
 #include "sim/render_output.h"
@@ -23,6 +24,7 @@ struct RenderFlags {
   std::string object_pose = "0.5,0,0";
   std::string out;
   std::string camera_position;  // X,Y,Z looking at the object
+  std::string camera_preset;
   bool noise = false;
   bool transparent = false;
   std::uint64_t seed = 0;
@@ -31,15 +33,20 @@ struct RenderFlags {
 void Run(const RenderFlags& flags) {
   const ObjectSpec object = ObjectFromFlags(flags.object, flags.size, flags.scale, flags.mass_kg);
   const auto pose = ParseNumberList("--object-pose", flags.object_pose, 3, "X,Y,YAW (m, m, rad)");
-  CameraConfig camera;
+  // The experiment file's camera rule: a preset, then --camera looking at the object.
+  ExperimentCamera view;
+  if (!flags.camera_preset.empty()) {
+    const CameraView preset = CameraPresetView(flags.camera_preset);
+    view.position = preset.position;
+    view.target = preset.target;
+    view.intrinsics = preset.intrinsics;
+  }
   if (!flags.camera_position.empty()) {
     const auto p = ParseNumberList("--camera", flags.camera_position, 3, "X,Y,Z (m)");
-    const Eigen::Vector3d p_WC(p[0], p[1], p[2]), p_WTarget(pose[0], pose[1], 0.0);
-    // Image up along +Z of W for an oblique view; along +X when looking (almost) straight down.
-    const bool overhead = std::abs((p_WTarget - p_WC).normalized().z()) > 0.95;
-    camera.X_WC = CameraConfig::LookAt(p_WC, p_WTarget,
-                                       overhead ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitZ());
+    view.position = Eigen::Vector3d(p[0], p[1], p[2]);
+    view.target = Eigen::Vector3d(pose[0], pose[1], 0.0);
   }
+  const CameraConfig camera = view.Config();
   camera.Validate();
 
   World world(WorldConfigFor(object, WorldConfig{}));
@@ -79,6 +86,8 @@ void RegisterRenderCommand(CLI::App* app) {
   cmd->add_option("--camera", flags->camera_position,
                   "Camera position X,Y,Z [m], looking at the object (default: 0.70 m above "
                   "(0.5, 0), looking down)");
+  cmd->add_option("--camera-preset", flags->camera_preset,
+                  "Camera preset: overhead_d435 (the default view), cornell_kinect, oblique_d435 (sim/camera.h)");
   cmd->add_flag("--noise", flags->noise, "Apply the depth-sensor model (noise, edge holes)");
   cmd->add_flag("--transparent", flags->transparent, "Give the object the transparent material");
   cmd->add_option("--seed", flags->seed, "Seed of the sensor noise")->capture_default_str();

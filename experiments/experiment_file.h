@@ -7,6 +7,7 @@
 // unknown objects or detectors and missing model files are all reported at once, naming the file
 // and the field, before any trial runs.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <optional>
@@ -105,6 +106,9 @@ struct ExperimentOutputs {
 
 /// The eye-to-hand camera: where it is, what it looks at, its intrinsics and its depth noise.
 struct ExperimentCamera {
+  /// overhead_d435 | cornell_kinect | oblique_d435 (sim/camera.h) sets position, target and
+  /// intrinsics; the fields given beside it override them. "" = the fields alone.
+  std::string preset;
   Eigen::Vector3d position = CameraConfig::DefaultCameraPose().translation();  ///< p_WC [m]
   Eigen::Vector3d target{position.x(), position.y(), 0.0};  ///< the point it looks at, in W [m]
   CameraIntrinsics intrinsics;
@@ -115,6 +119,16 @@ struct ExperimentCamera {
 
   template <typename Archive>
   void Serialize(Archive* a) {
+    if (Archive::kReading || !preset.empty()) {  // written only when used: older runs compare equal
+      const auto names = CameraPresetNames();
+      a->Visit("preset", &preset, OneOfText{{"", names[0], names[1], names[2]}});
+      if (Archive::kReading && std::find(names.begin(), names.end(), preset) != names.end()) {
+        const CameraView view = CameraPresetView(preset);
+        position = view.position;
+        target = view.target;
+        intrinsics = view.intrinsics;
+      }
+    }
     a->Visit("position", &position);
     a->Visit("target", &target);
     a->Require((target - position).norm() >= 0.05, "target", "must be at least 5 cm from camera.position");
@@ -146,6 +160,7 @@ struct TrialFields {
     a->Visit("footprint_margin_m", &pixel_grasp->footprint_margin_m, InRange{0.0, 0.02});
     a->Visit("finger_check", &pixel_grasp->finger_check);
     a->Visit("finger_check_top_k", &pixel_grasp->finger_check_top_k, InRange{1.0, 50.0});
+    a->Visit("grasp_centre", &pixel_grasp->grasp_centre, OneOfText{{"pixel", "view_middle"}});
   }
 };
 

@@ -3,6 +3,7 @@
 #include <torch/torch.h>
 
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 
 #include "model/antipodal_detector.h"
@@ -97,13 +98,18 @@ cv::Mat FrameDepth(const RgbdFrame& frame) {
 }
 
 Point2 ObjectCentre(const RgbdFrame& frame, const CameraConfig& camera, double height_m) {
+  // Only what stands in the robot's workspace counts: an oblique camera also sees the arm.
+  const ObjectRegion region;
   double su = 0.0, sv = 0.0;
   long n = 0;
   for (int v = 0; v < frame.height; v += 2) {
     for (int u = 0; u < frame.width; u += 2) {
       const double z = frame.depth_at(u, v);
       if (!(z > 0)) continue;
-      if (BackProjectToWorld(camera, u, v, z).z() > height_m) {
+      const Eigen::Vector3d p_W = BackProjectToWorld(camera, u, v, z);
+      const double r = std::hypot(p_W.x(), p_W.y());
+      if (p_W.z() > height_m && p_W.z() < region.max_height_m && r >= region.min_radius_m &&
+          r <= region.max_radius_m) {
         su += u;
         sv += v;
         ++n;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "common/text_format.h"
 
@@ -50,6 +51,39 @@ std::string FingerProblem(const PixelGraspPlan& plan, double tcp_z, const PixelG
   return "";
 }
 
+// The surface point p_WS moved along the camera's horizontal viewing direction to the middle of
+// the object points seen in a slab around that line (the pads' width across it, up to `reach_m`
+// on either side along it, more than 8 mm above the table): between the 3rd and the 97th
+// percentile of their positions along the line, so that a few noisy table returns do not count.
+// p_WS unchanged when the camera looks straight down or sees no object there.
+Eigen::Vector3d ViewMiddle(const CameraConfig& camera, const RgbdFrame& frame, const Eigen::Vector3d& p_WS,
+                           double half_width_m, double reach_m) {
+  constexpr double kObjectAbove_m = 0.008, kTail = 0.03;
+  Eigen::Vector2d view = (p_WS - camera.X_WC.translation()).head<2>();
+  if (view.norm() < 0.05 * (p_WS - camera.X_WC.translation()).norm()) return p_WS;  // straight down
+  view.normalize();
+  const Eigen::Vector2d across(-view.y(), view.x());
+  std::vector<double> along;  // object points' positions along `view`, relative to p_WS [m]
+  for (int v = 0; v < frame.height; ++v) {
+    for (int u = 0; u < frame.width; ++u) {
+      const double d = frame.depth_at(u, v);
+      if (!(d > 0) || !std::isfinite(d)) continue;
+      const Eigen::Vector3d p = BackProjectToWorld(camera, u, v, d);
+      if (p.z() <= kObjectAbove_m) continue;
+      const Eigen::Vector2d r = (p - p_WS).head<2>();
+      const double s = r.dot(view);
+      if (std::abs(r.dot(across)) <= half_width_m && std::abs(s) <= reach_m) along.push_back(s);
+    }
+  }
+  if (along.empty()) return p_WS;
+  std::sort(along.begin(), along.end());
+  const double lo = along[static_cast<std::size_t>(kTail * (along.size() - 1))];
+  const double hi = along[static_cast<std::size_t>((1.0 - kTail) * (along.size() - 1))];
+  Eigen::Vector3d moved = p_WS;
+  moved.head<2>() += 0.5 * (lo + hi) * view;
+  return moved;
+}
+
 }  // namespace
 
 double HighestSurface(const CameraConfig& camera, const RgbdFrame& frame, const Eigen::Vector2d& c,
@@ -87,19 +121,37 @@ double HighestSurface(const CameraConfig& camera, const RgbdFrame& frame, const 
   return highest;
 }
 
+// Where the camera ray through pixel (u, v) meets the horizontal plane z = height_m in W; the
+// ray's point at `fallback_depth_m` when it runs (almost) parallel to the plane.
+Eigen::Vector3d RayOnHorizontalPlane(const CameraConfig& camera, double u, double v, double height_m,
+                                     double fallback_depth_m) {
+  const Eigen::Vector3d origin = camera.X_WC.translation();
+  const Eigen::Vector3d ray = BackProjectToWorld(camera, u, v, 1.0) - origin;  // at Z_C = 1 m
+  if (std::abs(ray.z()) < 1e-9) return BackProjectToWorld(camera, u, v, fallback_depth_m);
+  return origin + ((height_m - origin.z()) / ray.z()) * ray;
+}
+
 GraspCommand ImageGraspToCommand(const CameraConfig& camera, const PixelGrasp& grasp, double surface_depth_m,
                                  const PixelGraspConfig& config, double stroke_m) {
-  const auto& k = camera.intrinsics;
   const double u = grasp.u, v = grasp.v;
+  const Eigen::Vector3d p_WS = BackProjectToWorld(camera, u, v, surface_depth_m);  // the surface seen
   GraspCommand command;
-  command.p_WT = BackProjectToWorld(camera, u, v, surface_depth_m) - Eigen::Vector3d(0, 0, config.descend_m);
+  command.p_WT = p_WS - Eigen::Vector3d(0, 0, config.descend_m);
   command.p_WT.z() = std::max(command.p_WT.z(), config.min_tcp_z_m);
-  // The closing line in the image (v grows downwards), projected onto the table plane.
-  const double du = std::cos(grasp.angle_rad), dv = -std::sin(grasp.angle_rad);
-  const Eigen::Vector3d a = BackProjectToWorld(camera, u - 10 * du, v - 10 * dv, surface_depth_m);
-  const Eigen::Vector3d b = BackProjectToWorld(camera, u + 10 * du, v + 10 * dv, surface_depth_m);
-  command.yaw = std::atan2(b.y() - a.y(), b.x() - a.x());
-  command.width_m = std::clamp(grasp.opening_px * surface_depth_m / (0.5 * (k.fx + k.fy)), 0.0, stroke_m);
+  // The jaws' image points, on the horizontal plane through the surface seen (v grows
+  // downwards): the closing line and the opening of a top-down grasp, also from an oblique view.
+  // Looking straight down this is the plane at the surface's depth.
+  const double du = std::cos(grasp.angle_rad), dv = -std::sin(grasp.angle_rad), half = 0.5 * grasp.opening_px;
+  const Eigen::Vector3d a = RayOnHorizontalPlane(camera, u - half * du, v - half * dv, p_WS.z(), surface_depth_m);
+  const Eigen::Vector3d b = RayOnHorizontalPlane(camera, u + half * du, v + half * dv, p_WS.z(), surface_depth_m);
+  if ((b - a).head<2>().norm() > 1e-9) {
+    command.yaw = std::atan2(b.y() - a.y(), b.x() - a.x());
+  } else {  // a zero opening: the direction from a short segment
+    const Eigen::Vector3d a1 = RayOnHorizontalPlane(camera, u - du, v - dv, p_WS.z(), surface_depth_m);
+    const Eigen::Vector3d b1 = RayOnHorizontalPlane(camera, u + du, v + dv, p_WS.z(), surface_depth_m);
+    command.yaw = std::atan2(b1.y() - a1.y(), b1.x() - a1.x());
+  }
+  command.width_m = std::clamp((b - a).head<2>().norm(), 0.0, stroke_m);
   return command;
 }
 
@@ -114,6 +166,12 @@ PixelGraspPlan PlanPixelGrasp(const CameraConfig& camera, const RgbdFrame& frame
   const GripperConfig& g = planning.gripper;
   GraspCommand command = ImageGraspToCommand(camera, grasp, surface, config, g.stroke_m);
   plan.centre_z_m = BackProjectToWorld(camera, grasp.u, grasp.v, surface).z();
+  if (config.grasp_centre == "view_middle") {
+    const Eigen::Vector3d p_WS = BackProjectToWorld(camera, grasp.u, grasp.v, surface);
+    command.p_WT.head<2>() = ViewMiddle(camera, frame, p_WS, 0.5 * g.pad_width_m, config.view_middle_reach_m).head<2>();
+  } else if (config.grasp_centre != "pixel") {
+    throw std::invalid_argument("grasp_centre must be pixel or view_middle, got '" + config.grasp_centre + "'");
+  }
   const Eigen::Vector2d c = command.p_WT.head<2>();
   const Eigen::Vector2d along(std::cos(command.yaw), std::sin(command.yaw));
   const double opening = DescentOpening(planning.sequence, g.stroke_m, command.width_m);

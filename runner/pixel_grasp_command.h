@@ -46,9 +46,10 @@ double HighestSurface(const CameraConfig& camera, const RgbdFrame& frame, const 
                       const Eigen::Vector2d& along, double half_along, double half_across);
 
 /// The grasp on a surface seen at `surface_depth_m` [m] as a command in W: the TCP
-/// config.descend_m below the back-projected surface point but not below config.min_tcp_z_m, the
-/// image closing line (angle from +u towards -v, see model/grasp_postprocess.h) projected onto
-/// the table, the opening in metres clamped to [0, stroke_m]. The "centre" depth rule.
+/// config.descend_m below the back-projected surface point but not below config.min_tcp_z_m; the
+/// jaws' image points (the opening along the closing line, angle from +u towards -v, see
+/// model/grasp_postprocess.h) on the horizontal plane through that surface point give the yaw and
+/// the opening in metres, clamped to [0, stroke_m]. The "centre" depth rule.
 GraspCommand ImageGraspToCommand(const CameraConfig& camera, const PixelGrasp& grasp, double surface_depth_m,
                                  const PixelGraspConfig& config, double stroke_m);
 

@@ -42,6 +42,33 @@ void CameraConfig::Validate() const {
   if (!problems.empty()) throw std::invalid_argument(problems);
 }
 
+std::vector<std::string> CameraPresetNames() { return {"overhead_d435", "cornell_kinect", "oblique_d435"}; }
+
+CameraView CameraPresetView(const std::string& name) {
+  const Eigen::Vector3d target(0.5, 0.0, 0.0);
+  // A camera `range` from the target along an axis `tilt` from the vertical, on the +X side.
+  auto from_far_side = [&](double range_m, double tilt_deg) -> Eigen::Vector3d {
+    const double tilt = tilt_deg * M_PI / 180.0;
+    return target + range_m * Eigen::Vector3d(std::sin(tilt), 0.0, std::cos(tilt));
+  };
+  CameraView view;
+  view.target = target;
+  if (name == "overhead_d435") {
+    view.position = CameraConfig::DefaultCameraPose().translation();
+  } else if (name == "cornell_kinect") {
+    // Height 0.672 m and tilt 55.2 degrees: the mean over the 11 samples of the table plane
+    // fitted (RANSAC, 1 cm) to each depth image back-projected with fx = 525.
+    const double height_m = 0.672, tilt_deg = 55.2;
+    view.position = from_far_side(height_m / std::cos(tilt_deg * M_PI / 180.0), tilt_deg);
+    view.intrinsics.fx = view.intrinsics.fy = 525.0;
+  } else if (name == "oblique_d435") {
+    view.position = from_far_side(0.60, 35.0);
+  } else {
+    throw std::invalid_argument("unknown camera preset '" + name + "' (valid: overhead_d435, cornell_kinect, oblique_d435)");
+  }
+  return view;
+}
+
 Eigen::Vector2d Project(const CameraIntrinsics& k, const Eigen::Vector3d& p_C) {
   return Eigen::Vector2d(k.fx * p_C.x() / p_C.z() + k.cx, k.fy * p_C.y() / p_C.z() + k.cy);
 }

@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 #include <string>
+#include <vector>
 
 #include "common/field_checks.h"
 
@@ -51,6 +52,24 @@ struct CameraConfig {
   void Validate() const;
 };
 
+/// A named viewpoint: where the camera is, the point it looks at (both in W) and its intrinsics.
+struct CameraView {
+  Eigen::Vector3d position, target;  ///< [m]
+  CameraIntrinsics intrinsics;
+};
+
+/// The camera presets: overhead_d435, cornell_kinect, oblique_d435.
+std::vector<std::string> CameraPresetNames();
+/// - overhead_d435: today's default, a D435-like 640 x 480, fx = fy = 615, 0.70 m straight above
+///   (0.5, 0).
+/// - cornell_kinect: a Kinect-like 640 x 480 with fx = fy = 525 (the Kinect v1 colour camera),
+///   0.672 m above the table, its axis 55.2 degrees from the vertical, looking at (0.5, 0) from
+///   the far side of the workspace (+X): the table plane fitted to the 11 real Cornell depth
+///   images (docs/sensor.md).
+/// - oblique_d435: the D435 0.60 m from (0.5, 0), its axis 35 degrees from the vertical, from +X.
+/// @throws std::invalid_argument for an unknown name, listing the valid ones.
+CameraView CameraPresetView(const std::string& name);
+
 /// Pixel (u, v) of a point given in C; only meaningful for Z > 0.
 Eigen::Vector2d Project(const CameraIntrinsics& k, const Eigen::Vector3d& p_C);
 /// The point in C seen at pixel (u, v) with depth z [m].
@@ -74,6 +93,12 @@ struct PixelGraspConfig {
   /// Reject a grasp whose fingers would come down on the object, and try the detector's next one.
   bool finger_check = true;
   int finger_check_top_k = 5;  ///< how many of the detector's ranked grasps are tried
+  /// "pixel": the TCP above the surface point the grasp's centre pixel sees; "view_middle": that
+  /// point moved, along the camera's horizontal viewing direction, to the middle of the object
+  /// seen there (an oblique camera sees an object's front face, whose points lie off the object's
+  /// middle; looking straight down nothing moves). docs/experiments.md, "Grasp centre".
+  std::string grasp_centre = "pixel";
+  double view_middle_reach_m = 0.10;  ///< "view_middle": object points this far along the view count [m]
 };
 
 }  // namespace nasgrasp

@@ -248,5 +248,23 @@ TEST(ExperimentFileTest, OneDetectorEntryParsesInline) {
   EXPECT_THAT(ErrorOf([] { ParseDetectorSpec("[1, 2]"); }), HasSubstr("expected a map"));
 }
 
+
+TEST(ExperimentFileTest, CameraPresetWithOverridesRoundTrips) {
+  const std::string path = Write("exp_camera_preset.yaml", R"(detector: {baseline: antipodal}
+camera: {preset: cornell_kinect, intrinsics: {fx: 530}}
+objects:
+  - {name: box, poses: [[0.5, 0.0, 0.0]]}
+)");
+  const Experiment a = LoadExperiment(path);
+  const CameraView kinect = CameraPresetView("cornell_kinect");
+  EXPECT_TRUE(a.camera.position.isApprox(kinect.position));
+  EXPECT_EQ(a.camera.intrinsics.fx, 530.0);  // overridden
+  EXPECT_EQ(a.camera.intrinsics.fy, 525.0);  // from the preset
+  const Experiment b = LoadExperiment(Write("exp_camera_preset_rt.yaml", ResolvedYaml(a)));
+  EXPECT_THAT(ExperimentDifferences(a, b), ::testing::IsEmpty());
+  EXPECT_THAT(ErrorOf([] { LoadExperiment(Write("exp_bad_preset.yaml", "detector: {baseline: antipodal}\ncamera: {preset: webcam}\nobjects:\n  - {name: box, poses: [[0.5, 0.0, 0.0]]}\n")); }),
+              HasSubstr("camera.preset: must be one of overhead_d435, cornell_kinect, oblique_d435 (got 'webcam')"));
+}
+
 }  // namespace
 }  // namespace nasgrasp

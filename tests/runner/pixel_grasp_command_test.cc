@@ -155,5 +155,77 @@ TEST(PixelGraspCommandTest, TheBottleIsGrippedOnItsNeckBecauseThePalmMustClearIt
   EXPECT_FALSE(beside.command.has_value());
 }
 
+
+// The cornell_kinect preset's camera: 1.18 m from (0.5, 0), 55 degrees from the vertical.
+CameraConfig Oblique() {
+  const CameraView view = CameraPresetView("cornell_kinect");
+  CameraConfig camera;
+  camera.intrinsics = view.intrinsics;
+  camera.X_WC = CameraConfig::LookAt(view.position, view.target, Eigen::Vector3d::UnitZ());
+  return camera;
+}
+
+// From an oblique view the jaws' image points are put on the horizontal plane through the surface
+// seen: a closing line drawn in the image between the images of two points on a horizontal plane
+// gives those points' yaw and distance (a fronto-parallel plane would not).
+TEST(PixelGraspCommandTest, ObliqueViewGivesTheYawAndOpeningOnTheHorizontalPlane) {
+  const CameraConfig camera = Oblique();
+  const Eigen::Vector3d a(0.49, -0.03, 0.06), b(0.53, 0.02, 0.06);  // the jaws, 6.4 cm apart
+  auto px = [&](const Eigen::Vector3d& p) { return Project(camera.intrinsics, camera.X_WC.inverse() * p); };
+  const Eigen::Vector2d pa = px(a), pb = px(b);
+  PixelGrasp g = At(0.5 * (pa + pb), std::atan2(-(pb.y() - pa.y()), pb.x() - pa.x()), (pb - pa).norm());
+  const Eigen::Vector3d centre = BackProjectToWorld(camera, g.u, g.v, 1.0) - camera.X_WC.translation();
+  const Eigen::Vector3d seen = camera.X_WC.translation() +
+                               ((0.06 - camera.X_WC.translation().z()) / centre.z()) * centre;  // on the plane
+  const double depth = (camera.X_WC.inverse() * seen).z();
+  PixelGraspConfig config;
+  config.descend_m = 0.0;
+  const GraspCommand c = ImageGraspToCommand(camera, g, depth, config, 0.085);
+  EXPECT_NEAR(std::remainder(c.yaw - std::atan2(b.y() - a.y(), b.x() - a.x()), M_PI), 0.0, 1e-6);
+  EXPECT_NEAR(c.width_m, (b - a).norm(), 1e-6);
+  EXPECT_NEAR(c.p_WT.z(), 0.06, 1e-6);
+}
+
+// The carton seen from the cornell_kinect preset: the centre of its silhouette lies on its front
+// face, whose points are 3 cm nearer the camera than its middle. grasp_centre `pixel` puts the TCP
+// there (the fingers close in front of the carton); `view_middle` moves it to the middle.
+TEST(PixelGraspCommandTest, ViewMiddleCentresAnObliquelySeenObject) {
+  World world;
+  PlaceObject(&world, Catalogue::Default().Spec(*Catalogue::Default().Find("carton")), 0.5, 0.0, 0.0);
+  const CameraConfig camera = Oblique();
+  Renderer renderer(camera.intrinsics);
+  const RgbdFrame frame = renderer.Render(world, camera.X_WC);
+  double su = 0, sv = 0;
+  int n = 0;
+  for (int v = 0; v < frame.height; ++v) {
+    for (int u = 0; u < frame.width; ++u) {
+      if (frame.id_at(u, v) > 1 && BackProjectToWorld(camera, u, v, frame.depth_at(u, v)).z() > 0.005) {
+        su += u;
+        sv += v;
+        ++n;
+      }
+    }
+  }
+  ASSERT_GT(n, 100);
+  const PixelGrasp g = At({su / n, sv / n}, 0.0, 60);  // closing across the image: along Y of W
+  PixelGraspConfig config;
+  config.finger_check = false;
+  const GripperPlanning gripper;
+  const PixelGraspPlan pixel = PlanPixelGrasp(camera, frame, g, config, gripper);
+  config.grasp_centre = "view_middle";
+  const PixelGraspPlan middle = PlanPixelGrasp(camera, frame, g, config, gripper);
+  ASSERT_TRUE(pixel.planned && middle.planned);
+  EXPECT_GT(pixel.candidate.p_WT.x() - 0.5, 0.02);  // toward the camera, on the front face
+  EXPECT_NEAR(middle.candidate.p_WT.x(), 0.5, 0.01);
+  EXPECT_NEAR(middle.candidate.p_WT.y(), pixel.candidate.p_WT.y(), 1e-9);  // across the view: unmoved
+  // Looking straight down, nothing moves.
+  RenderedScene top = Render("carton");
+  const PixelGrasp on_top = GraspAt(top, 0.5, 0.0, 0.08);
+  const PixelGraspPlan a = PlanPixelGrasp(top.camera, top.frame, on_top, config, gripper);
+  config.grasp_centre = "pixel";
+  const PixelGraspPlan b = PlanPixelGrasp(top.camera, top.frame, on_top, config, gripper);
+  EXPECT_TRUE(a.candidate.p_WT.isApprox(b.candidate.p_WT, 1e-12));
+}
+
 }  // namespace
 }  // namespace nasgrasp
