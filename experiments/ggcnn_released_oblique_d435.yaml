@@ -1,6 +1,7 @@
 # The GG-CNN authors' released weights (trained on real Cornell images) on the 100 target trials,
 # through TorchScript, seen by the oblique_d435 camera preset (sim/camera.h; the same 100 poses).
 # The files: results/models/ggcnn_cornell_released/README.md. Fields: docs/experiments.md.
+# The grasp centre moves to the middle of what the oblique view sees (docs/experiments.md).
 # Run: nasgrasp run experiments/ggcnn_released_oblique_d435.yaml --jobs 2
 name: ggcnn_released_oblique_d435
 seed: 1
@@ -9,7 +10,7 @@ detectors:
 camera:
   preset: oblique_d435
   noise: {enabled: true}
-trial: {force_limit_n: 40, lift_height_m: 0.20, hold_time_s: 1.0}
+trial: {force_limit_n: 40, lift_height_m: 0.20, hold_time_s: 1.0, grasp_centre: view_middle}
 objects:
   - {name: carton,    poses: random, count: 10, x: [0.45, 0.55], y: [-0.05, 0.05], yaw: [-3.1416, 3.1416]}
   - {name: can,       poses: random, count: 10, x: [0.45, 0.55], y: [-0.05, 0.05], yaw: [-3.1416, 3.1416]}

@@ -72,7 +72,8 @@ TEST(ExperimentFileTest, MalformedYamlNamesTheLine) {
 }
 
 TEST(ExperimentFileTest, ShippedExperimentsLoad) {
-  for (const char* name : {"targets", "targets_hint", "distractors", "deformables", "unseen", "compare", "ggcnn_released"}) {
+  for (const char* name : {"targets", "targets_hint", "distractors", "deformables", "unseen", "compare", "ggcnn_released",
+                           "ggcnn_released_cornell_kinect", "ggcnn_released_oblique_d435"}) {
     const fs::path path = fs::path(NASGRASP_SOURCE_ROOT) / "experiments" / (std::string(name) + ".yaml");
     EXPECT_EQ(ErrorOf([&] { LoadExperiment(path.string()); }), "") << name;
   }
@@ -158,7 +159,8 @@ TEST(ExperimentFileTest, DifferencesNameEveryChangedField) {
 }
 
 TEST(ExperimentFileTest, ShippedExperimentsRoundTrip) {
-  for (const char* name : {"targets", "targets_hint", "distractors", "deformables", "unseen", "compare", "ggcnn_released"}) {
+  for (const char* name : {"targets", "targets_hint", "distractors", "deformables", "unseen", "compare", "ggcnn_released",
+                           "ggcnn_released_cornell_kinect", "ggcnn_released_oblique_d435"}) {
     const Experiment a = LoadExperiment((fs::path(NASGRASP_SOURCE_ROOT) / "experiments" / (std::string(name) + ".yaml")).string());
     const Experiment b = LoadExperiment(Write(std::string("exp_rt_") + name + ".yaml", ResolvedYaml(a)));
     EXPECT_THAT(ExperimentDifferences(a, b), ::testing::IsEmpty()) << name;
