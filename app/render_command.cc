@@ -26,6 +26,7 @@ struct RenderFlags {
   std::string camera_position;  // X,Y,Z looking at the object
   std::string camera_preset;
   bool noise = false;
+  bool kinect = false, filled = false;
   bool transparent = false;
   std::uint64_t seed = 0;
 };
@@ -61,9 +62,10 @@ void Run(const RenderFlags& flags) {
   }
   Renderer renderer(camera.intrinsics);
   RgbdFrame frame = renderer.Render(world, camera.X_WC, appearance);
-  DepthSensorConfig sensor;
-  sensor.enabled = flags.noise;
-  ApplyDepthSensor(sensor, flags.seed, appearance.TransparentMaskIds(), &frame);
+  DepthSensorConfig sensor = flags.kinect ? DepthSensorConfig::KinectV1(flags.filled) : DepthSensorConfig{};
+  sensor.enabled = flags.noise || flags.kinect;
+  sensor.filled = flags.filled;
+  ApplyDepthSensor(sensor, flags.seed, appearance.TransparentMaskIds(), &frame, camera.intrinsics.fx);
   WriteFrame(flags.out, frame, world, camera);
   std::cout << "wrote rgb.png, depth.tiff, depth_vis.png, mask.png, labels.json, camera.json to "
             << flags.out << " (" << renderer.description() << ")\n";
@@ -89,6 +91,9 @@ void RegisterRenderCommand(CLI::App* app) {
   cmd->add_option("--camera-preset", flags->camera_preset,
                   "Camera preset: overhead_d435 (the default view), cornell_kinect, oblique_d435 (sim/camera.h)");
   cmd->add_flag("--noise", flags->noise, "Apply the depth-sensor model (noise, edge holes)");
+  cmd->add_flag("--kinect", flags->kinect,
+                "A Kinect v1-like structured-light sensor: the noise, disparity steps, projector shadows");
+  cmd->add_flag("--filled", flags->filled, "Inpaint the depth holes at the end (as the Cornell depth files)");
   cmd->add_flag("--transparent", flags->transparent, "Give the object the transparent material");
   cmd->add_option("--seed", flags->seed, "Seed of the sensor noise")->capture_default_str();
   cmd->callback([flags] { Run(*flags); });

@@ -288,7 +288,7 @@ SceneSummary GenerateScene(const DatasetGeneratorConfig& config, int index, Rend
   appearance.colors[scene.world->table()] = Eigen::Vector4f(shade * tint[0], shade * tint[1], shade * tint[2], 1.0f);
   const RgbdFrame frame = renderer->Render(*scene.world, d.camera.X_WC, appearance);
   RgbdFrame noisy = frame;
-  ApplyDepthSensor(config.sensor, sensor_seed, {}, &noisy);
+  ApplyDepthSensor(config.sensor, sensor_seed, {}, &noisy, d.camera.intrinsics.fx);
 
   std::vector<GraspRectangle> positives;
   const std::string attempts = LabelCandidates(

@@ -158,7 +158,8 @@ TrialRecord TrialWorker::Run(const TrialSpec& spec, const std::string& strip_dir
   Appearance appearance;
   if (scene.placed.transparent) appearance.transparent.insert(scene.placed.body_ids.begin(), scene.placed.body_ids.end());
   renderer_->RenderInto(*scene.world, camera_.X_WC, &frame, appearance);
-  ApplyDepthSensor(experiment_.camera.noise, ItemSeed(spec.seed, 0, 1), appearance.TransparentMaskIds(), &frame);
+  ApplyDepthSensor(experiment_.camera.noise, ItemSeed(spec.seed, 0, 1), appearance.TransparentMaskIds(), &frame,
+                   camera_.intrinsics.fx);
   const bool want_cam = experiment_.outputs.strips != "none" && !strip_dir.empty();
   const auto command = ChooseGrasp(spec, object_spec, scene, frame, want_cam, &detection, &r);
   if (!command) {

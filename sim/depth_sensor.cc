@@ -1,13 +1,80 @@
 #include "sim/depth_sensor.h"
 
+#include <opencv2/imgproc.hpp>
+#include <opencv2/photo.hpp>
+
 #include <cmath>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 namespace nasgrasp {
 
+namespace {
+
+// Depth rounded to the nearest disparity step: d = f b / z, d -> step * round(d / step).
+float Quantised(float z, const DepthSensorConfig& config) {
+  const double fb = config.disparity_focal_px * config.projector_baseline_m;
+  const double steps = std::round(fb / z / config.disparity_step_px);
+  return steps > 0 ? static_cast<float>(fb / (steps * config.disparity_step_px)) : 0.0f;
+}
+
+// Holes inpainted on the depth scaled to [0, 1], as model/preprocess.cc fills a network's input.
+void FillHoles(int w, int h, std::vector<float>* depth) {
+  cv::Mat d(h, w, CV_32FC1, depth->data());
+  const cv::Mat holes = (d != d) | (d <= 0);
+  const int n = cv::countNonZero(holes);
+  if (n == 0 || n == static_cast<int>(d.total())) return;
+  double lo, hi;
+  cv::minMaxLoc(d, &lo, &hi, nullptr, nullptr, ~holes);
+  cv::Mat scaled = (d - lo) / std::max(1e-6, hi - lo), filled;
+  scaled.setTo(0.0f, holes);
+  cv::inpaint(scaled, holes, filled, 3, cv::INPAINT_NS);
+  cv::Mat out = filled * (hi - lo) + lo;
+  out.copyTo(d, holes);
+}
+
+// The unit white noise blurred with a Gaussian of `sigma_px` and scaled back to unit standard
+// deviation (by the kernel's root sum of squares, per axis).
+void CorrelateNoise(double sigma_px, int w, int h, std::vector<double>* noise) {
+  const cv::Mat kernel = cv::getGaussianKernel(2 * static_cast<int>(std::ceil(3 * sigma_px)) + 1, sigma_px, CV_64F);
+  const double gain = cv::norm(kernel, cv::NORM_L2);  // std of one blurred axis of unit noise
+  cv::Mat field(h, w, CV_64FC1, noise->data());
+  cv::sepFilter2D(field, field, CV_64F, kernel, kernel, cv::Point(-1, -1), 0.0, cv::BORDER_REFLECT);
+  field *= 1.0 / (gain * gain);
+}
+
+}  // namespace
+
+DepthSensorConfig DepthSensorConfig::KinectV1(bool filled) {
+  DepthSensorConfig c;
+  c.enabled = true;
+  c.projector_baseline_m = 0.075;
+  c.disparity_step_px = 0.125;
+  c.sigma_per_m2 = 0.0025;        // 4.6 mm at 1.2 m with the base 1 mm (docs/sensor.md)
+  c.noise_correlation_px = 4.0;   // the real samples' depth is smooth from pixel to pixel
+  c.filled = filled;
+  return c;
+}
+
+void ApplyProjectorShadows(double fx_px, double baseline_m, int w, int h, std::vector<float>* depth) {
+  for (int v = 0; v < h; ++v) {
+    float* row = depth->data() + static_cast<std::size_t>(v) * w;
+    double nearest = INFINITY;  // the smallest projector column u - f b / z seen right of u
+    for (int u = w - 1; u >= 0; --u) {
+      if (!(row[u] > 0.0f)) continue;
+      const double column = u - fx_px * baseline_m / row[u];
+      if (column >= nearest + 0.5) {
+        row[u] = 0.0f;  // a nearer surface to the right hides it from the projector
+      } else {
+        nearest = std::min(nearest, column);
+      }
+    }
+  }
+}
+
 void ApplyDepthSensor(const DepthSensorConfig& config, std::uint64_t seed,
-                      const std::set<int>& transparent_ids, RgbdFrame* frame) {
+                      const std::set<int>& transparent_ids, RgbdFrame* frame, double fx_px) {
   const int w = frame->width, h = frame->height;
   std::vector<float>& depth = frame->depth;
   if (config.transparent == DepthSensorConfig::Transparent::kHoles && !transparent_ids.empty()) {
@@ -16,18 +83,27 @@ void ApplyDepthSensor(const DepthSensorConfig& config, std::uint64_t seed,
     }
   }
   if (!config.enabled) return;
+  if (config.projector_baseline_m > 0.0) {
+    if (!(fx_px > 0.0)) throw std::invalid_argument("ApplyDepthSensor: projector shadows need the frame's focal length");
+    ApplyProjectorShadows(fx_px, config.projector_baseline_m, w, h, &depth);
+  }
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> gauss(0.0, 1.0);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  // Every random number for every pixel, in one order, so the stream does not depend on the scene.
+  std::vector<double> noise(depth.size());  // [H,W] unit normal, then correlated when asked
+  std::vector<double> edge_draw(depth.size()), invalid_draw(depth.size());
+  for (std::size_t i = 0; i < depth.size(); ++i) {
+    noise[i] = gauss(rng);
+    edge_draw[i] = uniform(rng);
+    invalid_draw[i] = uniform(rng);
+  }
+  if (config.noise_correlation_px > 0.0) CorrelateNoise(config.noise_correlation_px, w, h, &noise);
   const std::vector<float> clean = depth;
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
       const std::size_t i = static_cast<std::size_t>(v) * w + u;
       const float z = clean[i];
-      // Draw every random number for every pixel so the stream does not depend on the scene.
-      const double noise = gauss(rng);
-      const double edge_draw = uniform(rng);
-      const double invalid_draw = uniform(rng);
       if (z <= 0.0f) continue;
       bool edge = false;
       const int du[] = {1, -1, 0, 0}, dv[] = {0, 0, 1, -1};
@@ -37,15 +113,16 @@ void ApplyDepthSensor(const DepthSensorConfig& config, std::uint64_t seed,
         const float zn = clean[static_cast<std::size_t>(vv) * w + uu];
         if (zn <= 0.0f || std::abs(zn - z) > config.edge_jump_m) edge = true;
       }
-      if ((edge && edge_draw < config.edge_hole_probability) ||
-          invalid_draw < config.invalid_fraction) {
+      if ((edge && edge_draw[i] < config.edge_hole_probability) || invalid_draw[i] < config.invalid_fraction) {
         depth[i] = 0.0f;
         continue;
       }
       const double sigma = config.sigma_base_m + config.sigma_per_m2 * z * z;
-      depth[i] = static_cast<float>(z + sigma * noise);
+      const float noisy = static_cast<float>(z + sigma * noise[i]);
+      depth[i] = config.disparity_step_px > 0.0 ? Quantised(noisy, config) : noisy;
     }
   }
+  if (config.filled) FillHoles(w, h, &depth);
 }
 
 }  // namespace nasgrasp
