@@ -26,16 +26,19 @@ std::string Describe(int status) {
 
 ChildProcess::ChildProcess(const std::string& command, const std::string& working_dir,
                            const std::string& stderr_path) {
-  int in_pipe[2], out_pipe[2];
-  if (pipe2(in_pipe, O_CLOEXEC) != 0 || pipe2(out_pipe, O_CLOEXEC) != 0) {
-    throw std::runtime_error("cannot start '" + command + "': pipe: " + std::strerror(errno));
-  }
+  int in_pipe[2] = {-1, -1}, out_pipe[2] = {-1, -1};
+  auto fail = [&](const std::string& what, int err_fd) {
+    const std::string message = "cannot start '" + command + "': " + what + ": " + std::strerror(errno);
+    for (int fd : {in_pipe[0], in_pipe[1], out_pipe[0], out_pipe[1], err_fd}) {
+      if (fd >= 0) close(fd);
+    }
+    throw std::runtime_error(message);
+  };
+  if (pipe2(in_pipe, O_CLOEXEC) != 0 || pipe2(out_pipe, O_CLOEXEC) != 0) fail("pipe", -1);
   const int err_fd = open(stderr_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-  if (err_fd < 0) {
-    throw std::runtime_error("cannot start '" + command + "': " + stderr_path + ": " + std::strerror(errno));
-  }
+  if (err_fd < 0) fail(stderr_path, -1);
   pid_ = fork();
-  if (pid_ < 0) throw std::runtime_error("cannot start '" + command + "': fork: " + std::strerror(errno));
+  if (pid_ < 0) fail("fork", err_fd);
   if (pid_ == 0) {  // the child: only async-signal-safe calls until exec
     setpgid(0, 0);
     dup2(in_pipe[0], STDIN_FILENO);
