@@ -77,12 +77,17 @@ std::string MakeScratchDir() {
                        ("nasgrasp-detector-" + std::to_string(getpid()) + "-" + std::to_string(counter++));
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec) throw std::runtime_error("cannot make the scratch folder " + dir.string() + ": " + ec.message());
+  if (ec) throw FrameFilesError("cannot make the scratch folder " + dir.string() + ": " + ec.message());
   return dir.string();
 }
 
 void WriteOrThrow(const std::string& path, const cv::Mat& image, const std::vector<int>& params = {}) {
-  if (!cv::imwrite(path, image, params)) throw std::runtime_error("cannot write " + path + " (disk full?)");
+  bool written = false;
+  try {
+    written = cv::imwrite(path, image, params);
+  } catch (const cv::Exception&) {
+  }
+  if (!written) throw FrameFilesError("cannot write " + path + " (disk full?)");
 }
 
 }  // namespace
@@ -184,7 +189,7 @@ Detection CommandDetector::Detect(const RgbdFrame& frame, const CameraConfig& ca
   {
     std::ofstream out(camera_path);
     out << CameraJson(camera);
-    if (!out.flush()) throw std::runtime_error("cannot write " + camera_path + " (disk full?)");
+    if (!out.flush()) throw FrameFilesError("cannot write " + camera_path + " (disk full?)");
   }
   rgb_written.get();  // rethrows a failed write
   const long id = next_id_++;

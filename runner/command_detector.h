@@ -8,12 +8,20 @@
 // and is started again for the next.
 
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "common/child_process.h"
 #include "runner/detector.h"
 
 namespace nasgrasp {
+
+/// The harness itself could not prepare a request (the frame files could not be written: a full
+/// disk). Not the detector's failure: trials let it through instead of recording `no_grasp`.
+class FrameFilesError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 struct CommandDetectorConfig {
   std::string command;      ///< run by /bin/sh -c
@@ -31,7 +39,8 @@ class CommandDetector : public Detector {
   ~CommandDetector() override;  ///< stops the child, removes the scratch folder
 
   /// @throws std::runtime_error saying what went wrong (crash with its exit status and the last
-  ///   lines of its stderr, timeout, a line that is not a reply, an invalid or out-of-image grasp).
+  ///   lines of its stderr, timeout, a line that is not a reply, an invalid or out-of-image grasp);
+  ///   FrameFilesError when the frame files cannot be written.
   Detection Detect(const RgbdFrame& frame, const CameraConfig& camera, bool want_cam) override;
 
   /// The children started so far (1 + restarts).

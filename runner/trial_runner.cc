@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "model/grasp_drawing.h"
+#include "runner/command_detector.h"
 #include "objects/catalogue.h"
 #include "common/atomic_file.h"
 #include "common/seeding.h"
@@ -113,6 +114,8 @@ std::optional<GraspCommand> TrialWorker::ChooseGrasp(const TrialSpec& spec, cons
     r->grasp = detection->grasps[plan.rank];
     if (!plan.command) r->detail = plan.problem;
     return plan.command;
+  } catch (const FrameFilesError&) {
+    throw;  // the harness's own failure (a full disk), not the detector's: the run stops
   } catch (const std::exception& e) {
     r->detail = std::string("detector failed: ") + e.what();
     return std::nullopt;

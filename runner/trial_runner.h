@@ -32,7 +32,8 @@ class TrialWorker {
   explicit TrialWorker(const Experiment& experiment);
   ~TrialWorker();
   /// Never throws for a failure inside the physics or the detector: those become the record's
-  /// reason. @throws std::runtime_error when the strip cannot be written (a full disk). `strip_dir`: the folder for the trial's image strip ("" = none); written when the
+  /// reason. @throws std::runtime_error when the strip or a command detector's frame files
+  /// cannot be written (a full disk). `strip_dir`: the folder for the trial's image strip ("" = none); written when the
   /// experiment's outputs ask for it.
   TrialRecord Run(const TrialSpec& spec, const std::string& strip_dir);
 
