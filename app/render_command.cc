@@ -26,7 +26,7 @@ struct RenderFlags {
   std::string camera_position;  // X,Y,Z looking at the object
   std::string camera_preset;
   bool noise = false;
-  bool kinect = false, filled = false;
+  bool kinect = false, filled = false, room = false;
   bool transparent = false;
   std::uint64_t seed = 0;
 };
@@ -55,6 +55,7 @@ void Run(const RenderFlags& flags) {
   MoveToHome(&robot, GraspSequenceConfig{});
   const PlacedObject placed = PlaceObject(&world, object, pose[0], pose[1], pose[2]);
   Appearance appearance;
+  appearance.room = flags.room;
   if (flags.transparent || placed.transparent) appearance.transparent.insert(placed.body_ids.front());
   for (int k = 0; k < 48; ++k) {
     robot.CommandArm(robot.ArmPositions(), JointVector::Zero());
@@ -94,6 +95,7 @@ void RegisterRenderCommand(CLI::App* app) {
   cmd->add_flag("--kinect", flags->kinect,
                 "A Kinect v1-like structured-light sensor: the noise, disparity steps, projector shadows");
   cmd->add_flag("--filled", flags->filled, "Inpaint the depth holes at the end (as the Cornell depth files)");
+  cmd->add_flag("--room", flags->room, "Render a floor and walls around the table (an oblique view's background)");
   cmd->add_flag("--transparent", flags->transparent, "Give the object the transparent material");
   cmd->add_option("--seed", flags->seed, "Seed of the sensor noise")->capture_default_str();
   cmd->callback([flags] { Run(*flags); });

@@ -113,6 +113,7 @@ struct ExperimentCamera {
   Eigen::Vector3d target{position.x(), position.y(), 0.0};  ///< the point it looks at, in W [m]
   CameraIntrinsics intrinsics;
   DepthSensorConfig noise;
+  bool room = false;  ///< render a floor and walls around the table (sim/renderer.h, Appearance::room)
 
   /// Intrinsics and X_WC (image up along +X of W when looking straight down, else along +Z).
   CameraConfig Config() const;
@@ -135,6 +136,7 @@ struct ExperimentCamera {
     a->Visit("intrinsics", &intrinsics);
     if (a->Has("noise") && Archive::kReading) noise.enabled = true;  // a `noise:` block turns it on
     a->Visit("noise", &noise);
+    if (Archive::kReading || room) a->Visit("room", &room);  // written only when used
   }
 };
 

@@ -159,6 +159,7 @@ TrialRecord TrialWorker::Run(const TrialSpec& spec, const std::string& strip_dir
     return finish();
   }
   Appearance appearance;
+  appearance.room = experiment_.camera.room;
   if (scene.placed.transparent) appearance.transparent.insert(scene.placed.body_ids.begin(), scene.placed.body_ids.end());
   renderer_->RenderInto(*scene.world, camera_.X_WC, &frame, appearance);
   ApplyDepthSensor(experiment_.camera.noise, ItemSeed(spec.seed, 0, 1), appearance.TransparentMaskIds(), &frame,

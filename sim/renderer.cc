@@ -112,6 +112,7 @@ struct Renderer::Gl {
                  float alpha);
   void DrawSoft(const World& world, const BodyInfo& body, const Eigen::Vector4f& rgba, float alpha);
   void DrawBodies(const World& world, const Appearance& appearance, bool transparent);
+  void DrawRoom();
   void ReadBack(const CameraIntrinsics& k, RgbdFrame* frame);
 };
 
@@ -314,6 +315,32 @@ void Renderer::Gl::DrawBodies(const World& world, const Appearance& appearance, 
   }
 }
 
+void Renderer::Gl::DrawRoom() {
+  // Slabs in W around the workspace centre (0.5, 0): the floor, then four walls 1.5 m away.
+  constexpr double kFloor_m = -0.75, kWall_m = 1.5, kHeight_m = 2.5, kThick_m = 0.05;
+  struct Slab {
+    Eigen::Vector3d centre, size;
+    Eigen::Vector4f rgba;
+  };
+  const Eigen::Vector4f floor_colour(0.45f, 0.42f, 0.40f, 1.0f), wall_colour(0.86f, 0.86f, 0.84f, 1.0f);
+  const double mid = kFloor_m + 0.5 * kHeight_m;
+  const Slab slabs[] = {
+      {{0.5, 0.0, kFloor_m - 0.5 * kThick_m}, {2 * kWall_m, 2 * kWall_m, kThick_m}, floor_colour},
+      {{0.5 + kWall_m, 0.0, mid}, {kThick_m, 2 * kWall_m, kHeight_m}, wall_colour},
+      {{0.5 - kWall_m, 0.0, mid}, {kThick_m, 2 * kWall_m, kHeight_m}, wall_colour},
+      {{0.5, kWall_m, mid}, {2 * kWall_m, kThick_m, kHeight_m}, wall_colour},
+      {{0.5, -kWall_m, mid}, {2 * kWall_m, kThick_m, kHeight_m}, wall_colour},
+  };
+  for (const Slab& slab : slabs) {
+    ShapeDesc box;
+    box.kind = ShapeDesc::Kind::kBox;
+    box.box_size = slab.size;
+    Eigen::Matrix4d X_WS = Eigen::Matrix4d::Identity();
+    X_WS.topRightCorner<3, 1>() = slab.centre;
+    DrawShape(box, X_WS, BodyId{0}, slab.rgba, 1.0f);
+  }
+}
+
 void Renderer::Gl::ReadBack(const CameraIntrinsics& k, RgbdFrame* frame) {
   const int w = k.width, h = k.height;
   frame->width = w;
@@ -360,6 +387,7 @@ void Renderer::RenderInto(const World& world, const Eigen::Isometry3d& X_WC, Rgb
   g.view = C_to_eye * X_WC.inverse().matrix();
   g.projection = GlProjection(intrinsics_);
   g.DrawBodies(world, appearance, false);
+  if (appearance.room) g.DrawRoom();
   // Transparent pass: the colour blends, the mask names the transparent body, the depth buffer
   // keeps what lies behind it (the sensor model may turn those pixels into holes instead).
   glEnable(GL_BLEND);

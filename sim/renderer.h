@@ -37,6 +37,10 @@ struct Lighting {
 struct Appearance {
   std::map<BodyId, Eigen::Vector4f> colors;  ///< replaces every visual's colour of the body
   std::set<BodyId> transparent;              ///< drawn with the transparent material
+  /// Render-only surroundings (not in the physics): a floor 0.75 m below the table top and the
+  /// room's walls 1.5 m from the workspace, so an oblique camera sees a background where there
+  /// would otherwise be no return. Mask value 0 (background).
+  bool room = false;
   /// The mask values of the transparent bodies (what ApplyDepthSensor takes).
   std::set<int> TransparentMaskIds() const;
 };

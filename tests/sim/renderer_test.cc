@@ -210,3 +210,33 @@ TEST(RendererTest, AppearanceOverridesColoursOnTheRenderSideOnly) {
 
 }  // namespace
 }  // namespace nasgrasp
+
+namespace nasgrasp {
+namespace {
+
+// The render-only room: an oblique view that sees past the table's far edge gets the floor and
+// walls there (mask 0, a return), and looking straight down nothing changes.
+TEST(RendererTest, RoomGivesAnObliqueViewABackgroundAndLeavesTheOverheadViewAlone) {
+  World world;
+  const CameraView view = CameraPresetView("cornell_kinect");
+  const Eigen::Isometry3d X_WC = CameraConfig::LookAt(view.position, view.target, Eigen::Vector3d::UnitZ());
+  Renderer renderer(view.intrinsics);
+  Appearance room;
+  room.room = true;
+  const RgbdFrame bare = renderer.Render(world, X_WC), with_room = renderer.Render(world, X_WC, room);
+  int bare_holes = 0, room_holes = 0, background = 0;
+  for (std::size_t i = 0; i < bare.depth.size(); ++i) {
+    bare_holes += !(bare.depth[i] > 0);
+    room_holes += !(with_room.depth[i] > 0);
+    background += with_room.mask[i] == 0;
+  }
+  EXPECT_GT(bare_holes, 10000);  // beyond the table's far edge
+  EXPECT_EQ(room_holes, 0);
+  EXPECT_GE(background, bare_holes);  // the room is background in the mask
+  const CameraConfig overhead;
+  Renderer top(overhead.intrinsics);
+  EXPECT_EQ(top.Render(world, overhead.X_WC).depth, top.Render(world, overhead.X_WC, room).depth);
+}
+
+}  // namespace
+}  // namespace nasgrasp
