@@ -107,9 +107,7 @@ Point2 ObjectCentre(const RgbdFrame& frame, const CameraConfig& camera, double h
       const double z = frame.depth_at(u, v);
       if (!(z > 0)) continue;
       const Eigen::Vector3d p_W = BackProjectToWorld(camera, u, v, z);
-      const double r = std::hypot(p_W.x(), p_W.y());
-      if (p_W.z() > height_m && p_W.z() < region.max_height_m && r >= region.min_radius_m &&
-          r <= region.max_radius_m) {
+      if (p_W.z() > height_m && region.Contains(p_W)) {
         su += u;
         sv += v;
         ++n;

@@ -38,16 +38,8 @@ class Detector {
 /// @throws std::runtime_error naming a bad model file.
 std::unique_ptr<Detector> MakeDetector(const DetectorSpec& spec, int crop_size, double stroke_m);
 
-/// Where objects can stand: within the arm's reach on the table (the radii an experiment file's
-/// poses must keep, experiments/experiment_file.cc) and below the arm's home pose, so that an
-/// oblique camera that also sees the arm crops around the object.
-struct ObjectRegion {
-  double min_radius_m = 0.2, max_radius_m = 0.95;  ///< from the robot base's axis in W
-  double max_height_m = 0.30;                      ///< above the table
-};
-
 /// Image centre of the pixels more than `height_m` above the table plane z = 0 inside the
-/// ObjectRegion; the image centre when there are none.
+/// ObjectRegion (runner/pixel_grasp_command.h); the image centre when there are none.
 Point2 ObjectCentre(const RgbdFrame& frame, const CameraConfig& camera, double height_m = 0.005);
 
 /// RGB and depth of a frame as OpenCV images (views of the frame's storage).

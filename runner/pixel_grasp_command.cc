@@ -163,6 +163,10 @@ PixelGraspPlan PlanPixelGrasp(const CameraConfig& camera, const RgbdFrame& frame
     plan.problem = "no depth under the detected grasp";
     return plan;
   }
+  if (!ObjectRegion{}.Contains(BackProjectToWorld(camera, grasp.u, grasp.v, surface))) {
+    plan.problem = "the grasp centre is not where objects stand (on the arm or beyond the table)";
+    return plan;
+  }
   const GripperConfig& g = planning.gripper;
   GraspCommand command = ImageGraspToCommand(camera, grasp, surface, config, g.stroke_m);
   plan.centre_z_m = BackProjectToWorld(camera, grasp.u, grasp.v, surface).z();

@@ -8,6 +8,7 @@
 // clearance, never below the table limit. The finger check rejects a grasp whose fingers or palm
 // would come down on the object, and the next-ranked grasp is tried.
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,6 +20,19 @@
 #include "sim/robot.h"
 
 namespace nasgrasp {
+
+/// Where objects can stand: within the arm's reach on the table (the radii an experiment file's
+/// poses must keep, experiments/experiment_file.cc) and below the arm's home pose. An oblique
+/// camera also sees the arm: the crop is centred on what stands in this region, and a grasp
+/// whose centre lies outside it (on the arm, beyond the table) is rejected.
+struct ObjectRegion {
+  double min_radius_m = 0.2, max_radius_m = 0.95;  ///< from the robot base's axis in W
+  double max_height_m = 0.30;                      ///< above the table
+  bool Contains(const Eigen::Vector3d& p_W) const {
+    const double r = std::hypot(p_W.x(), p_W.y());
+    return p_W.z() < max_height_m && r >= min_radius_m && r <= max_radius_m;
+  }
+};
 
 /// What the planner knows about the gripper: its fingers and palm and how it descends.
 struct GripperPlanning {

@@ -227,5 +227,30 @@ TEST(PixelGraspCommandTest, ViewMiddleCentresAnObliquelySeenObject) {
   EXPECT_TRUE(a.candidate.p_WT.isApprox(b.candidate.p_WT, 1e-12));
 }
 
+
+// A grasp whose centre is not where objects stand (here 40 cm above the table: the arm's height
+// at home, seen by an oblique camera) is rejected, and the next-ranked one tried.
+TEST(PixelGraspCommandTest, AGraspOnTheArmIsRejected) {
+  const CameraConfig camera;  // 0.70 m above the table
+  RgbdFrame frame;
+  frame.width = 640;
+  frame.height = 480;
+  frame.depth.assign(640 * 480, 0.70f);
+  for (int v = 200; v < 280; ++v) {
+    for (int u = 100; u < 180; ++u) frame.depth[v * 640 + u] = 0.30f;  // something 0.40 m up
+  }
+  for (int v = 230; v < 250; ++v) {
+    for (int u = 390; u < 410; ++u) frame.depth[v * 640 + u] = 0.65f;  // a 2 cm block, 5 cm tall
+  }
+  const GripperPlanning gripper;
+  const PixelGraspPlan high = PlanPixelGrasp(camera, frame, At({140, 240}, 0.0, 30), PixelGraspConfig{}, gripper);
+  EXPECT_FALSE(high.command.has_value());
+  EXPECT_THAT(high.problem, ::testing::HasSubstr("not where objects stand"));
+  const PixelGraspPlan ranked =
+      ChooseRankedGrasp(camera, frame, {At({140, 240}, 0.0, 30), At({400, 240}, 0.0, 40)}, PixelGraspConfig{}, gripper);
+  EXPECT_EQ(ranked.rank, 1) << ranked.problem;
+  EXPECT_TRUE(ranked.command.has_value());
+}
+
 }  // namespace
 }  // namespace nasgrasp
