@@ -26,7 +26,7 @@ struct RenderFlags {
   std::string camera_position;  // X,Y,Z looking at the object
   std::string camera_preset;
   bool noise = false;
-  bool kinect = false, filled = false, room = false;
+  bool kinect = false, filled = false, room = false, shadows = false;
   bool transparent = false;
   std::uint64_t seed = 0;
 };
@@ -62,6 +62,9 @@ void Run(const RenderFlags& flags) {
     if (auto problem = world.Step()) throw std::runtime_error("simulation unstable: " + *problem);
   }
   Renderer renderer(camera.intrinsics);
+  Lighting lighting;
+  lighting.shadows = flags.shadows;
+  renderer.set_lighting(lighting);
   RgbdFrame frame = renderer.Render(world, camera.X_WC, appearance);
   DepthSensorConfig sensor = flags.kinect ? DepthSensorConfig::KinectV1(flags.filled) : DepthSensorConfig{};
   sensor.enabled = flags.noise || flags.kinect;
@@ -95,6 +98,7 @@ void RegisterRenderCommand(CLI::App* app) {
   cmd->add_flag("--kinect", flags->kinect,
                 "A Kinect v1-like structured-light sensor: the noise, disparity steps, projector shadows");
   cmd->add_flag("--filled", flags->filled, "Inpaint the depth holes at the end (as the Cornell depth files)");
+  cmd->add_flag("--shadows", flags->shadows, "Shadows from the key light (shadow mapping)");
   cmd->add_flag("--room", flags->room, "Render a floor and walls around the table (an oblique view's background)");
   cmd->add_flag("--transparent", flags->transparent, "Give the object the transparent material");
   cmd->add_option("--seed", flags->seed, "Seed of the sensor noise")->capture_default_str();

@@ -63,8 +63,16 @@ int main(int argc, char** argv) {
                 top / base);
     std::printf("%-44s %10.1f %10.2f\n", (size + " trial scene, side view (whole UR5)").c_str(),
                 side, side / base);
+    // Issue #12: the same scene with shadows from the key light (a second, depth-only pass).
+    Lighting lighting;
+    lighting.shadows = true;
+    renderer.set_lighting(lighting);
+    const double shadowed = FramesPerSecond(&renderer, scene, camera.X_WC, frames);
+    renderer.set_lighting(Lighting{});
+    std::printf("%-44s %10.1f %10.2f   (%.2f of the default camera's)\n",
+                (size + " trial scene, default camera, shadows").c_str(), shadowed, shadowed / base, shadowed / top);
     if (w == 640) std::printf("renderer: %s\n", renderer.description().c_str());
   }
-  std::printf("target: >= 60 frames/s at 640x480 for the UR5 + table + object scene\n");
+  std::printf("target: >= 60 frames/s at 640x480 for the UR5 + table + object scene; >= 100 with shadows\n");
   return 0;
 }

@@ -4,6 +4,7 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include <cmath>
 #include <map>
 #include <stdexcept>
 
@@ -17,27 +18,44 @@ constexpr const char* kVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
 uniform mat4 mvp;
+uniform mat4 light_mvp;  // to the key light's clip space (shadow map)
 uniform mat3 normal_to_eye;
 out vec3 eye_normal;
+out vec4 light_position;
 void main() {
   eye_normal = normal_to_eye * normal;
+  light_position = light_mvp * vec4(position, 1.0);
   gl_Position = mvp * vec4(position, 1.0);
 }
 )";
 
 constexpr const char* kFragmentShader = R"(#version 330 core
 in vec3 eye_normal;
+in vec4 light_position;
 uniform vec4 colour;
 uniform uint body_id;
 uniform vec3 light_weights;  // ambient, head light, key light
 uniform vec3 key_direction;  // towards the key light, in the eye frame
+uniform int use_shadows;
+uniform sampler2DShadow shadow_map;
 layout(location = 0) out vec4 out_colour;
 layout(location = 1) out uint out_id;
+// 1 where the key light reaches the surface, 0 in the shadow, 3x3 percentage-closer filtered.
+float Lit() {
+  if (use_shadows == 0) return 1.0;
+  vec3 p = light_position.xyz / light_position.w * 0.5 + 0.5;
+  if (p.x < 0.0 || p.x > 1.0 || p.y < 0.0 || p.y > 1.0 || p.z > 1.0) return 1.0;
+  vec2 texel = 1.0 / vec2(textureSize(shadow_map, 0));
+  float lit = 0.0;
+  for (int i = -1; i <= 1; ++i)
+    for (int j = -1; j <= 1; ++j) lit += texture(shadow_map, vec3(p.xy + vec2(i, j) * texel, p.z - 0.002));
+  return lit / 9.0;
+}
 void main() {
-  // A head light plus a fixed key light, two-sided: enough shape cues for people and networks.
+  // A head light plus a key light, two-sided: enough shape cues for people and networks.
   vec3 n = normalize(eye_normal);
   float head = abs(n.z);
-  float key = abs(dot(n, normalize(key_direction)));
+  float key = abs(dot(n, normalize(key_direction))) * Lit();
   float light = light_weights.x + light_weights.y * head + light_weights.z * key;
   out_colour = vec4(colour.rgb * light, colour.a);
   out_id = body_id;
@@ -89,7 +107,11 @@ struct Renderer::Gl {
   EglContext context;
   GLuint program = 0;
   GLint mvp_location = -1, normal_location = -1, colour_location = -1, id_location = -1;
-  GLint light_location = -1, key_location = -1;
+  GLint light_location = -1, key_location = -1, light_mvp_location = -1, shadows_location = -1;
+  // The key light's shadow map: a depth texture rendered from the light, and its transform.
+  static constexpr int kShadowSize = 512;  // 4 mm per texel over the 2 m square; 1024 halved the frame rate
+  GLuint shadow_framebuffer = 0, shadow_texture = 0;
+  Eigen::Matrix4d light_view_projection = Eigen::Matrix4d::Identity();
   GLuint framebuffer = 0;
   GLuint colour_buffer = 0, id_buffer = 0, depth_buffer = 0;
   GpuMesh box, cylinder, sphere;
@@ -155,6 +177,29 @@ Renderer::Renderer(const CameraIntrinsics& intrinsics)
   g.id_location = glGetUniformLocation(g.program, "body_id");
   g.light_location = glGetUniformLocation(g.program, "light_weights");
   g.key_location = glGetUniformLocation(g.program, "key_direction");
+  g.light_mvp_location = glGetUniformLocation(g.program, "light_mvp");
+  g.shadows_location = glGetUniformLocation(g.program, "use_shadows");
+  glUseProgram(g.program);
+  glUniform1i(glGetUniformLocation(g.program, "shadow_map"), 0);  // texture unit 0
+  glGenTextures(1, &g.shadow_texture);
+  glBindTexture(GL_TEXTURE_2D, g.shadow_texture);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT32F, Gl::kShadowSize, Gl::kShadowSize, 0, GL_DEPTH_COMPONENT,
+               GL_FLOAT, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+  glGenFramebuffers(1, &g.shadow_framebuffer);
+  glBindFramebuffer(GL_FRAMEBUFFER, g.shadow_framebuffer);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, g.shadow_texture, 0);
+  glDrawBuffer(GL_NONE);
+  glReadBuffer(GL_NONE);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    throw std::runtime_error("renderer shadow framebuffer is incomplete");
+  }
+  CheckGl("creating the shadow map");
 
   const int w = intrinsics.width, h = intrinsics.height;
   glGenFramebuffers(1, &g.framebuffer);
@@ -196,6 +241,8 @@ Renderer::~Renderer() {
   const GLuint buffers[] = {g.colour_buffer, g.id_buffer, g.depth_buffer};
   glDeleteRenderbuffers(3, buffers);
   glDeleteFramebuffers(1, &g.framebuffer);
+  glDeleteFramebuffers(1, &g.shadow_framebuffer);
+  glDeleteTextures(1, &g.shadow_texture);
   glDeleteProgram(g.program);
 }
 
@@ -262,7 +309,9 @@ void Renderer::Gl::DrawShape(const ShapeDesc& shape, const Eigen::Matrix4d& X_WS
   const Eigen::Matrix4f mvp = (projection * view * model).cast<float>();
   const Eigen::Matrix3d model_view = (view * model).topLeftCorner<3, 3>();
   const Eigen::Matrix3f normal_to_eye = model_view.inverse().transpose().cast<float>();
+  const Eigen::Matrix4f light_mvp = (light_view_projection * model).cast<float>();
   glUniformMatrix4fv(mvp_location, 1, GL_FALSE, mvp.data());
+  glUniformMatrix4fv(light_mvp_location, 1, GL_FALSE, light_mvp.data());
   glUniformMatrix3fv(normal_location, 1, GL_FALSE, normal_to_eye.data());
   glUniform4f(colour_location, rgba[0], rgba[1], rgba[2], alpha);
   glUniform1ui(id_location, static_cast<GLuint>(id.value));
@@ -287,8 +336,10 @@ void Renderer::Gl::DrawSoft(const World& world, const BodyInfo& body, const Eige
   glBindBuffer(GL_ARRAY_BUFFER, dynamic.vbo);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(soup.size() * sizeof(float)), soup.data(), GL_STREAM_DRAW);
   const Eigen::Matrix4f mvp = (projection * view).cast<float>();
+  const Eigen::Matrix4f light_mvp = light_view_projection.cast<float>();
   const Eigen::Matrix3f normal_to_eye = view.topLeftCorner<3, 3>().cast<float>();
   glUniformMatrix4fv(mvp_location, 1, GL_FALSE, mvp.data());
+  glUniformMatrix4fv(light_mvp_location, 1, GL_FALSE, light_mvp.data());
   glUniformMatrix3fv(normal_location, 1, GL_FALSE, normal_to_eye.data());
   glUniform4f(colour_location, rgba[0], rgba[1], rgba[2], alpha);
   glUniform1ui(id_location, static_cast<GLuint>(body.id.value));
@@ -377,15 +428,54 @@ std::set<int> Appearance::TransparentMaskIds() const {
   return ids;
 }
 
+// The key light's view (looking along -key_W at the workspace centre) and an orthographic
+// projection over the 2 m square around it, in GL's eye convention.
+Eigen::Matrix4d LightViewProjection(const Eigen::Vector3d& key_W, const Eigen::Matrix4d& C_to_eye) {
+  constexpr double kHalf_m = 1.0, kNear_m = 0.1, kFar_m = 6.0, kDistance_m = 3.0;
+  const Eigen::Vector3d centre(0.5, 0.0, 0.0), toward = key_W.normalized();
+  const Eigen::Vector3d up = std::abs(toward.z()) > 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitZ();
+  const Eigen::Isometry3d X_WL = CameraConfig::LookAt(centre + kDistance_m * toward, centre, up);
+  Eigen::Matrix4d P = Eigen::Matrix4d::Identity();
+  P(0, 0) = P(1, 1) = 1.0 / kHalf_m;
+  P(2, 2) = -2.0 / (kFar_m - kNear_m);
+  P(2, 3) = -(kFar_m + kNear_m) / (kFar_m - kNear_m);
+  return P * C_to_eye * X_WL.inverse().matrix();
+}
+
 void Renderer::RenderInto(const World& world, const Eigen::Isometry3d& X_WC, RgbdFrame* out,
                           const Appearance& appearance) {
   Gl& g = *gl_;
-  g.BeginFrame(intrinsics_.width, intrinsics_.height, lighting_);
   Eigen::Matrix4d C_to_eye = Eigen::Matrix4d::Identity();
   C_to_eye(1, 1) = -1.0;
   C_to_eye(2, 2) = -1.0;
+  g.context.MakeCurrent();
+  glUseProgram(g.program);
+  if (lighting_.shadows) {  // the shadow pass: depth only, from the key light
+    g.light_view_projection = LightViewProjection(lighting_.key_direction_W, C_to_eye);
+    glBindFramebuffer(GL_FRAMEBUFFER, g.shadow_framebuffer);
+    glViewport(0, 0, Gl::kShadowSize, Gl::kShadowSize);
+    glEnable(GL_DEPTH_TEST);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(2.0f, 4.0f);
+    glUniform1i(g.shadows_location, 0);
+    g.view = Eigen::Matrix4d::Identity();
+    g.projection = g.light_view_projection;
+    g.DrawBodies(world, appearance, false);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    CheckGl("drawing the shadow map");
+  }
+  g.BeginFrame(intrinsics_.width, intrinsics_.height, lighting_);
   g.view = C_to_eye * X_WC.inverse().matrix();
   g.projection = GlProjection(intrinsics_);
+  glUniform1i(g.shadows_location, lighting_.shadows ? 1 : 0);
+  if (lighting_.shadows) {
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, g.shadow_texture);
+    const Eigen::Vector3d key_eye = g.view.topLeftCorner<3, 3>() * lighting_.key_direction_W.normalized();
+    glUniform3f(g.key_location, static_cast<float>(key_eye.x()), static_cast<float>(key_eye.y()),
+                static_cast<float>(key_eye.z()));
+  }
   g.DrawBodies(world, appearance, false);
   if (appearance.room) g.DrawRoom();
   // Transparent pass: the colour blends, the mask names the transparent body, the depth buffer

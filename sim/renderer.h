@@ -25,11 +25,16 @@ struct RgbdFrame {
   std::uint16_t id_at(int u, int v) const { return mask[static_cast<std::size_t>(v) * width + u]; }
 };
 
-/// Shading: colour x (ambient + head x |n.z| + key x |n . key direction|), two-sided.
+/// Shading: colour x (ambient + head x |n.z| + key x |n . key direction| x lit), two-sided.
 struct Lighting {
   double ambient = 0.30, head = 0.45, key = 0.25;
   /// Towards the key light, in the camera frame C (X right, Y down, Z forward).
   Eigen::Vector3d key_direction_C{-0.3, -0.6, -0.75};
+  /// Shadows from the key light (shadow mapping): the key light then shines from
+  /// `key_direction_W` (towards the light, in W) instead of key_direction_C, and `lit` is 0 where
+  /// a body stands between a surface and the light. Off by default (the shipped frames).
+  bool shadows = false;
+  Eigen::Vector3d key_direction_W{0.35, -0.25, 1.0};
 };
 
 /// How bodies look beyond their descriptions' colours, kept on the render side: colour overrides

@@ -240,3 +240,49 @@ TEST(RendererTest, RoomGivesAnObliqueViewABackgroundAndLeavesTheOverheadViewAlon
 
 }  // namespace
 }  // namespace nasgrasp
+
+namespace nasgrasp {
+namespace {
+
+// Shadow mapping: a 15 cm tall box lit from +X of W darkens the table on its -X side (the image's
+// bottom for the default camera, whose image up is +X), not on its +X side; without shadows the
+// two sides are the same.
+TEST(RendererTest, AShadowFallsOnTheSideAwayFromTheLight) {
+  World world;
+  PrimitiveObjectSpec tall = DefaultPrimitive("box");
+  tall.size_m = Eigen::Vector3d(0.05, 0.05, 0.15);
+  SpawnPrimitive(&world, tall, 0.5, 0.0, 0.0);
+  const CameraConfig camera;
+  Renderer renderer(camera.intrinsics);
+  Lighting lighting;
+  lighting.shadows = true;
+  lighting.key_direction_W = Eigen::Vector3d(1.0, 0.0, 1.0);  // towards the light: +X and up
+  auto side_brightness = [&](const RgbdFrame& f, double x) {  // table pixels around (x, 0)
+    const Eigen::Vector2d px = Project(camera.intrinsics, camera.X_WC.inverse() * Eigen::Vector3d(x, 0.0, 0.0));
+    double sum = 0;
+    int n = 0;
+    for (int dv = -3; dv <= 3; ++dv) {
+      for (int du = -3; du <= 3; ++du) {
+        const int u = static_cast<int>(px.x()) + du, v = static_cast<int>(px.y()) + dv;
+        if (f.id_at(u, v) != 1) continue;
+        sum += f.rgb[(static_cast<std::size_t>(v) * f.width + u) * 3];
+        ++n;
+      }
+    }
+    return n > 0 ? sum / n : -1.0;
+  };
+  renderer.set_lighting(lighting);
+  const RgbdFrame lit = renderer.Render(world, camera.X_WC);
+  const double away = side_brightness(lit, 0.5 - 0.07), toward = side_brightness(lit, 0.5 + 0.07);
+  ASSERT_GT(away, 0);
+  ASSERT_GT(toward, 0);
+  EXPECT_LT(away, toward - 10);  // in the shadow: the key light's share is gone
+  lighting.shadows = false;
+  renderer.set_lighting(lighting);
+  const RgbdFrame flat = renderer.Render(world, camera.X_WC);
+  EXPECT_NEAR(side_brightness(flat, 0.5 - 0.07), side_brightness(flat, 0.5 + 0.07), 2.0);
+  EXPECT_EQ(flat.depth, lit.depth);  // shadows change the colour only
+}
+
+}  // namespace
+}  // namespace nasgrasp
