@@ -114,6 +114,7 @@ struct ExperimentCamera {
   CameraIntrinsics intrinsics;
   DepthSensorConfig noise;
   bool room = false;  ///< render a floor and walls around the table (sim/renderer.h, Appearance::room)
+  bool shadows = false;  ///< shadows from the key light (sim/renderer.h, Lighting::shadows)
 
   /// Intrinsics and X_WC (image up along +X of W when looking straight down, else along +Z).
   CameraConfig Config() const;
@@ -137,6 +138,7 @@ struct ExperimentCamera {
     if (a->Has("noise") && Archive::kReading) noise.enabled = true;  // a `noise:` block turns it on
     a->Visit("noise", &noise);
     if (Archive::kReading || room) a->Visit("room", &room);  // written only when used
+    if (Archive::kReading || shadows) a->Visit("shadows", &shadows);
   }
 };
 

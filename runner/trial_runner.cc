@@ -85,6 +85,9 @@ std::vector<TrialSpec> PlanTrials(const Experiment& experiment) {
 
 TrialWorker::TrialWorker(const Experiment& experiment) : experiment_(experiment), camera_(experiment.camera.Config()) {
   renderer_ = std::make_unique<Renderer>(camera_.intrinsics);
+  Lighting lighting;
+  lighting.shadows = experiment.camera.shadows;
+  renderer_->set_lighting(lighting);
   for (const auto& d : experiment.detectors) {
     detectors_.push_back(d.baseline == "hint" ? nullptr : MakeDetector(d, experiment.crop_size, experiment.trial.robot.gripper.stroke_m));
   }

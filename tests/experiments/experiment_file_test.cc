@@ -253,7 +253,7 @@ TEST(ExperimentFileTest, OneDetectorEntryParsesInline) {
 
 TEST(ExperimentFileTest, CameraPresetWithOverridesRoundTrips) {
   const std::string path = Write("exp_camera_preset.yaml", R"(detector: {baseline: antipodal}
-camera: {preset: cornell_kinect, intrinsics: {fx: 530}}
+camera: {preset: cornell_kinect, intrinsics: {fx: 530}, room: true, shadows: true}
 objects:
   - {name: box, poses: [[0.5, 0.0, 0.0]]}
 )");
@@ -262,6 +262,8 @@ objects:
   EXPECT_TRUE(a.camera.position.isApprox(kinect.position));
   EXPECT_EQ(a.camera.intrinsics.fx, 530.0);  // overridden
   EXPECT_EQ(a.camera.intrinsics.fy, 525.0);  // from the preset
+  EXPECT_TRUE(a.camera.room);
+  EXPECT_TRUE(a.camera.shadows);
   const Experiment b = LoadExperiment(Write("exp_camera_preset_rt.yaml", ResolvedYaml(a)));
   EXPECT_THAT(ExperimentDifferences(a, b), ::testing::IsEmpty());
   EXPECT_THAT(ErrorOf([] { LoadExperiment(Write("exp_bad_preset.yaml", "detector: {baseline: antipodal}\ncamera: {preset: webcam}\nobjects:\n  - {name: box, poses: [[0.5, 0.0, 0.0]]}\n")); }),
