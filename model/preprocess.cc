@@ -8,6 +8,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "common/depth_inpaint.h"
 #include "model/support_surface.h"
 
 namespace nasgrasp {
@@ -27,16 +28,7 @@ cv::Mat CleanDepth(const cv::Mat& depth, bool inpaint) {
   cv::Mat d = depth.clone();
   cv::Mat holes = (d != d) | (d <= 0);  // NaN compares unequal to itself
   d.setTo(0.0f, holes);
-  if (inpaint && cv::countNonZero(holes) > 0 && cv::countNonZero(holes) < d.total()) {
-    // Inpaint on a depth image scaled to [0, 1]; OpenCV inpaints 32-bit float images directly.
-    double lo, hi;
-    cv::minMaxLoc(d, &lo, &hi, nullptr, nullptr, ~holes);
-    cv::Mat scaled = (d - lo) / std::max(1e-6, hi - lo);
-    scaled.setTo(0.0f, holes);
-    cv::Mat filled;
-    cv::inpaint(scaled, holes, filled, 3, cv::INPAINT_NS);
-    d = filled * (hi - lo) + lo;
-  }
+  if (inpaint && cv::countNonZero(holes) > 0 && cv::countNonZero(holes) < d.total()) d = InpaintDepth(d, holes);
   return d;
 }
 

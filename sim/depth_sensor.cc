@@ -1,12 +1,13 @@
 #include "sim/depth_sensor.h"
 
 #include <opencv2/imgproc.hpp>
-#include <opencv2/photo.hpp>
 
 #include <cmath>
 #include <random>
 #include <stdexcept>
 #include <vector>
+
+#include "common/depth_inpaint.h"
 
 namespace nasgrasp {
 
@@ -19,19 +20,13 @@ float Quantised(float z, const DepthSensorConfig& config) {
   return steps > 0 ? static_cast<float>(fb / (steps * config.disparity_step_px)) : 0.0f;
 }
 
-// Holes inpainted on the depth scaled to [0, 1], as model/preprocess.cc fills a network's input.
+// Holes inpainted as a network's input is (common/depth_inpaint.h); the valid pixels kept.
 void FillHoles(int w, int h, std::vector<float>* depth) {
   cv::Mat d(h, w, CV_32FC1, depth->data());
   const cv::Mat holes = (d != d) | (d <= 0);
   const int n = cv::countNonZero(holes);
   if (n == 0 || n == static_cast<int>(d.total())) return;
-  double lo, hi;
-  cv::minMaxLoc(d, &lo, &hi, nullptr, nullptr, ~holes);
-  cv::Mat scaled = (d - lo) / std::max(1e-6, hi - lo), filled;
-  scaled.setTo(0.0f, holes);
-  cv::inpaint(scaled, holes, filled, 3, cv::INPAINT_NS);
-  cv::Mat out = filled * (hi - lo) + lo;
-  out.copyTo(d, holes);
+  InpaintDepth(d, holes).copyTo(d, holes);
 }
 
 // The unit white noise blurred with a Gaussian of `sigma_px` and scaled back to unit standard
