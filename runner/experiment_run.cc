@@ -17,15 +17,6 @@ namespace nasgrasp {
 namespace fs = std::filesystem;
 namespace {
 
-// Complete rows of a CSV file (a row cut off by a kill has no newline and is dropped).
-void ReadRows(const fs::path& path, std::map<int, TrialRecord>* rows) {
-  ForEachCompleteLine(path.string(), [&](const std::string& line, int line_number) {
-    if (line.rfind(TrialCsvHeader(), 0) == 0) return;
-    TrialRecord r = ParseTrialCsvRow(line, path.string() + ":" + std::to_string(line_number));
-    rows->emplace(r.index, std::move(r));
-  });
-}
-
 void WriteTrialsCsv(const fs::path& dir, const std::vector<TrialRecord>& records) {
   std::string text = TrialCsvHeader() + "\n";
   for (const auto& r : records) text += TrialCsvRow(r) + "\n";
@@ -130,12 +121,12 @@ bool RunTrialsInWorkers(const Experiment& experiment, const RunOptions& options,
 
 std::vector<TrialRecord> ReadRunTrials(const std::string& dir) {
   std::map<int, TrialRecord> rows;
-  if (fs::exists(fs::path(dir) / "trials.csv")) ReadRows(fs::path(dir) / "trials.csv", &rows);
+  if (fs::exists(fs::path(dir) / "trials.csv")) ReadTrialRows((fs::path(dir) / "trials.csv").string(), &rows);
   if (fs::is_directory(fs::path(dir) / "parts")) {
     std::vector<fs::path> parts;
     for (const auto& e : fs::directory_iterator(fs::path(dir) / "parts")) parts.push_back(e.path());
     std::sort(parts.begin(), parts.end());
-    for (const auto& p : parts) ReadRows(p, &rows);
+    for (const auto& p : parts) ReadTrialRows(p.string(), &rows);
   }
   std::vector<TrialRecord> out;
   for (auto& [index, r] : rows) out.push_back(std::move(r));

@@ -4,6 +4,8 @@
 #include <functional>
 #include <stdexcept>
 
+#include "common/atomic_file.h"
+
 namespace nasgrasp {
 namespace {
 
@@ -118,6 +120,14 @@ TrialRecord ParseTrialCsvRow(const std::string& line, const std::string& where) 
     }
   }
   return r;
+}
+
+void ReadTrialRows(const std::string& path, std::map<int, TrialRecord>* rows) {
+  ForEachCompleteLine(path, [&](const std::string& line, int line_number) {
+    if (line.rfind(TrialCsvHeader(), 0) == 0) return;
+    TrialRecord r = ParseTrialCsvRow(line, path + ":" + std::to_string(line_number));
+    rows->emplace(r.index, std::move(r));
+  });
 }
 
 }  // namespace nasgrasp

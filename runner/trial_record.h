@@ -4,6 +4,7 @@
 // read, or read from the wrong place.
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -33,5 +34,9 @@ std::string TrialCsvHeader();
 std::string TrialCsvRow(const TrialRecord& record);
 /// @throws std::runtime_error naming `where` and the column for a malformed row.
 TrialRecord ParseTrialCsvRow(const std::string& line, const std::string& where);
+/// The complete rows of a trials.csv (a row cut off by a kill has no newline and is dropped),
+/// added to `rows` by trial index (a row already there is kept).
+/// @throws std::runtime_error naming the file and line for a malformed row.
+void ReadTrialRows(const std::string& path, std::map<int, TrialRecord>* rows);
 
 }  // namespace nasgrasp

@@ -8,11 +8,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <sstream>
 
 #include "runner/trial_record.h"
 #include "tests/support/test_support.h"
@@ -25,13 +23,11 @@ using ::testing::HasSubstr;
 using nasgrasp::testing::RunNasgrasp;
 
 std::vector<TrialRecord> ReadTrials(const fs::path& csv) {
-  std::ifstream in(csv);
-  std::string line;
-  std::getline(in, line);  // header
-  std::vector<TrialRecord> rows;
-  while (std::getline(in, line)) rows.push_back(ParseTrialCsvRow(line, csv.string()));
-  std::sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a.index < b.index; });
-  return rows;
+  std::map<int, TrialRecord> rows;
+  ReadTrialRows(csv.string(), &rows);
+  std::vector<TrialRecord> sorted;  // by index
+  for (auto& [index, row] : rows) sorted.push_back(std::move(row));
+  return sorted;
 }
 
 fs::path FreshFolder(const std::string& name) {
