@@ -36,12 +36,7 @@ void Run(const RenderFlags& flags) {
   const auto pose = ParseNumberList("--object-pose", flags.object_pose, 3, "X,Y,YAW (m, m, rad)");
   // The experiment file's camera rule: a preset, then --camera looking at the object.
   ExperimentCamera view;
-  if (!flags.camera_preset.empty()) {
-    const CameraView preset = CameraPresetView(flags.camera_preset);
-    view.position = preset.position;
-    view.target = preset.target;
-    view.intrinsics = preset.intrinsics;
-  }
+  if (!flags.camera_preset.empty()) view.ApplyPreset(flags.camera_preset);
   if (!flags.camera_position.empty()) {
     const auto p = ParseNumberList("--camera", flags.camera_position, 3, "X,Y,Z (m)");
     view.position = Eigen::Vector3d(p[0], p[1], p[2]);

@@ -118,18 +118,22 @@ struct ExperimentCamera {
 
   /// Intrinsics and X_WC (image up along +X of W when looking straight down, else along +Z).
   CameraConfig Config() const;
+  /// Position, target and intrinsics from the named preset (sim/camera.h), `preset` kept.
+  /// @throws std::invalid_argument for an unknown name.
+  void ApplyPreset(const std::string& name) {
+    const CameraView view = CameraPresetView(name);
+    preset = name;
+    position = view.position;
+    target = view.target;
+    intrinsics = view.intrinsics;
+  }
 
   template <typename Archive>
   void Serialize(Archive* a) {
     if (Archive::kReading || !preset.empty()) {  // written only when used: older runs compare equal
       const auto names = CameraPresetNames();
       a->Visit("preset", &preset, OneOfText{{"", names[0], names[1], names[2]}});
-      if (Archive::kReading && std::find(names.begin(), names.end(), preset) != names.end()) {
-        const CameraView view = CameraPresetView(preset);
-        position = view.position;
-        target = view.target;
-        intrinsics = view.intrinsics;
-      }
+      if (Archive::kReading && std::find(names.begin(), names.end(), preset) != names.end()) ApplyPreset(preset);
     }
     a->Visit("position", &position);
     a->Visit("target", &target);
