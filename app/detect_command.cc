@@ -212,11 +212,10 @@ Found DetectWithSpec(const DetectFlags& flags, const DetectorSpec& spec, const c
   Found f;
   f.arch = spec.name;
   if (spec.is_map_file()) {
-    const int side = spec.conventions.input.crop_px > 0 ? spec.conventions.input.crop_px : flags.crop;
     DetectFlags sized = flags;
-    sized.crop = side;
+    sized.crop = ExportedCropSize(spec, flags.crop);
     f.crop = CropFor(sized, rgb.empty() ? depth : rgb, camera, frame);
-    const auto network = spec.torchscript.empty() ? LoadOnnxNetwork(spec.onnx) : LoadTorchScriptNetwork(spec.torchscript);
+    const auto network = LoadExportedNetwork(spec);
     PostprocessConfig post;
     post.top_k = flags.top_k;
     const CropDetection found = DetectWithExportedNetwork(*network, spec.conventions, rgb, depth, f.crop, post);
@@ -227,10 +226,7 @@ Found DetectWithSpec(const DetectFlags& flags, const DetectorSpec& spec, const c
     return f;
   }
   if (!camera || rgb.empty() || depth.empty()) throw std::invalid_argument("a command detector needs --rgb, --depth and --camera");
-  CommandDetectorConfig config;
-  config.command = spec.command;
-  config.timeout_s = spec.timeout_s;
-  config.crop_size = flags.crop;
+  CommandDetectorConfig config = CommandConfig(spec, flags.crop);  // runs in the entry file's folder
   config.top_k = flags.top_k;
   CommandDetector detector(config);
   RgbdFrame full = frame;

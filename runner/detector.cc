@@ -49,9 +49,7 @@ class NetworkDetector : public Detector {
 class ExportedMapDetector : public Detector {
  public:
   ExportedMapDetector(const DetectorSpec& spec, int crop_size)
-      : network_(spec.torchscript.empty() ? LoadOnnxNetwork(spec.onnx) : LoadTorchScriptNetwork(spec.torchscript)),
-        conventions_(spec.conventions),
-        crop_size_(spec.conventions.input.crop_px > 0 ? spec.conventions.input.crop_px : crop_size) {}
+      : network_(LoadExportedNetwork(spec)), conventions_(spec.conventions), crop_size_(ExportedCropSize(spec, crop_size)) {}
 
   Detection Detect(const RgbdFrame& frame, const CameraConfig& camera, bool) override {
     Detection d;
@@ -118,17 +116,27 @@ Point2 ObjectCentre(const RgbdFrame& frame, const CameraConfig& camera, double h
   return {su / n, sv / n};
 }
 
+std::unique_ptr<ExportedNetwork> LoadExportedNetwork(const DetectorSpec& spec) {
+  return spec.torchscript.empty() ? LoadOnnxNetwork(spec.onnx) : LoadTorchScriptNetwork(spec.torchscript);
+}
+
+int ExportedCropSize(const DetectorSpec& spec, int crop_size) {
+  return spec.conventions.input.crop_px > 0 ? spec.conventions.input.crop_px : crop_size;
+}
+
+CommandDetectorConfig CommandConfig(const DetectorSpec& spec, int crop_size) {
+  CommandDetectorConfig config;
+  config.command = spec.command;
+  config.working_dir = spec.command_dir;
+  config.timeout_s = spec.timeout_s;
+  config.crop_size = crop_size;
+  return config;
+}
+
 std::unique_ptr<Detector> MakeDetector(const DetectorSpec& spec, int crop_size, double stroke_m) {
   if (!spec.model.empty()) return std::make_unique<NetworkDetector>(spec.model, crop_size);
   if (spec.is_map_file()) return std::make_unique<ExportedMapDetector>(spec, crop_size);
-  if (!spec.command.empty()) {
-    CommandDetectorConfig config;
-    config.command = spec.command;
-    config.working_dir = spec.command_dir;
-    config.timeout_s = spec.timeout_s;
-    config.crop_size = crop_size;
-    return std::make_unique<CommandDetector>(config);
-  }
+  if (!spec.command.empty()) return std::make_unique<CommandDetector>(CommandConfig(spec, crop_size));
   if (spec.baseline == "antipodal") return std::make_unique<AntipodalBaseline>(stroke_m);
   throw std::invalid_argument("detector '" + spec.name + "': no image detector for baseline '" + spec.baseline + "'");
 }

@@ -32,6 +32,16 @@ class Detector {
   virtual Detection Detect(const RgbdFrame& frame, const CameraConfig& camera, bool want_cam) = 0;
 };
 
+class ExportedNetwork;
+struct CommandDetectorConfig;
+
+/// The network of a `torchscript:` or `onnx:` entry. @throws std::runtime_error naming the file.
+std::unique_ptr<ExportedNetwork> LoadExportedNetwork(const DetectorSpec& spec);
+/// The image crop's side such an entry's network sees: its conventions' crop_px, else `crop_size`.
+int ExportedCropSize(const DetectorSpec& spec, int crop_size);
+/// How a `command:` entry's child is run (its folder, timeout), asked for `crop_size` crops.
+CommandDetectorConfig CommandConfig(const DetectorSpec& spec, int crop_size);
+
 /// A detector for `spec` (a model file of this project, a TorchScript or ONNX file, an external
 /// command, or the antipodal baseline sized for a gripper of `stroke_m`; not `hint`, which needs
 /// the scene). A command's child starts at its first detection.
