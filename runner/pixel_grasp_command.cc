@@ -163,15 +163,15 @@ PixelGraspPlan PlanPixelGrasp(const CameraConfig& camera, const RgbdFrame& frame
     plan.problem = "no depth under the detected grasp";
     return plan;
   }
-  if (!ObjectRegion{}.Contains(BackProjectToWorld(camera, grasp.u, grasp.v, surface))) {
+  const Eigen::Vector3d p_WS = BackProjectToWorld(camera, grasp.u, grasp.v, surface);  // the surface seen
+  if (!ObjectRegion{}.Contains(p_WS)) {
     plan.problem = "the grasp centre is not where objects stand (on the arm or beyond the table)";
     return plan;
   }
   const GripperConfig& g = planning.gripper;
   GraspCommand command = ImageGraspToCommand(camera, grasp, surface, config, g.stroke_m);
-  plan.centre_z_m = BackProjectToWorld(camera, grasp.u, grasp.v, surface).z();
+  plan.centre_z_m = p_WS.z();
   if (config.grasp_centre == "view_middle") {
-    const Eigen::Vector3d p_WS = BackProjectToWorld(camera, grasp.u, grasp.v, surface);
     command.p_WT.head<2>() = ViewMiddle(camera, frame, p_WS, 0.5 * g.pad_width_m, config.view_middle_reach_m).head<2>();
   } else if (config.grasp_centre != "pixel") {
     throw std::invalid_argument("grasp_centre must be pixel or view_middle, got '" + config.grasp_centre + "'");
