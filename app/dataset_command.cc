@@ -1,5 +1,6 @@
 // `nasgrasp dataset generate`: the physics-labelled simulated dataset (runner/dataset_generator.h).
 // `nasgrasp dataset info`: what a dataset folder holds.
+// `nasgrasp dataset agreement`: the labeller against the full UR5 trial (runner/label_agreement.h).
 
 #include <iostream>
 #include <set>
@@ -15,6 +16,7 @@
 #include "model/grasp_dataset.h"
 #include "model/grasp_drawing.h"
 #include "runner/dataset_generator.h"
+#include "runner/label_agreement.h"
 
 namespace nasgrasp::app {
 namespace {
@@ -83,6 +85,23 @@ void Show(const std::string& spec, const std::string& out, int count) {
   }
 }
 
+struct AgreementFlags {
+  int scenes = 40;
+  int candidates = 16;
+  std::uint64_t seed = 0;
+  bool json = false;
+  std::string out;
+};
+
+void Agreement(const AgreementFlags& f) {
+  DatasetGeneratorConfig config;
+  config.seed = f.seed;
+  const AgreementTable table = MeasureAgreement(config, TrialConfig{}, f.scenes, f.candidates);
+  const std::string text = f.json ? AgreementJson(table) : AgreementText(table);
+  std::cout << text;
+  if (!f.out.empty()) WriteFileAtomically(f.out, AgreementJson(table));
+}
+
 }  // namespace
 
 void RegisterDatasetCommand(CLI::App* app) {
@@ -96,6 +115,16 @@ void RegisterDatasetCommand(CLI::App* app) {
   gen->add_option("--jobs", flags->jobs, "Worker processes")->capture_default_str();
   gen->add_option("--candidates", flags->candidates, "Grasp attempts per scene")->capture_default_str();
   gen->callback([flags] { Generate(*flags); });
+
+  auto agree = std::make_shared<AgreementFlags>();
+  auto* agreement = cmd->add_subcommand(
+      "agreement", "Label the generator's candidates with the floating gripper and with the full UR5 trial; compare");
+  agreement->add_option("--scenes", agree->scenes, "Scenes 0 .. N-1 of the generator")->capture_default_str();
+  agreement->add_option("--candidates", agree->candidates, "Candidates per scene")->capture_default_str();
+  agreement->add_option("--seed", agree->seed, "The generator's seed")->capture_default_str();
+  agreement->add_flag("--json", agree->json, "Print JSON");
+  agreement->add_option("--out", agree->out, "Also write the JSON to this file");
+  agreement->callback([agree] { Agreement(*agree); });
 
   auto spec = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);

@@ -8,6 +8,7 @@ add_library(nasgrasp_runner
   physics_checks.cc
   pixel_grasp_command.cc
   grasp_depth_figure.cc
+  label_agreement.cc
   report.cc
   trial_record.cc
   trial_runner.cc

@@ -107,12 +107,7 @@ SceneSummary FailedScene(const DatasetGeneratorConfig& config, SceneSummary summ
 
 }  // namespace
 
-DatasetGeneratorConfig::DatasetGeneratorConfig() {
-  sensor.enabled = true;
-  trial.sequence.approach_height_m = 0.10;
-  trial.sequence.lift_height_m = 0.10;
-  trial.sequence.hold_time_s = 0.5;
-}
+DatasetGeneratorConfig::DatasetGeneratorConfig() { sensor.enabled = true; }
 
 bool SceneDone(const DatasetGeneratorConfig& config, int index) { return fs::exists(DoneMarker(config, index)); }
 
@@ -165,7 +160,7 @@ std::vector<PixelGrasp> DrawCandidates(const DatasetGeneratorConfig& config, con
                                        const CameraConfig& camera, BodyId object_id, std::uint64_t seed) {
   const int w = frame.width, h = frame.height;
   const FloatImage depth{w, h, frame.depth};
-  const double stroke_m = config.trial.robot.gripper.stroke_m;
+  const double stroke_m = config.labeller.robot.gripper.stroke_m;
   const double median = MedianValidDepth(depth);
   const double stroke_px = median > 0 ? stroke_m * camera.intrinsics.fx / median : AntipodalConfig{}.max_opening_px;
   AntipodalConfig antipodal;
@@ -190,25 +185,24 @@ std::vector<PixelGrasp> DrawCandidates(const DatasetGeneratorConfig& config, con
   return candidates;
 }
 
-// Each candidate tried on a fresh copy of the scene: the attempts CSV and the positive rectangles.
-std::string LabelCandidates(const DatasetGeneratorConfig& config, const SceneDraw& d, const RgbdFrame& frame,
-                            std::vector<PixelGrasp> candidates, std::vector<GraspRectangle>* positives,
-                            SceneSummary* summary) {
+// Each planned candidate labelled by the floating gripper: the attempts CSV and the positive
+// rectangles.
+std::string LabelCandidates(const DatasetGeneratorConfig& config, const PreparedScene& scene,
+                            std::vector<GraspRectangle>* positives, SceneSummary* summary) {
+  const RgbdFrame& frame = scene.frame;
   const int w = frame.width, h = frame.height;
   const double median = MedianValidDepth(FloatImage{w, h, frame.depth});
   std::string attempts = "u,v,angle_rad,opening_px,jaw_px,outcome,reason,lift_m,detail\n";
-  for (PixelGrasp g : candidates) {
-    const PixelGraspPlan plan = PlanPixelGrasp(d.camera, frame, g, config.pixel_grasp,
-                                               GripperPlanning{config.trial.robot.gripper, config.trial.sequence});
-    const auto& command = plan.command;
+  for (std::size_t i = 0; i < scene.candidates.size(); ++i) {
+    PixelGrasp g = scene.candidates[i];
+    const PixelGraspPlan& plan = scene.plans[i];
     const double z = frame.depth_at(std::clamp(static_cast<int>(std::lround(g.u)), 0, w - 1),
                                     std::clamp(static_cast<int>(std::lround(g.v)), 0, h - 1));
-    g.jaw_px = config.trial.robot.gripper.pad_width_m * d.camera.intrinsics.fx / (z > 0 ? z : median);
+    g.jaw_px = config.labeller.robot.gripper.pad_width_m * scene.camera.intrinsics.fx / (z > 0 ? z : median);
     std::string outcome = "failure", reason = "none", detail;
     double lift = 0.0;
-    if (command) {
-      TrialScene attempt = SetUpTrialScene(config.trial, d.object.spec, d.placement);
-      const TrialResult result = GraspInScene(config.trial, &attempt, *command);
+    if (plan.command) {
+      const TrialResult result = scene.labeller->Label(*plan.command);
       outcome = result.grasp.success ? "success" : "failure";
       reason = ReasonName(result.grasp.reason);
       detail = result.grasp.detail;
@@ -229,14 +223,16 @@ std::string LabelCandidates(const DatasetGeneratorConfig& config, const SceneDra
 }
 
 // The scene's files in Jacquard's layout, each written atomically, grasps.txt and the marker last.
-void WriteScene(const DatasetGeneratorConfig& config, int index, const SceneDraw& d, RgbdFrame frame,
-                RgbdFrame noisy, BodyId object_id, const std::string& attempts,
+void WriteScene(const DatasetGeneratorConfig& config, int index, PreparedScene* scene, const std::string& attempts,
                 const std::vector<GraspRectangle>& positives) {
+  RgbdFrame& frame = scene->frame;
+  RgbdFrame& noisy = scene->noisy;
+  const BodyId object_id = scene->object_id;
   const int w = frame.width, h = frame.height;
-  const fs::path folder = fs::path(config.out_dir) / d.object.folder;
+  const fs::path folder = fs::path(config.out_dir) / scene->object;
   fs::create_directories(folder);
   fs::create_directories(fs::path(config.out_dir) / "_done");
-  const std::string stem = std::to_string(index) + "_" + d.object.folder;
+  const std::string stem = std::to_string(index) + "_" + scene->object;
   cv::Mat rgb(h, w, CV_8UC3, frame.rgb.data()), bgr;
   cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
   WriteImage(folder / (stem + "_RGB.png"), bgr);
@@ -247,9 +243,9 @@ void WriteScene(const DatasetGeneratorConfig& config, int index, const SceneDraw
   cv::Mat mask(h, w, CV_8UC1);
   for (int i = 0; i < w * h; ++i) mask.data[i] = frame.mask[i] == object_id.value ? 255 : 0;
   WriteImage(folder / (stem + "_mask.png"), mask);
-  nlohmann::json camera_json = nlohmann::json::parse(CameraJson(d.camera));
-  camera_json["object"] = d.object.spec.name;
-  camera_json["placement"] = {d.placement.x, d.placement.y, d.placement.yaw};
+  nlohmann::json camera_json = nlohmann::json::parse(CameraJson(scene->camera));
+  camera_json["object"] = scene->spec.name;
+  camera_json["placement"] = {scene->placement.x, scene->placement.y, scene->placement.yaw};
   WriteText(folder / (stem + "_camera.json"), camera_json.dump(2) + "\n");
   WriteText(folder / (stem + "_attempts.csv"), attempts);
   WriteAtomically((folder / (stem + "_grasps.txt")).string(), [&](const std::string& tmp) {
@@ -261,6 +257,42 @@ void WriteScene(const DatasetGeneratorConfig& config, int index, const SceneDraw
 
 }  // namespace
 
+PreparedScene PrepareScene(const DatasetGeneratorConfig& config, int index, Renderer* renderer) {
+  std::mt19937_64 rng(ItemSeed(config.seed, static_cast<std::uint64_t>(index)));
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const SceneDraw d = DrawScene(config, index, renderer->intrinsics(), &rng);
+  PreparedScene scene;
+  scene.object = d.object.folder;
+  scene.spec = d.object.spec;
+  scene.placement = d.placement;
+  scene.camera = d.camera;
+  renderer->set_lighting(d.lighting);
+  const std::uint64_t sensor_seed = ItemSeed(config.seed, static_cast<std::uint64_t>(index), 1);
+  const std::uint64_t candidate_seed = ItemSeed(config.seed, static_cast<std::uint64_t>(index), 2);
+
+  scene.labeller = std::make_unique<GripperLabeller>(config.labeller, d.object.spec, d.placement);
+  World* world = scene.labeller->settled_world();
+  scene.object_id = scene.labeller->settled_object().body_ids.front();
+  scene.problem = scene.labeller->problem();
+  if (!scene.problem && config.inject_nan_scenes.count(index)) scene.problem = InjectNan(world, scene.object_id);
+  if (scene.problem) return scene;
+  // The table's colour varies from dark to white (real benchmark tables are often white).
+  const float shade = static_cast<float>(0.25 + 0.7 * unit(rng));
+  const Eigen::Vector4f tint(static_cast<float>(0.85 + 0.15 * unit(rng)), static_cast<float>(0.8 + 0.2 * unit(rng)),
+                             static_cast<float>(0.7 + 0.3 * unit(rng)), 1.0f);
+  Appearance appearance;
+  appearance.colors[world->table()] = Eigen::Vector4f(shade * tint[0], shade * tint[1], shade * tint[2], 1.0f);
+  scene.frame = renderer->Render(*world, d.camera.X_WC, appearance);
+  scene.noisy = scene.frame;
+  ApplyDepthSensor(config.sensor, sensor_seed, {}, &scene.noisy, d.camera.intrinsics.fx);
+  scene.candidates = DrawCandidates(config, scene.frame, d.camera, scene.object_id, candidate_seed);
+  const GripperPlanning planning{config.labeller.robot.gripper, config.labeller.sequence};
+  for (const PixelGrasp& g : scene.candidates) {
+    scene.plans.push_back(PlanPixelGrasp(d.camera, scene.frame, g, config.pixel_grasp, planning));
+  }
+  return scene;
+}
+
 SceneSummary GenerateScene(const DatasetGeneratorConfig& config, int index, Renderer* renderer) {
   SceneSummary summary;
   summary.index = index;
@@ -268,32 +300,12 @@ SceneSummary GenerateScene(const DatasetGeneratorConfig& config, int index, Rend
     summary.skipped = true;
     return summary;
   }
-  std::mt19937_64 rng(ItemSeed(config.seed, static_cast<std::uint64_t>(index)));
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const SceneDraw d = DrawScene(config, index, renderer->intrinsics(), &rng);
-  summary.object = d.object.folder;
-  renderer->set_lighting(d.lighting);
-  const std::uint64_t sensor_seed = ItemSeed(config.seed, static_cast<std::uint64_t>(index), 1);
-  const std::uint64_t candidate_seed = ItemSeed(config.seed, static_cast<std::uint64_t>(index), 2);
-
-  TrialScene scene = SetUpTrialScene(config.trial, d.object.spec, d.placement);
-  const BodyId object_id = scene.placed.body_ids.front();
-  if (!scene.problem && config.inject_nan_scenes.count(index)) scene.problem = InjectNan(scene.world.get(), object_id);
+  PreparedScene scene = PrepareScene(config, index, renderer);
+  summary.object = scene.object;
   if (scene.problem) return FailedScene(config, summary, *scene.problem);
-  // The table's colour varies from dark to white (real benchmark tables are often white).
-  const float shade = static_cast<float>(0.25 + 0.7 * unit(rng));
-  const Eigen::Vector4f tint(static_cast<float>(0.85 + 0.15 * unit(rng)), static_cast<float>(0.8 + 0.2 * unit(rng)),
-                             static_cast<float>(0.7 + 0.3 * unit(rng)), 1.0f);
-  Appearance appearance;
-  appearance.colors[scene.world->table()] = Eigen::Vector4f(shade * tint[0], shade * tint[1], shade * tint[2], 1.0f);
-  const RgbdFrame frame = renderer->Render(*scene.world, d.camera.X_WC, appearance);
-  RgbdFrame noisy = frame;
-  ApplyDepthSensor(config.sensor, sensor_seed, {}, &noisy, d.camera.intrinsics.fx);
-
   std::vector<GraspRectangle> positives;
-  const std::string attempts = LabelCandidates(
-      config, d, frame, DrawCandidates(config, frame, d.camera, object_id, candidate_seed), &positives, &summary);
-  WriteScene(config, index, d, frame, noisy, object_id, attempts, positives);
+  const std::string attempts = LabelCandidates(config, scene, &positives, &summary);
+  WriteScene(config, index, &scene, attempts, positives);
   return summary;
 }
 

@@ -15,7 +15,8 @@
 
 #include "runner/pixel_grasp_command.h"
 #include "sim/depth_sensor.h"
-#include "sim/single_trial.h"
+#include "sim/gripper_labeller.h"
+#include "sim/renderer.h"
 
 namespace nasgrasp {
 
@@ -37,7 +38,7 @@ struct DatasetGeneratorConfig {
   /// Fault injection for tests: these scenes get a NaN in the object's pose after settling, as a
   /// physics blow-up would leave it.
   std::set<int> inject_nan_scenes;
-  TrialConfig trial;                ///< labelling trials (shorter approach, lift and hold)
+  LabellerConfig labeller;          ///< the floating gripper that labels candidates
   DatasetGeneratorConfig();
 };
 
@@ -49,6 +50,25 @@ struct SceneSummary {
   bool failed = false;   ///< the physics went wrong: recorded as done with `failure`, not retried
   std::string failure;
 };
+
+/// A scene drawn, settled and rendered, with its candidates planned into commands: where the
+/// generator and the agreement check (runner/label_agreement.h) both start.
+struct PreparedScene {
+  std::string object;                    ///< the folder the scene is stored under
+  ObjectSpec spec;
+  ObjectPlacement placement;
+  CameraConfig camera;
+  std::unique_ptr<GripperLabeller> labeller;
+  BodyId object_id;
+  std::optional<std::string> problem;    ///< the physics went wrong while settling
+  RgbdFrame frame;                       ///< noise-free
+  RgbdFrame noisy;                       ///< through the depth-sensor model
+  std::vector<PixelGrasp> candidates;
+  std::vector<PixelGraspPlan> plans;     ///< one per candidate
+};
+
+/// Draws scene `index` (deterministic in config.seed and index) and prepares it.
+PreparedScene PrepareScene(const DatasetGeneratorConfig& config, int index, Renderer* renderer);
 
 /// Generates scene `index` (deterministic in config.seed and index) unless its grasps.txt exists.
 /// Files are written to temporary names and renamed, grasps.txt last.

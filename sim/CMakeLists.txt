@@ -1,4 +1,5 @@
 add_library(nasgrasp_sim
+  arm_effector.cc
   camera.cc
   convex_parts.cc
   mass_properties.cc
@@ -8,9 +9,12 @@ add_library(nasgrasp_sim
   render_meshes.cc
   render_output.cc
   renderer.cc
+  floating_gripper.cc
   grasp_executor.cc
+  gripper_labeller.cc
   grasp_outcome.cc
   memory_tuning.cc
+  parallel_gripper.cc
   primitive_object.cc
   round_fit.cc
   robot.cc

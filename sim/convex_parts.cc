@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iomanip>
 #include <map>
 #include <functional>
 #include <sstream>
@@ -16,6 +17,8 @@ namespace {
 
 using Points = std::vector<Eigen::Vector3f>;
 constexpr float kPi = static_cast<float>(M_PI);
+
+}  // namespace
 
 Points Join(std::initializer_list<Points> sets) {
   Points out;
@@ -66,6 +69,8 @@ void AddSweptTube(std::vector<TriangleMesh>* parts, const std::function<Eigen::V
     parts->push_back(ConvexHullMesh(p));
   }
 }
+
+namespace {
 
 using ShapeTable = std::map<std::string, std::function<std::vector<TriangleMesh>()>>;
 
@@ -273,6 +278,7 @@ TriangleMesh ConvexHullMesh(const std::vector<Eigen::Vector3f>& points) {
 
 void WriteObjParts(const std::string& path, const std::vector<TriangleMesh>& parts) {
   std::ostringstream out;
+  out << std::setprecision(9);  // floats read back exactly
   {
     out << "# nasgrasp procedural mesh: one convex part per object group, metres, Z up\n";
     std::size_t base = 1;

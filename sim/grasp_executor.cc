@@ -29,19 +29,9 @@ double WrapHalfTurn(double yaw) {
 
 class Sequence {
  public:
-  Sequence(World* world, Robot* robot, const GraspTarget& target, const GraspCommand& command,
+  Sequence(World* world, GraspEffector* hand, const GraspTarget& target, const GraspCommand& command,
            const GraspSequenceConfig& config, const StepObserver& observer)
-      : world_(world),
-        robot_(robot),
-        target_(target),
-        command_(command),
-        config_(config),
-        observer_(observer) {
-    if (config.elbow_up_only) {
-      const Ur5Kinematics* kinematics = &robot->kinematics();
-      accept_ = [kinematics](const JointVector& q) { return kinematics->IsElbowUp(q); };
-    }
-  }
+      : world_(world), hand_(hand), target_(target), command_(command), config_(config), observer_(observer) {}
 
   GraspResult Run() {
     GraspResult result;
@@ -60,7 +50,7 @@ class Sequence {
     result.lift_height_m = unstable_ ? 0.0 : Rise();
     result.max_grip_force_n = max_grip_force_n_;
     result.sim_time_s = world_->time_s() - t0;
-    result.final_opening_m = unstable_ ? 0.0 : robot_->Opening();
+    result.final_opening_m = unstable_ ? 0.0 : hand_->Opening();
     result.contact_opening_m = grip_.contact_opening_m;
     result.steps = steps_;
     return result;
@@ -71,41 +61,13 @@ class Sequence {
 
   double Rise() const { return target_.p_WO().z() - z_rest_; }
 
-  Eigen::Isometry3d FlangeFor(const Eigen::Isometry3d& X_WT) const {
-    return X_WT * robot_->X_FT().inverse();
-  }
-
-  JointVector SolveNear(const Eigen::Isometry3d& X_WT, const JointVector& q_near,
-                        const std::string& what) const {
-    const auto q =
-        robot_->kinematics().InverseClosest(FlangeFor(X_WT), q_near, robot_->limits(), accept_);
-    if (!q) {
-      const Eigen::Vector3d p = X_WT.translation();
-      throw Abort{FailureReason::kUnreachable, what + " (" + FormatFixed(p.x()) + ", " + FormatFixed(p.y()) +
-                                                   ", " + FormatFixed(p.z()) +
-                                                   ") m has no IK solution within joint limits"};
-    }
-    return *q;
-  }
-
-  // Follows a straight TCP line by IK at `spacing` and checks it never needs a jump.
-  void CheckLine(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to, JointVector q,
-                 const std::string& what) const {
-    const double length = (to.translation() - from.translation()).norm();
-    const int samples = std::max(2, static_cast<int>(std::ceil(length / config_.path_check_step_m)));
-    CartesianLine line(from, to, 1.0, 0.0);
-    for (int k = 0; k <= samples; ++k) {
-      const double t = line.duration_s() * k / samples;
-      const JointVector next = SolveNear(line.X_WT(t), q, what);
-      if ((next - q).cwiseAbs().maxCoeff() > 0.5) {
-        throw Abort{FailureReason::kUnreachable, what + " passes a singularity (joint jump)"};
-      }
-      q = next;
-    }
+  // Ends the sequence when the effector cannot follow a reference.
+  void Require(std::optional<std::string> problem) {
+    if (problem) throw Abort{FailureReason::kUnreachable, *problem};
   }
 
   void StepOnce(Phase phase) {
-    robot_->CommandGripper(gripper_speed_, robot_->config().gripper.force_limit_n);
+    hand_->CommandGripper(gripper_speed_, hand_->gripper().force_limit_n);
     if (auto problem = world_->Step()) {
       unstable_ = true;
       throw Abort{FailureReason::kUnstable, "simulation unstable: " + *problem};
@@ -120,9 +82,9 @@ class Sequence {
       MeasureContacts(phase);
     }
     if (fingers_on_object_ && grip_.contact_opening_m < 0) {
-      grip_.contact_opening_m = robot_->Opening();
+      grip_.contact_opening_m = hand_->Opening();
     }
-    grip_.opening_m = robot_->Opening();
+    grip_.opening_m = hand_->Opening();
     if (phase != Phase::kApproach && target_.damage_check) {
       if (auto damage = target_.damage_check(grip_)) throw Abort{FailureReason::kDamaged, *damage};
     }
@@ -133,8 +95,8 @@ class Sequence {
   }
 
   void MeasureContacts(Phase phase) {
-    const auto& fingers = robot_->fingers();
-    const auto& others = robot_->non_fingers();
+    const auto& fingers = hand_->fingers();
+    const auto& others = hand_->non_fingers();
     const BodyId table = world_->table();
     double pad_force[2] = {0.0, 0.0};
     std::string collision;
@@ -163,30 +125,18 @@ class Sequence {
   // Soft contacts are not in the manifolds: each finger either touches the body or not, and
   // the pads then push with the actuator's force. Pushing a soft body is never a collision.
   void MeasureSoftContacts(Phase phase) {
-    const auto& fingers = robot_->fingers();
+    const auto& fingers = hand_->fingers();
     fingers_on_object_ = target_.soft_touches(fingers[0]) && target_.soft_touches(fingers[1]);
-    grip_.grip_force_n = fingers_on_object_ ? robot_->GripperForce() : 0.0;
+    grip_.grip_force_n = fingers_on_object_ ? hand_->GripperForce() : 0.0;
     if (phase != Phase::kApproach) max_grip_force_n_ = std::max(max_grip_force_n_, grip_.grip_force_n);
     if (phase != Phase::kApproach) return;
-    for (const BodyId part : robot_->non_fingers()) {
+    for (const BodyId part : hand_->non_fingers()) {
       const double force = world_->NormalForceBetween(part, world_->table());
       if (force > config_.collision_force_n) {
         throw Abort{FailureReason::kCollision, "the arm or gripper body (" + world_->BodyName(part) +
                                                    ") hit the table (" + FormatFixed(force, 1) + " N)"};
       }
     }
-  }
-
-  void FollowJointMove(const JointVector& q_goal, Phase phase) {
-    const JointMove move(q_ref_, q_goal, robot_->velocity_limits(), config_.joint_speed_fraction,
-                         0.2);
-    const double dt = world_->time_step_s();
-    const int n = static_cast<int>(std::ceil(move.duration_s() / dt));
-    for (int k = 1; k <= n; ++k) {
-      robot_->CommandArm(move.q(k * dt), move.qd(k * dt));
-      StepOnce(phase);
-    }
-    q_ref_ = q_goal;
   }
 
   void FollowLine(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to, double speed,
@@ -196,11 +146,9 @@ class Sequence {
     const int n = static_cast<int>(std::ceil(line.duration_s() / dt));
     for (int k = 1; k <= n; ++k) {
       const Eigen::Isometry3d X_ref = line.X_WT(k * dt);
-      const JointVector q = SolveNear(X_ref, q_ref_, "straight-line point");
-      robot_->CommandArm(q, (q - q_ref_) / dt);
-      q_ref_ = q;
+      Require(hand_->CommandTcp(X_ref, dt));
       StepOnce(phase);
-      const double error = (robot_->X_WT().translation() - X_ref.translation()).norm();
+      const double error = (hand_->X_WT().translation() - X_ref.translation()).norm();
       if (phase == Phase::kApproach && error > config_.tracking_error_m) {
         throw Abort{FailureReason::kCollision,
                     "the descent was blocked (TCP " + FormatFixed(error) + " m off its path)"};
@@ -215,9 +163,7 @@ class Sequence {
     for (int k = 1; k <= n; ++k) {
       Eigen::Isometry3d X_ref = X_WT;
       X_ref.translation().x() += config_.shake_amplitude_m * std::sin(w * k * dt);
-      const JointVector q = SolveNear(X_ref, q_ref_, "hold pose");
-      robot_->CommandArm(q, (q - q_ref_) / dt);
-      q_ref_ = q;
+      Require(hand_->CommandTcp(X_ref, dt));
       StepOnce(Phase::kCarry);
       if (Rise() < config_.success_lift_fraction * config_.lift_height_m) {
         throw Abort{FailureReason::kDropped, "lost the object after " + FormatFixed(k * dt, 2) +
@@ -230,26 +176,26 @@ class Sequence {
     const double dt = world_->time_step_s();
     const int n = static_cast<int>(std::ceil(duration / dt));
     for (int k = 0; k < n; ++k) {
-      robot_->CommandArm(q_ref_, JointVector::Zero());
+      hand_->HoldTcp();
       StepOnce(phase);
     }
   }
 
   void Close() {
-    const auto& g = robot_->config().gripper;
+    const auto& g = hand_->gripper();
     gripper_speed_ = -g.close_speed_mps;
     const double dt = world_->time_step_s();
     const int n = static_cast<int>(std::ceil(config_.close_timeout_s / dt));
     int slow = 0;
     for (int k = 1; k <= n; ++k) {
-      robot_->CommandArm(q_ref_, JointVector::Zero());
+      hand_->HoldTcp();
       StepOnce(Phase::kClose);
-      if (robot_->Opening() < 0.0005) break;  // fully closed
-      slow = (k * dt > 0.05 && robot_->OpeningRate() > -g.stall_speed_mps) ? slow + 1 : 0;
+      if (hand_->Opening() < 0.0005) break;  // fully closed
+      slow = (k * dt > 0.05 && hand_->OpeningRate() > -g.stall_speed_mps) ? slow + 1 : 0;
       if (slow >= g.stall_steps) break;
     }
-    if (robot_->Opening() < config_.missed_opening_m || !fingers_on_object_) {
-      throw Abort{FailureReason::kMissed, "the fingers closed to " + FormatFixed(robot_->Opening()) +
+    if (hand_->Opening() < config_.missed_opening_m || !fingers_on_object_) {
+      throw Abort{FailureReason::kMissed, "the fingers closed to " + FormatFixed(hand_->Opening()) +
                                               " m without holding the object"};
     }
   }
@@ -265,23 +211,17 @@ class Sequence {
         TopDownPose(p + Eigen::Vector3d(0, 0, config_.lift_height_m), yaw);
 
     // Plan everything before moving: an unreachable grasp never starts.
-    q_ref_ = robot_->ArmPositions();
-    const JointVector q_above = SolveNear(X_above, q_ref_, "pre-grasp point");
-    const JointVector q_pre = SolveNear(X_pre, q_above, "pre-grasp pose");
-    const JointVector q_grasp = SolveNear(X_grasp, q_pre, "grasp pose");
-    CheckLine(X_pre, X_grasp, q_pre, "descent");
-    CheckLine(X_grasp, X_lift, q_grasp, "lift");
-
-    const auto& g = robot_->config().gripper;
+    const GraspPoses poses{X_above, X_pre, X_grasp, X_lift};
+    Require(hand_->Plan(poses));
+    const auto& g = hand_->gripper();
     gripper_speed_ = g.open_speed_mps;
-    FollowJointMove(q_above, Phase::kApproach);
-    FollowJointMove(q_pre, Phase::kApproach);
+    hand_->MoveToPreGrasp(poses, [this] { StepOnce(Phase::kApproach); });
     if (config_.preshape_to_width) {
       const double target = DescentOpening(config_, g.stroke_m, command_.width_m);
       gripper_speed_ = -g.close_speed_mps;
       const double dt = world_->time_step_s();
-      for (int k = 0; k < static_cast<int>(1.0 / dt) && robot_->Opening() > target; ++k) {
-        robot_->CommandArm(q_ref_, JointVector::Zero());
+      for (int k = 0; k < static_cast<int>(1.0 / dt) && hand_->Opening() > target; ++k) {
+        hand_->HoldTcp();
         StepOnce(Phase::kApproach);
       }
       gripper_speed_ = 0.0;
@@ -302,13 +242,11 @@ class Sequence {
   }
 
   World* world_;
-  Robot* robot_;
+  GraspEffector* hand_;
   const GraspTarget& target_;
   const GraspCommand& command_;
   const GraspSequenceConfig& config_;
   const StepObserver& observer_;
-  std::function<bool(const JointVector&)> accept_;  // IK branch filter (elbow up)
-  JointVector q_ref_ = JointVector::Zero();
   double gripper_speed_ = 0.0;
   double z_rest_ = 0.0;
   double max_grip_force_n_ = 0.0;
@@ -320,41 +258,14 @@ class Sequence {
 
 }  // namespace
 
-GraspResult ExecuteGrasp(World* world, Robot* robot, const GraspTarget& target,
-                         const GraspCommand& command, const GraspSequenceConfig& config,
-                         const StepObserver& observer) {
+GraspResult ExecuteGraspWith(World* world, GraspEffector* effector, const GraspTarget& target,
+                             const GraspCommand& command, const GraspSequenceConfig& config,
+                             const StepObserver& observer) {
   if (!command.p_WT.allFinite() || !std::isfinite(command.yaw) || !std::isfinite(command.width_m)) {
     throw std::invalid_argument("grasp command has a non-finite value");
   }
   if (command.width_m < 0.0) throw std::invalid_argument("grasp width must be >= 0 m");
-  return Sequence(world, robot, target, command, config, observer).Run();
-}
-
-JointVector HomeConfiguration(const GraspSequenceConfig& config, const Ur5Kinematics& kinematics,
-                              const Eigen::Isometry3d& X_FT) {
-  // Elbow up: of all solutions, the one with the highest elbow keeps the arm clear of the table
-  // and the objects; among equally high ones, the one closest to a zero base rotation.
-  const Eigen::Isometry3d X_WF = TopDownPose(config.home_p_WT, 0.0) * X_FT.inverse();
-  const auto solutions = kinematics.InverseAll(X_WF);
-  if (solutions.empty()) throw std::runtime_error("the home TCP position is unreachable");
-  const JointVector* best = nullptr;
-  double best_height = -1e9;
-  for (const auto& q : solutions) {
-    const double height = kinematics.FramePose(q, 2).translation().z();
-    const bool higher = height > best_height + 1e-3;
-    const bool as_high = std::abs(height - best_height) <= 1e-3;
-    if (higher || (as_high && q.norm() < best->norm())) {
-      best = &q;
-      best_height = std::max(best_height, height);
-    }
-  }
-  return *best;
-}
-
-JointVector MoveToHome(Robot* robot, const GraspSequenceConfig& config) {
-  const JointVector q_home = HomeConfiguration(config, robot->kinematics(), robot->X_FT());
-  robot->ResetArm(q_home);
-  return q_home;
+  return Sequence(world, effector, target, command, config, observer).Run();
 }
 
 }  // namespace nasgrasp

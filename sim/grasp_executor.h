@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -85,8 +86,45 @@ struct GraspResult {
 /// Called after every physics step with the phase name ("approach", "close", "carry").
 using StepObserver = std::function<void(const char* phase)>;
 
-/// Runs the sequence in `world` with `robot`, starting wherever the arm is. Never throws on a
+/// The TCP poses of a top-down grasp: above the grasp point at yaw 0, above it turned to the
+/// grasp's yaw, at the grasp point, and lifted.
+struct GraspPoses {
+  Eigen::Isometry3d above, pre, grasp, lift;
+};
+
+/// What the grasp sequence drives: a TCP that follows poses, with a parallel gripper on it. The
+/// UR5 through IK and its joint motors (ArmEffector, sim/arm_effector.h) and the dataset
+/// labeller's floating gripper (sim/floating_gripper.h) are two; the sequence, its contact
+/// checks and its outcomes are the same for both.
+class GraspEffector {
+ public:
+  virtual ~GraspEffector() = default;
+  virtual const GripperConfig& gripper() const = 0;
+  /// Positive speed opens [m/s per finger]; each pad pushes with at most force_limit_n.
+  virtual void CommandGripper(double speed_mps, double force_limit_n) = 0;
+  virtual double Opening() const = 0;       ///< distance between the pads [m]
+  virtual double OpeningRate() const = 0;   ///< [m/s]
+  virtual double GripperForce() const = 0;  ///< per pad during the last step [N]
+  virtual const std::vector<BodyId>& fingers() const = 0;
+  virtual const std::vector<BodyId>& non_fingers() const = 0;  ///< every other collider
+  virtual Eigen::Isometry3d X_WT() const = 0;  ///< the TCP from the simulation state
+  /// Checks every move of the grasp before anything moves: why one is impossible, if it is.
+  virtual std::optional<std::string> Plan(const GraspPoses& poses) = 0;
+  /// Brings the TCP from wherever it is to poses.pre, calling step() after each command.
+  virtual void MoveToPreGrasp(const GraspPoses& poses, const std::function<void()>& step) = 0;
+  /// The TCP reference for the next step, reached in dt [s]; why it cannot be followed, if not.
+  virtual std::optional<std::string> CommandTcp(const Eigen::Isometry3d& X_WT_ref, double dt) = 0;
+  /// Keeps the TCP at the last reference for the next step.
+  virtual void HoldTcp() = 0;
+};
+
+/// Runs the sequence in `world` with `effector`, starting wherever it is. Never throws on a
 /// physical failure: those are results. @throws std::invalid_argument for a non-finite command.
+GraspResult ExecuteGraspWith(World* world, GraspEffector* effector, const GraspTarget& target,
+                             const GraspCommand& command, const GraspSequenceConfig& config,
+                             const StepObserver& observer = {});
+
+/// ExecuteGraspWith the UR5: IK and its joint motors (see ArmEffector).
 GraspResult ExecuteGrasp(World* world, Robot* robot, const GraspTarget& target,
                          const GraspCommand& command, const GraspSequenceConfig& config,
                          const StepObserver& observer = {});

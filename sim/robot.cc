@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "sim/bullet_conversions.h"
+#include "sim/parallel_gripper.h"
 #include "sim/source_root.h"
 #include "sim/urdf_parser.h"
 
@@ -50,20 +51,9 @@ Robot::Robot(World* world, const RobotConfig& config, const JointVector& q_initi
                                 std::to_string(g.force_limit_n));
   }
   const auto description = LoadUr5WithGripper(config);
-  ContactMaterial links;
-  links.friction = config.link_friction;
-  ContactMaterial pads;
-  pads.friction = g.pad_friction;
-  pads.spinning_friction = g.pad_spinning_friction;
-  const JointDesc* left = description->FindJoint(config.left_finger_joint);
-  const JointDesc* right = description->FindJoint(config.right_finger_joint);
-  if (left == nullptr || right == nullptr) {
-    throw std::runtime_error(description->source + ": gripper needs joints '" +
-                             config.left_finger_joint + "' and '" + config.right_finger_joint +
-                             "'");
-  }
-  handle_ = &world->AddMultiBody(*description, Eigen::Isometry3d::Identity(), true, links,
-                                 {{left->child, pads}, {right->child, pads}});
+  handle_ = &world->AddMultiBody(*description, Eigen::Isometry3d::Identity(), true,
+                                 ParallelGripper::LinkMaterial(config),
+                                 ParallelGripper::PadMaterials(*description, config));
   btMultiBody* mb = handle_->multibody;
 
   for (int i = 0; i < 6; ++i) {
@@ -77,8 +67,6 @@ Robot::Robot(World* world, const RobotConfig& config, const JointVector& q_initi
     velocity_limits_[i] = handle_->joint_velocity[link];
     effort_limits_[i] = handle_->joint_effort[link];
   }
-  left_link_ = handle_->LinkIndexOfJoint(config.left_finger_joint);
-  right_link_ = handle_->LinkIndexOfJoint(config.right_finger_joint);
 
   const auto* flange = handle_->FindLinkFrame("tool0");
   const auto* tcp = handle_->FindLinkFrame(config.tcp_link);
@@ -93,51 +81,25 @@ Robot::Robot(World* world, const RobotConfig& config, const JointVector& q_initi
   }
   X_FT_ = flange_frame_.X_BodyL.inverse() * tcp_frame_.X_BodyL;
 
-  // Start: arm at q_initial, gripper fully open.
+  // Start: arm at q_initial held by its motors, then the gripper fully open with its actuator.
   for (int i = 0; i < 6; ++i) mb->setJointPos(arm_links_[i], static_cast<btScalar>(q_initial[i]));
-  const double open = handle_->joint_upper[left_link_];
-  if (std::abs(handle_->joint_upper[left_link_] + handle_->joint_upper[right_link_] - config.gripper.stroke_m) > 1e-6) {
-    throw std::runtime_error("the gripper URDF's finger limits open " +
-                             std::to_string(handle_->joint_upper[left_link_] + handle_->joint_upper[right_link_]) +
-                             " m, but gripper.stroke_m is " + std::to_string(config.gripper.stroke_m) + " m");
-  }
-  mb->setJointPos(left_link_, static_cast<btScalar>(open));
-  mb->setJointPos(right_link_, static_cast<btScalar>(open));
+  AddArmMotors(q_initial);
+  gripper_ = std::make_unique<ParallelGripper>(world, *handle_, config);
   btAlignedObjectArray<btQuaternion> scratch_q;
   btAlignedObjectArray<btVector3> scratch_m;
   mb->forwardKinematics(scratch_q, scratch_m);
   mb->updateCollisionObjectWorldTransforms(scratch_q, scratch_m);
-
-  AddMotors(q_initial);
-  SortColliders();
 }
 
-void Robot::AddMotors(const JointVector& q_initial) {
-  World* world = world_;
-  const RobotConfig& config = config_;
+void Robot::AddArmMotors(const JointVector& q_initial) {
   for (int i = 0; i < 6; ++i) {
     JointMotorConfig motor;
     motor.max_force_n = effort_limits_[i];
     motor.erp = 1.0;
     motor.max_speed = velocity_limits_[i];  // the velocity target never exceeds the joint's limit
-    arm_motors_[i] = world->AddJointMotor(*handle_, arm_links_[i], motor);
-    world->SetMotorPositionTarget(arm_motors_[i], q_initial[i], config.arm.position_gain);
-    world->SetMotorVelocityTarget(arm_motors_[i], 0.0, config.arm.velocity_gain);
-  }
-  gripper_motor_ = world->AddJointMotor(*handle_, left_link_, JointMotorConfig{});
-  CommandGripper(config.gripper.open_speed_mps, config.gripper.force_limit_n);
-}
-
-void Robot::SortColliders() {
-  for (int b = 0; b < static_cast<int>(handle_->link_bodies.size()); ++b) {
-    const BodyId body = handle_->link_bodies[b];
-    if (body == BodyId{}) continue;
-    const int link = b - 1;
-    if (link == left_link_ || link == right_link_) {
-      fingers_.push_back(body);
-    } else {
-      non_fingers_.push_back(body);
-    }
+    arm_motors_[i] = world_->AddJointMotor(*handle_, arm_links_[i], motor);
+    world_->SetMotorPositionTarget(arm_motors_[i], q_initial[i], config_.arm.position_gain);
+    world_->SetMotorVelocityTarget(arm_motors_[i], 0.0, config_.arm.velocity_gain);
   }
 }
 
@@ -175,43 +137,8 @@ void Robot::CommandArm(const JointVector& q_ref, const JointVector& qd_ref) {
   }
 }
 
-void Robot::CommandGripper(double speed_mps, double force_limit_n) {
-  // One actuator drives the left finger; the gear makes the right one follow, so the actuator
-  // must push twice the per-pad force: it balances both pads' reactions.
-  world_->SetMotorVelocityTarget(gripper_motor_, speed_mps, 1.0);
-  world_->SetMotorMaxForce(gripper_motor_, 2.0 * force_limit_n);
-}
+Eigen::Isometry3d Robot::X_WF() const { return world_->LinkPose(*handle_, flange_frame_); }
 
-double Robot::GripperForce() const {
-  return 0.5 * world_->MotorForce(gripper_motor_);
-}
-
-double Robot::Opening() const {
-  return handle_->multibody->getJointPos(left_link_) +
-         handle_->multibody->getJointPos(right_link_);
-}
-
-double Robot::OpeningRate() const {
-  return handle_->multibody->getJointVel(left_link_) +
-         handle_->multibody->getJointVel(right_link_);
-}
-
-double Robot::FingerAsymmetry() const {
-  return handle_->multibody->getJointPos(left_link_) -
-         handle_->multibody->getJointPos(right_link_);
-}
-
-Eigen::Isometry3d Robot::LinkPose(const MultiBodyHandle::LinkFrame& frame) const {
-  const btMultiBody* mb = handle_->multibody;
-  const BodyId body = handle_->link_bodies[frame.bullet_link + 1];
-  if (body != BodyId{}) return world_->BodyPose(*world_->FindBody(body)) * frame.X_BodyL;
-  const btTransform X_WBody = frame.bullet_link < 0 ? mb->getBaseWorldTransform()
-                                                    : mb->getLink(frame.bullet_link).m_cachedWorldTransform;
-  return ToEigen(X_WBody) * frame.X_BodyL;
-}
-
-Eigen::Isometry3d Robot::X_WF() const { return LinkPose(flange_frame_); }
-
-Eigen::Isometry3d Robot::X_WT() const { return LinkPose(tcp_frame_); }
+Eigen::Isometry3d Robot::X_WT() const { return world_->LinkPose(*handle_, tcp_frame_); }
 
 }  // namespace nasgrasp

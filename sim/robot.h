@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/parallel_gripper.h"
 #include "sim/robot_description.h"
 #include "sim/ur5_kinematics.h"
 #include "sim/world.h"
@@ -76,17 +77,15 @@ class Robot {
   void CommandArm(const JointVector& q_ref, const JointVector& qd_ref);
   /// Drives the gripper actuator: positive speed opens [m/s per finger]. The actuator force is
   /// limited so each pad pushes with at most `force_limit_n`.
-  void CommandGripper(double speed_mps, double force_limit_n);
-
+  void CommandGripper(double speed_mps, double force_limit_n) { gripper_->Command(speed_mps, force_limit_n); }
   /// Distance between the pads [m], 0 .. GripperConfig::stroke_m.
-  double Opening() const;
+  double Opening() const { return gripper_->Opening(); }
   /// Rate of change of the opening [m/s].
-  double OpeningRate() const;
-  /// The force each pad pushes with during the last step [N]: half the actuator's force (it
-  /// balances both pads' reactions), never above the force limit.
-  double GripperForce() const;
+  double OpeningRate() const { return gripper_->OpeningRate(); }
+  /// The force each pad pushes with during the last step [N] (ParallelGripper::Force).
+  double GripperForce() const { return gripper_->Force(); }
   /// Left minus right finger position [m]: 0 when the fingers move symmetrically.
-  double FingerAsymmetry() const;
+  double FingerAsymmetry() const { return gripper_->FingerAsymmetry(); }
 
   Eigen::Isometry3d X_WF() const;  ///< flange pose from the simulation state
   Eigen::Isometry3d X_WT() const;  ///< TCP pose from the simulation state
@@ -97,19 +96,16 @@ class Robot {
   const JointVector& velocity_limits() const { return velocity_limits_; }
   const JointVector& effort_limits() const { return effort_limits_; }
   const RobotConfig& config() const { return config_; }
+  World* world() const { return world_; }
 
-  const std::vector<BodyId>& fingers() const { return fingers_; }
+  const std::vector<BodyId>& fingers() const { return gripper_->fingers(); }
   /// Every collider that is not a finger: arm links and the gripper body.
-  const std::vector<BodyId>& non_fingers() const { return non_fingers_; }
+  const std::vector<BodyId>& non_fingers() const { return gripper_->non_fingers(); }
   const MultiBodyHandle& handle() const { return *handle_; }
 
  private:
-  /// The arm's six joint motors holding q_initial, and the gripper's actuator (opening).
-  void AddMotors(const JointVector& q_initial);
-  /// Fingers and the rest of the robot, for contact checks.
-  void SortColliders();
-
-  Eigen::Isometry3d LinkPose(const MultiBodyHandle::LinkFrame& frame) const;
+  /// The arm's six joint motors holding q_initial.
+  void AddArmMotors(const JointVector& q_initial);
 
   World* world_;
   RobotConfig config_;
@@ -119,15 +115,11 @@ class Robot {
   JointVector velocity_limits_;
   JointVector effort_limits_;
   int arm_links_[6] = {};
-  int left_link_ = -1;
-  int right_link_ = -1;
   MultiBodyHandle::LinkFrame flange_frame_;
   MultiBodyHandle::LinkFrame tcp_frame_;
   Eigen::Isometry3d X_FT_ = Eigen::Isometry3d::Identity();
   MotorId arm_motors_[6];  ///< owned by the world
-  MotorId gripper_motor_;
-  std::vector<BodyId> fingers_;
-  std::vector<BodyId> non_fingers_;
+  std::unique_ptr<ParallelGripper> gripper_;
 };
 
 }  // namespace nasgrasp

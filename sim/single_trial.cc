@@ -16,18 +16,35 @@ TrialResult RunPrimitiveTrial(const TrialConfig& config, const PrimitiveObjectSp
   return RunTrial(config, spec, placement, command);
 }
 
+Eigen::Vector3d DrawPlacement(const ObjectPlacement& placement) {
+  std::mt19937_64 rng(placement.seed);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  const double x = placement.x + placement.noise_xy_m * unit(rng);
+  const double y = placement.y + placement.noise_xy_m * unit(rng);
+  const double yaw = placement.yaw + placement.noise_yaw_rad * unit(rng);
+  return Eigen::Vector3d(x, y, yaw);
+}
+
+void RecordRestPose(const Eigen::Isometry3d& X_WO_rest, TrialResult* result) {
+  result->X_WO_rest = X_WO_rest;
+  result->p_WO_rest = X_WO_rest.translation();
+  result->object_yaw_rest = std::atan2(X_WO_rest.linear()(1, 0), X_WO_rest.linear()(0, 0));
+}
+
+void RecordFinalPose(const Eigen::Isometry3d& X_WO_final, TrialResult* result) {
+  if (result->grasp.reason == FailureReason::kUnstable) return;
+  result->p_WO_final = X_WO_final.translation();
+  result->object_tilt_final_rad = std::acos(std::clamp(X_WO_final.linear()(2, 2), -1.0, 1.0));
+}
+
 TrialScene SetUpTrialScene(const TrialConfig& config, const ObjectSpec& object,
                            const ObjectPlacement& placement) {
   TrialScene scene;
   scene.world = std::make_unique<World>(WorldConfigFor(object, config.world));
   scene.robot = std::make_unique<Robot>(scene.world.get(), config.robot, JointVector::Zero());
   const JointVector q_home = MoveToHome(scene.robot.get(), config.sequence);
-  std::mt19937_64 rng(placement.seed);
-  std::normal_distribution<double> unit(0.0, 1.0);
-  const double x = placement.x + placement.noise_xy_m * unit(rng);
-  const double y = placement.y + placement.noise_xy_m * unit(rng);
-  const double yaw = placement.yaw + placement.noise_yaw_rad * unit(rng);
-  scene.placed = PlaceObject(scene.world.get(), object, x, y, yaw);
+  const Eigen::Vector3d xy_yaw = DrawPlacement(placement);
+  scene.placed = PlaceObject(scene.world.get(), object, xy_yaw[0], xy_yaw[1], xy_yaw[2]);
   const int settle_steps = static_cast<int>(std::ceil(config.settle_time_s / scene.world->time_step_s()));
   for (int k = 0; k < settle_steps; ++k) {
     scene.robot->CommandArm(q_home, JointVector::Zero());
@@ -42,9 +59,7 @@ TrialScene SetUpTrialScene(const TrialConfig& config, const ObjectSpec& object,
 
 TrialResult GraspInScene(const TrialConfig& config, TrialScene* scene, const GraspCommand& command) {
   TrialResult result;
-  result.X_WO_rest = scene->X_WO_rest;
-  result.p_WO_rest = scene->X_WO_rest.translation();
-  result.object_yaw_rest = std::atan2(scene->X_WO_rest.linear()(1, 0), scene->X_WO_rest.linear()(0, 0));
+  RecordRestPose(scene->X_WO_rest, &result);
   result.command = command;
   if (scene->problem) {
     result.grasp.reason = FailureReason::kUnstable;
@@ -53,11 +68,7 @@ TrialResult GraspInScene(const TrialConfig& config, TrialScene* scene, const Gra
   }
   result.grasp = ExecuteGrasp(scene->world.get(), scene->robot.get(), scene->placed.target, command,
                               config.sequence);
-  if (result.grasp.reason != FailureReason::kUnstable) {
-    const Eigen::Isometry3d X_WO_final = scene->placed.X_WO();
-    result.p_WO_final = X_WO_final.translation();
-    result.object_tilt_final_rad = std::acos(std::clamp(X_WO_final.linear()(2, 2), -1.0, 1.0));
-  }
+  RecordFinalPose(scene->placed.X_WO(), &result);
   return result;
 }
 

@@ -52,6 +52,14 @@ struct TrialScene {
   std::optional<std::string> problem;  ///< the physics went wrong while settling
 };
 
+/// Where the placement puts the object: (x, y, yaw) with its noise drawn from its seed.
+Eigen::Vector3d DrawPlacement(const ObjectPlacement& placement);
+
+/// Fills a result's rest pose fields from the settled object frame.
+void RecordRestPose(const Eigen::Isometry3d& X_WO_rest, TrialResult* result);
+/// Fills a result's final pose fields, unless the physics blew up.
+void RecordFinalPose(const Eigen::Isometry3d& X_WO_final, TrialResult* result);
+
 /// @throws std::invalid_argument / std::runtime_error for bad settings or robot files.
 TrialScene SetUpTrialScene(const TrialConfig& config, const ObjectSpec& object,
                            const ObjectPlacement& placement);

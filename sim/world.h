@@ -204,6 +204,8 @@ class World {
   /// Pose of a body (the frame its visuals are given in) in W.
   Eigen::Isometry3d BodyPose(const BodyInfo& body) const;
   const BodyInfo* FindBody(BodyId id) const;
+  /// Pose in W of a description link of a multibody of this world (MultiBodyHandle::FindLinkFrame).
+  Eigen::Isometry3d LinkPose(const MultiBodyHandle& body, const MultiBodyHandle::LinkFrame& frame) const;
   /// The name of a body ("?" when unknown).
   std::string BodyName(BodyId id) const;
   BodyId table() const { return BodyId{1}; }

@@ -309,4 +309,13 @@ double World::MotorForce(MotorId motor) const {
   return std::abs(MotorOf(impl_->motors, motor).getAppliedImpulse(0)) / internal_step_s();
 }
 
+Eigen::Isometry3d World::LinkPose(const MultiBodyHandle& body, const MultiBodyHandle::LinkFrame& frame) const {
+  const BodyId id = body.link_bodies[frame.bullet_link + 1];
+  if (id != BodyId{}) return BodyPose(*FindBody(id)) * frame.X_BodyL;
+  const btMultiBody* mb = body.multibody;
+  const btTransform X_WBody = frame.bullet_link < 0 ? mb->getBaseWorldTransform()
+                                                    : mb->getLink(frame.bullet_link).m_cachedWorldTransform;
+  return internal::ToEigen(X_WBody) * frame.X_BodyL;
+}
+
 }  // namespace nasgrasp

@@ -1,3 +1,4 @@
 nasgrasp_add_test(catalogue_test SOURCES catalogue_test.cc LIBS nasgrasp_objects)
 nasgrasp_add_test(deformables_test SOURCES deformables_test.cc LIBS nasgrasp_objects TIMEOUT 300)
 nasgrasp_add_test(distractor_grasps_test SOURCES distractor_grasps_test.cc LIBS nasgrasp_objects)
+nasgrasp_add_test(procedural_objects_test SOURCES procedural_objects_test.cc LIBS nasgrasp_objects)

@@ -1,0 +1,117 @@
+#include "runner/label_agreement.h"
+
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "common/text_format.h"
+#include "common/worker_processes.h"
+
+namespace nasgrasp {
+namespace {
+
+double SecondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void Tally(const AgreementRow& row, AgreementTable* table) {
+  if (row.trial_success && row.labeller_success) ++table->both_success;
+  if (!row.trial_success && !row.labeller_success) ++table->both_failure;
+  if (row.trial_success && !row.labeller_success) ++table->trial_only;
+  if (!row.trial_success && row.labeller_success) ++table->labeller_only;
+  table->trial_s += row.trial_s;
+  table->labeller_s += row.labeller_s;
+  table->rows.push_back(row);
+}
+
+}  // namespace
+
+AgreementTable MeasureAgreement(const DatasetGeneratorConfig& generator, const TrialConfig& trial, int scenes,
+                                int candidates) {
+  DatasetGeneratorConfig config = generator;
+  config.candidates = candidates;
+  Renderer renderer(CameraIntrinsics{});
+  AgreementTable table;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int index = 0; index < scenes; ++index) {
+    const PreparedScene scene = PrepareScene(config, index, &renderer);
+    if (scene.problem) continue;
+    for (std::size_t i = 0; i < scene.candidates.size(); ++i) {
+      if (!scene.plans[i].command) {
+        ++table.unplanned;
+        continue;
+      }
+      const GraspCommand& command = *scene.plans[i].command;
+      AgreementRow row;
+      row.scene = index;
+      row.object = scene.object;
+      row.grasp = scene.candidates[i];
+      auto start = std::chrono::steady_clock::now();
+      const TrialResult labelled = scene.labeller->Label(command);
+      row.labeller_s = SecondsSince(start);
+      start = std::chrono::steady_clock::now();
+      TrialScene full = SetUpTrialScene(trial, scene.spec, scene.placement);
+      const TrialResult executed = GraspInScene(trial, &full, command);
+      row.trial_s = SecondsSince(start);
+      row.trial_success = executed.grasp.success;
+      row.labeller_success = labelled.grasp.success;
+      row.trial_reason = ReasonName(executed.grasp.reason);
+      row.labeller_reason = ReasonName(labelled.grasp.reason);
+      row.trial_detail = executed.grasp.detail;
+      row.labeller_detail = labelled.grasp.detail;
+      Tally(row, &table);
+    }
+    const double elapsed = SecondsSince(t0);
+    const double rate = (index + 1) / elapsed;
+    std::fprintf(stderr, "\rscenes %d/%d  candidates %d  agreement %.3f  %.2f scenes/s  left %s   ", index + 1,
+                 scenes, table.size(), table.agreement(), rate, FormatDuration((scenes - index - 1) / rate).c_str());
+  }
+  std::fprintf(stderr, "\n");
+  return table;
+}
+
+std::string AgreementJson(const AgreementTable& table) {
+  nlohmann::json disagreements = nlohmann::json::array();
+  for (const auto& row : table.rows) {
+    if (row.trial_success == row.labeller_success) continue;
+    disagreements.push_back({{"scene", row.scene}, {"object", row.object},
+                             {"grasp", {row.grasp.u, row.grasp.v, row.grasp.angle_rad, row.grasp.opening_px}},
+                             {"trial", row.trial_reason}, {"labeller", row.labeller_reason},
+                             {"trial_detail", row.trial_detail}, {"labeller_detail", row.labeller_detail}});
+  }
+  const nlohmann::json j{
+      {"candidates", table.size()},
+      {"unplanned", table.unplanned},
+      {"table", {{"both_success", table.both_success}, {"both_failure", table.both_failure},
+                 {"trial_only_success", table.trial_only}, {"labeller_only_success", table.labeller_only}}},
+      {"agreement", table.agreement()},
+      {"trial_success_fraction", table.trial_success_fraction()},
+      {"trial_attempts_per_s", table.trial_s > 0 ? table.size() / table.trial_s : 0.0},
+      {"labeller_attempts_per_s", table.labeller_s > 0 ? table.size() / table.labeller_s : 0.0},
+      {"disagreements", disagreements}};
+  return j.dump(2) + "\n";
+}
+
+std::string AgreementText(const AgreementTable& table) {
+  std::ostringstream out;
+  out << table.size() << " candidates executed both ways (" << table.unplanned << " had no command)\n\n"
+      << "|                    | labeller success | labeller failure |\n"
+      << "|--------------------|-----------------:|-----------------:|\n"
+      << "| UR5 trial success  | " << table.both_success << " | " << table.trial_only << " |\n"
+      << "| UR5 trial failure  | " << table.labeller_only << " | " << table.both_failure << " |\n\n"
+      << "agreement " << FormatFixed(table.agreement(), 3) << "; the trial succeeded on "
+      << FormatFixed(100.0 * table.trial_success_fraction(), 1) << " % of the candidates\n"
+      << "attempts/s: UR5 trial " << FormatFixed(table.size() / std::max(table.trial_s, 1e-9), 1) << ", labeller "
+      << FormatFixed(table.size() / std::max(table.labeller_s, 1e-9), 1) << " (one core)\n";
+  std::map<std::string, int> kinds;
+  for (const auto& row : table.rows) {
+    if (row.trial_success != row.labeller_success) ++kinds["trial " + row.trial_reason + ", labeller " + row.labeller_reason];
+  }
+  if (!kinds.empty()) out << "\ndisagreements by outcome:\n";
+  for (const auto& [kind, n] : kinds) out << "  " << n << "  " << kind << "\n";
+  return out.str();
+}
+
+}  // namespace nasgrasp

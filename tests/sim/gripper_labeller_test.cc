@@ -1,0 +1,101 @@
+#include "sim/gripper_labeller.h"
+
+#include <gtest/gtest.h>
+
+#include "sim/trajectory.h"
+
+namespace nasgrasp {
+namespace {
+
+ObjectSpec Primitive(const std::string& shape) {
+  ObjectSpec spec;
+  spec.name = shape;
+  spec.category = "primitive";
+  spec.primitive = DefaultPrimitive(shape);
+  return spec;
+}
+
+GraspCommand Command(const Eigen::Vector3d& p_WT, double yaw) {
+  GraspCommand command;
+  command.p_WT = p_WT;
+  command.yaw = yaw;
+  command.width_m = 0.08;
+  return command;
+}
+
+TEST(FloatingGripperTest, HoldsTheTcpWhereItIsPutAndFollowsAReference) {
+  World world;
+  const Eigen::Isometry3d X_WT = TopDownPose({0.5, 0.1, 0.3}, 0.4);
+  FloatingGripper gripper(&world, RobotConfig{}, GantryConfig{}, X_WT);
+  for (int k = 0; k < 120; ++k) {
+    gripper.HoldTcp();
+    ASSERT_FALSE(world.Step());
+  }
+  EXPECT_LT((gripper.X_WT().translation() - X_WT.translation()).norm(), 1e-3);
+  EXPECT_LT(Eigen::AngleAxisd(gripper.X_WT().linear().transpose() * X_WT.linear()).angle(), 1e-3);
+  EXPECT_NEAR(gripper.Opening(), RobotConfig{}.gripper.stroke_m, 1e-3);
+  // 5 cm down in 0.5 s, a quarter turn: it arrives within 2 mm.
+  const Eigen::Isometry3d X_goal = TopDownPose({0.5, 0.1, 0.25}, 0.4 + M_PI / 2);
+  const CartesianLine line(X_WT, X_goal, 0.2, 0.5);
+  const double dt = world.time_step_s();
+  for (int k = 1; k * dt <= line.duration_s() + 0.2; ++k) {
+    ASSERT_FALSE(gripper.CommandTcp(line.X_WT(std::min(k * dt, line.duration_s())), dt));
+    ASSERT_FALSE(world.Step());
+  }
+  EXPECT_LT((gripper.X_WT().translation() - X_goal.translation()).norm(), 2e-3);
+  EXPECT_LT(Eigen::AngleAxisd(gripper.X_WT().linear().transpose() * X_goal.linear()).angle(), 0.01);
+}
+
+TEST(GripperLabellerTest, CentredGraspOnACubeSucceedsAndOneBesideItMisses) {
+  const GripperLabeller labeller(LabellerConfig{}, Primitive("box"), ObjectPlacement{});
+  ASSERT_FALSE(labeller.problem());
+  const TrialResult good = labeller.Label(Command({0.5, 0.0, 0.025}, 0.0));
+  EXPECT_TRUE(good.grasp.success) << good.grasp.detail;
+  EXPECT_NEAR(good.grasp.max_grip_force_n, 40.0, 8.0);
+  EXPECT_NEAR(good.grasp.final_opening_m, 0.05, 0.003);
+  const TrialResult beside = labeller.Label(Command({0.5, 0.12, 0.025}, 0.0));
+  EXPECT_EQ(beside.grasp.reason, FailureReason::kMissed) << beside.grasp.detail;
+  const TrialResult too_low = labeller.Label(Command({0.5, 0.0, 0.0}, 0.0));
+  EXPECT_EQ(too_low.grasp.reason, FailureReason::kCollision) << too_low.grasp.detail;
+  const TrialResult on_top = labeller.Label(Command({0.5 - 0.042, 0.0, 0.025}, 0.0));
+  EXPECT_EQ(on_top.grasp.reason, FailureReason::kCollision) << on_top.grasp.detail;
+}
+
+TEST(GripperLabellerTest, ALabelDoesNotDependOnTheCandidatesBeforeIt) {
+  const GripperLabeller labeller(LabellerConfig{}, Primitive("cylinder"), ObjectPlacement{});
+  const GraspCommand a = Command({0.5, 0.0, 0.07}, 0.3), b = Command({0.51, 0.01, 0.07}, 1.2);
+  const TrialResult first = labeller.Label(a);
+  labeller.Label(b);
+  const TrialResult again = labeller.Label(a);
+  EXPECT_TRUE(first.grasp.success) << first.grasp.detail;
+  EXPECT_EQ(first.grasp.steps, again.grasp.steps);
+  EXPECT_EQ(first.grasp.lift_height_m, again.grasp.lift_height_m);
+  EXPECT_EQ(first.p_WO_final, again.p_WO_final);
+}
+
+TEST(GripperLabellerTest, TheLabellerAndTheUr5TrialAgreeOnPrimitives) {
+  // A few known cases both ways: centred grasps hold, a grasp across a long box's long side does
+  // not fit the stroke, a finger on the object collides.
+  struct Case {
+    std::string shape;
+    Eigen::Vector3d p_WT;
+    double yaw;
+  };
+  const std::vector<Case> cases{{"box", {0.5, 0.0, 0.025}, 0.0},
+                                {"sphere", {0.5, 0.0, 0.03}, 0.7},
+                                {"cylinder", {0.5, 0.0, 0.07}, -0.4},
+                                {"box", {0.5 - 0.042, 0.0, 0.025}, 0.0},
+                                {"box", {0.5, 0.15, 0.025}, 0.0}};
+  for (const Case& c : cases) {
+    const GripperLabeller labeller(LabellerConfig{}, Primitive(c.shape), ObjectPlacement{});
+    const TrialResult labelled = labeller.Label(Command(c.p_WT, c.yaw));
+    const TrialResult trial = RunPrimitiveTrial(TrialConfig{}, DefaultPrimitive(c.shape), ObjectPlacement{},
+                                                Command(c.p_WT, c.yaw));
+    EXPECT_EQ(labelled.grasp.success, trial.grasp.success)
+        << c.shape << ": labeller " << labelled.grasp.detail << "; trial " << trial.grasp.detail;
+    EXPECT_EQ(labelled.grasp.reason, trial.grasp.reason) << c.shape;
+  }
+}
+
+}  // namespace
+}  // namespace nasgrasp
