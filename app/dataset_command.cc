@@ -1,5 +1,6 @@
 // `nasgrasp dataset generate`: the physics-labelled simulated dataset (runner/dataset_generator.h).
 // `nasgrasp dataset info`: what a dataset folder holds.
+// `nasgrasp dataset stats`: what a generated dataset holds (runner/dataset_stats.h).
 // `nasgrasp dataset agreement`: the labeller against the full UR5 trial (runner/label_agreement.h).
 
 #include <iostream>
@@ -16,6 +17,7 @@
 #include "model/grasp_dataset.h"
 #include "model/grasp_drawing.h"
 #include "runner/dataset_generator.h"
+#include "runner/dataset_stats.h"
 #include "runner/label_agreement.h"
 
 namespace nasgrasp::app {
@@ -26,7 +28,9 @@ struct GenerateFlags {
   int scenes = 100;
   std::uint64_t seed = 0;
   int jobs = 1;
-  int candidates = 12;
+  int candidates = CandidateConfig{}.planned;
+  int objects = SceneDrawConfig{}.procedural_objects;
+  bool include_experiment_objects = false;
 };
 
 void Generate(const GenerateFlags& f) {
@@ -34,7 +38,9 @@ void Generate(const GenerateFlags& f) {
   config.out_dir = f.out;
   config.scenes = f.scenes;
   config.seed = f.seed;
-  config.candidates = f.candidates;
+  config.candidates.planned = f.candidates;
+  config.draw.procedural_objects = f.objects;
+  config.draw.include_experiment_objects = f.include_experiment_objects;
   const int done = GenerateDataset(config, f.jobs);
   const auto refs = IndexDataset("sim:" + f.out);
   int with_grasps = 0, positives = 0;
@@ -96,10 +102,29 @@ struct AgreementFlags {
 void Agreement(const AgreementFlags& f) {
   DatasetGeneratorConfig config;
   config.seed = f.seed;
+  config.out_dir = (std::filesystem::temp_directory_path() / ("nasgrasp-agreement-" + std::to_string(f.seed))).string();
   const AgreementTable table = MeasureAgreement(config, TrialConfig{}, f.scenes, f.candidates);
   const std::string text = f.json ? AgreementJson(table) : AgreementText(table);
   std::cout << text;
   if (!f.out.empty()) WriteFileAtomically(f.out, AgreementJson(table));
+}
+
+void Stats(const std::string& dir, bool json, std::string out) {
+  const DatasetStats stats = ComputeDatasetStats(dir);
+  if (out.empty()) out = (std::filesystem::path(dir) / "_stats").string();
+  const auto [histogram, sheet] = WriteDatasetPictures(dir, out);
+  WriteFileAtomically((std::filesystem::path(out) / "stats.json").string(), DatasetStatsJson(stats));
+  if (json) {
+    std::cout << DatasetStatsJson(stats);
+    return;
+  }
+  std::cout << stats.scenes << " scenes (" << stats.piles << " piles, " << stats.failed_scenes << " failed), "
+            << stats.objects << " distinct objects (" << stats.experiment_objects << " used by the experiments), "
+            << stats.families.size() << " families\n"
+            << stats.attempts << " attempts, " << stats.executed << " executed, " << stats.successes << " succeeded; "
+            << stats.positives << " positive rectangles, per image mean " << stats.positives_mean << ", median "
+            << stats.positives_median << "\n"
+            << histogram << "\n" << sheet << "\n";
 }
 
 }  // namespace
@@ -113,7 +138,10 @@ void RegisterDatasetCommand(CLI::App* app) {
   gen->add_option("--scenes", flags->scenes, "Number of scenes")->capture_default_str();
   gen->add_option("--seed", flags->seed, "Seed; scene i draws from (seed, i)")->capture_default_str();
   gen->add_option("--jobs", flags->jobs, "Worker processes")->capture_default_str();
-  gen->add_option("--candidates", flags->candidates, "Grasp attempts per scene")->capture_default_str();
+  gen->add_option("--candidates", flags->candidates, "Physics-tested candidates per scene")->capture_default_str();
+  gen->add_option("--objects", flags->objects, "Procedural objects scenes draw from")->capture_default_str();
+  gen->add_flag("--include-experiment-objects", flags->include_experiment_objects,
+                "Also train on the catalogue objects the experiments use (held out by default)");
   gen->callback([flags] { Generate(*flags); });
 
   auto agree = std::make_shared<AgreementFlags>();
@@ -125,6 +153,15 @@ void RegisterDatasetCommand(CLI::App* app) {
   agreement->add_flag("--json", agree->json, "Print JSON");
   agreement->add_option("--out", agree->out, "Also write the JSON to this file");
   agreement->callback([agree] { Agreement(*agree); });
+
+  auto stats_dir = std::make_shared<std::string>();
+  auto stats_json = std::make_shared<bool>(false);
+  auto stats_out = std::make_shared<std::string>();
+  auto* stats = cmd->add_subcommand("stats", "Scenes, objects, families, attempts and positives of a generated dataset");
+  stats->add_option("dir", *stats_dir, "The folder `dataset generate` wrote")->required();
+  stats->add_flag("--json", *stats_json, "Print JSON");
+  stats->add_option("--out", *stats_out, "Folder for stats.json and the two PNGs (default DIR/_stats)");
+  stats->callback([stats_dir, stats_json, stats_out] { Stats(*stats_dir, *stats_json, *stats_out); });
 
   auto spec = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);

@@ -20,3 +20,7 @@ target_compile_definitions(detector_bench PRIVATE NASGRASP_BENCH_DIR="${CMAKE_CU
                            NASGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(detector_bench PRIVATE -Wall -Wextra)
 add_dependencies(detector_bench protocol_antipodal_server)
+
+add_executable(labeller_bench labeller_bench.cc)
+target_link_libraries(labeller_bench PRIVATE nasgrasp_runner)
+target_compile_options(labeller_bench PRIVATE -Wall -Wextra)

@@ -66,16 +66,16 @@ Parts SlabFamily(Draw& d, float size) {
 
 Parts CylinderFamily(Draw& d, float size) {
   const float r = std::min(0.5f * size * d(0.2, 0.9), 0.045f), h = size;
-  const Points p = CylinderPoints(r, h, 32);
+  const Points p = CylinderPoints(r, h, 24);
   return {ConvexHullMesh(d.Chance(0.5) ? Rotated(p, OnItsSide()) : p)};
 }
 
 Parts BottleFamily(Draw& d, float size) {
   const float h = std::max(size, 0.06f), r = std::min(h * d(0.12, 0.3), 0.04f);
   const float body = h * d(0.5, 0.7), shoulder = h * d(0.08, 0.2), neck_r = std::max(0.006f, r * d(0.3, 0.6));
-  Parts parts{ConvexHullMesh(CylinderPoints(r, body, 32)),
-              ConvexHullMesh(Join({RingPoints(r, body, 32), RingPoints(neck_r, body + shoulder, 32)})),
-              ConvexHullMesh(Join({RingPoints(neck_r, body + shoulder, 32), RingPoints(neck_r, h, 32)}))};
+  Parts parts{ConvexHullMesh(CylinderPoints(r, body, 24)),
+              ConvexHullMesh(Join({RingPoints(r, body, 24), RingPoints(neck_r, body + shoulder, 24)})),
+              ConvexHullMesh(Join({RingPoints(neck_r, body + shoulder, 24), RingPoints(neck_r, h, 24)}))};
   if (d.Chance(0.4)) {
     for (auto& part : parts) part = ConvexHullMesh(Rotated(part.vertices, OnItsSide()));
   }
@@ -86,13 +86,13 @@ Parts EllipsoidFamily(Draw& d, float size) {
   const float a = 0.5f * std::min(size, 0.09f);
   const Eigen::Vector3f semi = d.Chance(0.4) ? Eigen::Vector3f::Constant(a)
                                              : Eigen::Vector3f(a, a * d(0.4, 1.0), a * d(0.4, 1.0));
-  return {ConvexHullMesh(EllipsoidPoints(semi, Eigen::Vector3f::Zero(), 10, 20))};
+  return {ConvexHullMesh(EllipsoidPoints(semi, Eigen::Vector3f::Zero(), 7, 14))};
 }
 
 Parts CapsuleFamily(Draw& d, float size) {
   const float r = std::min(0.5f * size * d(0.15, 0.45), 0.035f), length = std::max(size - 2 * r, 0.005f);
-  Points p = EllipsoidPoints(Eigen::Vector3f::Constant(r), {0, 0, 0}, 8, 16);
-  const Points top = EllipsoidPoints(Eigen::Vector3f::Constant(r), {0, 0, length}, 8, 16);
+  Points p = EllipsoidPoints(Eigen::Vector3f::Constant(r), {0, 0, 0}, 6, 12);
+  const Points top = EllipsoidPoints(Eigen::Vector3f::Constant(r), {0, 0, length}, 6, 12);
   p.insert(p.end(), top.begin(), top.end());
   return {ConvexHullMesh(d.Chance(0.7) ? Rotated(p, OnItsSide()) : p)};
 }
@@ -115,7 +115,7 @@ Parts VesselFamily(Draw& d, float size) {
   const float h = std::max(size * d(0.5, 1.0), 0.04f), r_bottom = std::min(0.5f * size * d(0.4, 0.8), 0.045f);
   const float r_top = std::min(r_bottom * d(1.0, 1.3), 0.05f), wall = d(0.002, 0.006);
   Parts parts;
-  AddVessel(&parts, r_bottom, r_top, h, wall, std::max(0.004f, wall), 12);
+  AddVessel(&parts, r_bottom, r_top, h, wall, std::max(0.004f, wall), 8);
   if (d.Chance(0.6)) {  // a handle: three bars on the +X side
     const float x0 = r_top - wall, reach = d(0.02, 0.035), bar = d(0.006, 0.012), z0 = 0.2f * h, z1 = 0.85f * h;
     parts.push_back(Box({x0, -bar, z1 - bar}, {x0 + reach, bar, z1}));
@@ -130,12 +130,12 @@ Parts TorusFamily(Draw& d, float size) {
   Parts parts;
   AddSweptTube(
       &parts, [=](float s) { return Eigen::Vector3f(radius * std::cos(2 * kPi * s), radius * std::sin(2 * kPi * s), tube); },
-      [=](float) { return tube; }, d(0.6, 1.0), 14, 10);
+      [=](float) { return tube; }, d(0.6, 1.0), 10, 8);
   return parts;
 }
 
 Parts PlateFamily(Draw& d, float size) {
-  const float thick = d(0.003, 0.012), a = 0.5f * std::max(size, 0.04f), b = a * d(0.4, 1.0);
+  const float thick = d(0.005, 0.015), a = 0.5f * std::max(size, 0.04f), b = a * d(0.4, 1.0);
   if (d.Chance(0.5)) return {Box({-a, -b, 0}, {a, b, thick})};
   Points p;
   for (int i = 0; i < 32; ++i) {
@@ -173,7 +173,7 @@ Parts ToolFamily(Draw& d, float size) {
   if (d.Chance(0.5)) {
     parts.push_back(Box({0, -0.5f * thick, 0}, {length, 0.5f * thick, thick}));
   } else {
-    parts.push_back(ConvexHullMesh(Rotated(CylinderPoints(0.5f * thick, length, 20), OnItsSide())));
+    parts.push_back(ConvexHullMesh(Rotated(CylinderPoints(0.5f * thick, length, 16), OnItsSide())));
   }
   const float head_l = d(0.02, 0.06), head_w = d(0.03, 0.1), head_h = d(0.01, 0.045);
   parts.push_back(Box({length - 0.3f * head_l, -0.5f * head_w, 0}, {length + 0.7f * head_l, 0.5f * head_w, head_h}));

@@ -1,6 +1,9 @@
 # The experiment runner: ties the simulated robot (sim/), the catalogue (objects/) and the
 # detectors (model/) together. app/ -> runner -> sim + model.
 add_library(nasgrasp_runner
+  dataset_candidates.cc
+  dataset_scene.cc
+  dataset_stats.cc
   command_detector.cc
   dataset_generator.cc
   detector.cc

@@ -1,19 +1,23 @@
 #pragma once
-// The simulated grasp dataset, made the way Jacquard was: one object per scene (a catalogue
-// object at a random scale or a random primitive) at a random pose on the table, the camera pose
-// and the lighting jittered around the eye-to-hand default, RGB-D rendered (a noise-free depth and
-// one through the depth-sensor model), grasp candidates sampled on the image (antipodal on the
-// depth plus random ones on the object), and every candidate labelled by executing it in the
-// physics world. Written in Jacquard's format (see model/grasp_dataset.h): folder per object,
-// <scene>_<object>_{RGB.png, perfect_depth.tiff, stereo_depth.tiff, mask.png, grasps.txt}, plus
-// <scene>_<object>_attempts.csv (every candidate with its outcome) and _camera.json.
+// The simulated grasp dataset, made the way Jacquard was (docs/dataset.md): each scene is one
+// procedural object or a pile of 2-6 (runner/dataset_scene.h), seen from a camera preset and a
+// pose around it, RGB-D rendered (a noise-free depth and one through the depth-sensor model),
+// with dense grasp candidates (runner/dataset_candidates.h) each labelled by the floating-gripper
+// labeller (sim/gripper_labeller.h); every positive is re-tested preshaped to a tighter opening.
+// Written in Jacquard's format (see model/grasp_dataset.h): folder per object (pile_<i> for
+// piles), <scene>_<folder>_{RGB.png, perfect_depth.tiff, stereo_depth.tiff, mask.png,
+// grasps.txt}, plus _attempts.csv (every candidate and its outcome), _camera.json and
+// _scene.json (what rebuilds the scene); the procedural objects' meshes in _objects/.
 
 #include <cstdint>
-#include <functional>
+#include <map>
+#include <memory>
 #include <set>
 #include <string>
+#include <tuple>
 
-#include "runner/pixel_grasp_command.h"
+#include "runner/dataset_candidates.h"
+#include "runner/dataset_scene.h"
 #include "sim/depth_sensor.h"
 #include "sim/gripper_labeller.h"
 #include "sim/renderer.h"
@@ -24,21 +28,18 @@ struct DatasetGeneratorConfig {
   std::string out_dir;
   int scenes = 100;
   std::uint64_t seed = 0;
-  int candidates = 12;              ///< grasp attempts per scene
-  double antipodal_fraction = 0.5;  ///< of the candidates; the rest are random on the object
-  double catalogue_fraction = 0.6;  ///< scenes with a catalogue object; the rest a primitive
-  double scale_jitter = 0.15;       ///< catalogue objects scaled by 1 +- this
-  double place_radius_m = 0.05;     ///< object centre within this of (0.5, 0)
-  double camera_jitter_m = 0.03;    ///< camera position, each axis
-  double camera_target_jitter_m = 0.02;
-  double lighting_jitter = 0.1;     ///< of each lighting weight
-  int image_size_px = 0;            ///< 0: the camera's 640 x 480
+  SceneDrawConfig draw;
+  CandidateConfig candidates;
+  /// The first max_retests positives of a scene are re-tested preshaped to the opening at contact
+  /// + retest_margin_m (a second jaw opening); 0: no re-test.
+  double retest_margin_m = 0.01;
+  int max_retests = 30;
   DepthSensorConfig sensor;         ///< for stereo_depth.tiff (enabled by the generator)
   PixelGraspConfig pixel_grasp;
   /// Fault injection for tests: these scenes get a NaN in the object's pose after settling, as a
   /// physics blow-up would leave it.
   std::set<int> inject_nan_scenes;
-  LabellerConfig labeller;          ///< the floating gripper that labels candidates
+  LabellerConfig labeller;
   DatasetGeneratorConfig();
 };
 
@@ -51,29 +52,36 @@ struct SceneSummary {
   std::string failure;
 };
 
+/// One renderer per set of intrinsics (the presets differ), made when first asked for.
+class RendererCache {
+ public:
+  Renderer* For(const CameraIntrinsics& intrinsics);
+
+ private:
+  std::map<std::tuple<int, int, double, double, double, double>, std::unique_ptr<Renderer>> renderers_;
+};
+
 /// A scene drawn, settled and rendered, with its candidates planned into commands: where the
 /// generator and the agreement check (runner/label_agreement.h) both start.
 struct PreparedScene {
-  std::string object;                    ///< the folder the scene is stored under
-  ObjectSpec spec;
-  ObjectPlacement placement;
-  CameraConfig camera;
+  DatasetScene scene;
   std::unique_ptr<GripperLabeller> labeller;
-  BodyId object_id;
+  std::vector<BodyId> object_ids;        ///< mask value of each object
   std::optional<std::string> problem;    ///< the physics went wrong while settling
   RgbdFrame frame;                       ///< noise-free
   RgbdFrame noisy;                       ///< through the depth-sensor model
-  std::vector<PixelGrasp> candidates;
-  std::vector<PixelGraspPlan> plans;     ///< one per candidate
+  std::vector<Candidate> candidates;
 };
 
 /// Draws scene `index` (deterministic in config.seed and index) and prepares it.
-PreparedScene PrepareScene(const DatasetGeneratorConfig& config, int index, Renderer* renderer);
+PreparedScene PrepareScene(const DatasetGeneratorConfig& config, int index, RendererCache* renderers);
+/// The same from a saved <stem>_scene.json (the procedural objects from config.out_dir/_objects).
+PreparedScene RebuildScene(const DatasetGeneratorConfig& config, const std::string& scene_json,
+                           RendererCache* renderers);
 
-/// Generates scene `index` (deterministic in config.seed and index) unless its grasps.txt exists.
-/// Files are written to temporary names and renamed, grasps.txt last.
-/// @throws std::runtime_error when the output cannot be written.
-SceneSummary GenerateScene(const DatasetGeneratorConfig& config, int index, Renderer* renderer);
+/// Generates scene `index` unless it is done. Files are written to temporary names and renamed,
+/// grasps.txt and the done marker last. @throws std::runtime_error when the output cannot be written.
+SceneSummary GenerateScene(const DatasetGeneratorConfig& config, int index, RendererCache* renderers);
 
 /// Scenes recorded as failed (physics blow-ups), with their reasons.
 std::vector<std::pair<int, std::string>> FailedScenes(const DatasetGeneratorConfig& config);

@@ -31,29 +31,30 @@ void Tally(const AgreementRow& row, AgreementTable* table) {
 AgreementTable MeasureAgreement(const DatasetGeneratorConfig& generator, const TrialConfig& trial, int scenes,
                                 int candidates) {
   DatasetGeneratorConfig config = generator;
-  config.candidates = candidates;
-  Renderer renderer(CameraIntrinsics{});
+  config.candidates.planned = candidates;
+  config.draw.pile_fraction = 0.0;  // the UR5 trial has one object
+  RendererCache renderers;
   AgreementTable table;
   const auto t0 = std::chrono::steady_clock::now();
   for (int index = 0; index < scenes; ++index) {
-    const PreparedScene scene = PrepareScene(config, index, &renderer);
+    const PreparedScene scene = PrepareScene(config, index, &renderers);
     if (scene.problem) continue;
-    for (std::size_t i = 0; i < scene.candidates.size(); ++i) {
-      if (!scene.plans[i].command) {
+    const LabelledObject object = ResolveSceneObjects(scene.scene, config.out_dir).front();
+    for (const Candidate& c : scene.candidates) {
+      if (!c.plan.command) {
         ++table.unplanned;
         continue;
       }
-      const GraspCommand& command = *scene.plans[i].command;
       AgreementRow row;
       row.scene = index;
-      row.object = scene.object;
-      row.grasp = scene.candidates[i];
+      row.object = scene.scene.folder;
+      row.grasp = c.grasp;
       auto start = std::chrono::steady_clock::now();
-      const TrialResult labelled = scene.labeller->Label(command);
+      const TrialResult labelled = scene.labeller->Label(*c.plan.command, c.target);
       row.labeller_s = SecondsSince(start);
       start = std::chrono::steady_clock::now();
-      TrialScene full = SetUpTrialScene(trial, scene.spec, scene.placement);
-      const TrialResult executed = GraspInScene(trial, &full, command);
+      TrialScene full = SetUpTrialScene(trial, object.spec, object.placement);
+      const TrialResult executed = GraspInScene(trial, &full, *c.plan.command);
       row.trial_s = SecondsSince(start);
       row.trial_success = executed.grasp.success;
       row.labeller_success = labelled.grasp.success;

@@ -34,8 +34,9 @@ struct AgreementTable {
   double trial_success_fraction() const { return size() ? double(both_success + trial_only) / size() : 0.0; }
 };
 
-/// Scenes 0 .. scenes-1 of `generator` (at most `candidates` candidates each), both ways, with a
-/// progress line on stderr.
+/// Scenes 0 .. scenes-1 of `generator` drawn without piles (the trial has one object), `candidates`
+/// planned candidates each, both ways, with a progress line on stderr. The procedural objects
+/// are written to generator.out_dir/_objects.
 AgreementTable MeasureAgreement(const DatasetGeneratorConfig& generator, const TrialConfig& trial, int scenes,
                                 int candidates);
 

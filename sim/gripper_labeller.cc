@@ -1,66 +1,109 @@
 #include "sim/gripper_labeller.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "sim/trajectory.h"
 
 namespace nasgrasp {
 
 LabellerConfig::LabellerConfig() {
+  // Shorter than a trial where the agreement with the full trial allows it (docs/dataset.md:
+  // on 40 scenes x 16 candidates, 45.5 -> 67.5 attempts/s, agreement 0.941 -> 0.955).
   sequence.approach_height_m = 0.05;
   sequence.settle_time_s = 0.02;
   sequence.lift_height_m = 0.06;
   sequence.lift_speed_mps = 0.6;
-  sequence.hold_time_s = 0.25;
+  sequence.hold_time_s = 0.15;
   sequence.shake_amplitude_m = 0.01;
   sequence.shake_frequency_hz = 4.0;
+  robot.gripper.close_speed_mps = 0.15;  // the trials' 0.08 doubles the closing time
+  world.solver_iterations = 80;
+}
+
+bool GripperLabeller::soft() const {
+  for (const auto& o : objects_) {
+    if (o.spec.soft) return true;
+  }
+  return false;
 }
 
 std::optional<std::string> GripperLabeller::BuildScene(Scene* scene, bool settle) const {
-  scene->world = std::make_unique<World>(WorldConfigFor(object_, config_.world));
-  scene->gripper = std::make_unique<FloatingGripper>(scene->world.get(), config_.robot, config_.gantry,
-                                                     TopDownPose(config_.sequence.home_p_WT, 0.0));
-  const Eigen::Vector3d xy_yaw = DrawPlacement(placement_);
-  scene->placed = PlaceObject(scene->world.get(), object_, xy_yaw[0], xy_yaw[1], xy_yaw[2]);
-  if (!settle) {
-    for (std::size_t i = 0; i < rest_poses_.size(); ++i) {
-      scene->world->SetRigidBodyPose(scene->placed.body_ids[i], rest_poses_[i]);
+  WorldConfig world_config = config_.world;
+  for (const auto& o : objects_) world_config = WorldConfigFor(o.spec, world_config);
+  scene->world = std::make_unique<World>(world_config);
+  World* world = scene->world.get();
+  scene->gripper = std::make_unique<FloatingGripper>(world, config_.robot, config_.gantry,
+                                                     TopDownPose(config_.park_p_WT, 0.0));
+  bool drops = false;
+  for (std::size_t i = 0; i < objects_.size(); ++i) {
+    const LabelledObject& o = objects_[i];
+    const Eigen::Vector3d xy_yaw = DrawPlacement(o.placement);
+    scene->placed.push_back(PlaceObject(world, o.spec, xy_yaw[0], xy_yaw[1], xy_yaw[2]));
+    const PlacedObject& placed = scene->placed.back();
+    if (!settle) {
+      for (std::size_t b = 0; b < rest_poses_[i].size(); ++b) world->SetRigidBodyPose(placed.body_ids[b], rest_poses_[i][b]);
+    } else if (o.drop_height_m > 0.0 && !o.spec.soft) {
+      drops = true;
+      for (const BodyId id : placed.body_ids) {
+        Eigen::Isometry3d X = world->RigidBodyPose(id);
+        X.translation().z() += o.drop_height_m;
+        world->SetRigidBodyPose(id, X);
+      }
     }
-    return std::nullopt;
   }
-  const int settle_steps = static_cast<int>(std::ceil(config_.settle_time_s / scene->world->time_step_s()));
+  if (!settle) return std::nullopt;
+  const double settle_s = drops ? config_.pile_settle_time_s : config_.settle_time_s;
+  const int settle_steps = static_cast<int>(std::ceil(settle_s / world->time_step_s()));
   for (int k = 0; k < settle_steps; ++k) {
     scene->gripper->HoldTcp();
-    if (auto problem = scene->world->Step()) return "simulation unstable while the object settled: " + *problem;
+    if (auto problem = world->Step()) return "simulation unstable while the objects settled: " + *problem;
   }
   return std::nullopt;
 }
 
-GripperLabeller::GripperLabeller(const LabellerConfig& config, const ObjectSpec& object,
-                                 const ObjectPlacement& placement)
-    : config_(config), object_(object), placement_(placement) {
+GripperLabeller::GripperLabeller(const LabellerConfig& config, std::vector<LabelledObject> objects)
+    : config_(config), objects_(std::move(objects)) {
+  if (objects_.empty()) throw std::invalid_argument("a labelling scene needs at least one object");
   problem_ = BuildScene(&settled_, true);
-  if (problem_) return;
-  X_WO_rest_ = settled_.placed.X_WO();
-  if (object.soft) return;  // soft bodies have no pose to restore: they settle per candidate
-  for (const BodyId id : settled_.placed.body_ids) rest_poses_.push_back(settled_.world->RigidBodyPose(id));
+  for (const PlacedObject& placed : settled_.placed) {
+    X_WO_rest_.push_back(problem_ ? Eigen::Isometry3d::Identity() : placed.X_WO());
+    std::vector<Eigen::Isometry3d> poses;
+    // Soft bodies have no pose to restore: a scene with one settles again per candidate.
+    if (!problem_ && !soft()) {
+      for (const BodyId id : placed.body_ids) poses.push_back(settled_.world->RigidBodyPose(id));
+    }
+    rest_poses_.push_back(poses);
+  }
 }
 
-TrialResult GripperLabeller::Label(const GraspCommand& command) const {
+GripperLabeller::GripperLabeller(const LabellerConfig& config, const ObjectSpec& object,
+                                 const ObjectPlacement& placement)
+    : GripperLabeller(config, std::vector<LabelledObject>{{object, placement, 0.0}}) {}
+
+TrialResult GripperLabeller::Label(const GraspCommand& command, int target) const {
+  return Label(command, target, config_.sequence);
+}
+
+TrialResult GripperLabeller::Label(const GraspCommand& command, int target, const GraspSequenceConfig& sequence) const {
+  if (target < 0 || target >= object_count()) {
+    throw std::invalid_argument("label target " + std::to_string(target) + " is not one of the scene's " +
+                                std::to_string(object_count()) + " objects");
+  }
   TrialResult result;
   result.command = command;
-  RecordRestPose(X_WO_rest_, &result);
+  RecordRestPose(X_WO_rest_[target], &result);
   Scene scene;
   std::optional<std::string> problem = problem_;
-  if (!problem) problem = BuildScene(&scene, object_.soft.has_value());
+  if (!problem) problem = BuildScene(&scene, soft());
   if (problem) {
     result.grasp.reason = FailureReason::kUnstable;
     result.grasp.detail = *problem;
     return result;
   }
-  result.grasp = ExecuteGraspWith(scene.world.get(), scene.gripper.get(), scene.placed.target, command,
-                                  config_.sequence);
-  RecordFinalPose(scene.placed.X_WO(), &result);
+  const PlacedObject& aimed = scene.placed[target];
+  result.grasp = ExecuteGraspWith(scene.world.get(), scene.gripper.get(), aimed.target, command, sequence);
+  RecordFinalPose(aimed.X_WO(), &result);
   return result;
 }
 

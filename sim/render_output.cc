@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -77,12 +78,9 @@ void WriteFrame(const std::string& dir, const RgbdFrame& frame, const World& wor
   WriteText(out / "camera.json", CameraJson(camera));
 }
 
-CameraConfig ReadCameraJson(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw std::runtime_error(path + ": cannot open camera file");
-  nlohmann::json j;
+CameraConfig ParseCameraJson(const std::string& text, const std::string& source) {
   try {
-    file >> j;
+    const nlohmann::json j = nlohmann::json::parse(text);
     CameraConfig camera;
     auto& k = camera.intrinsics;
     k.width = j.at("width");
@@ -101,9 +99,17 @@ CameraConfig ReadCameraJson(const std::string& path) {
     camera.Validate();
     return camera;
   } catch (const std::exception& e) {
-    throw std::runtime_error(path + ": bad camera file (needs width, height, fx, fy, cx, cy, near, far, "
+    throw std::runtime_error(source + ": bad camera (needs width, height, fx, fy, cx, cy, near, far, "
                              "X_WC 4x4): " + e.what());
   }
+}
+
+CameraConfig ReadCameraJson(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw std::runtime_error(path + ": cannot open camera file");
+  std::stringstream text;
+  text << file.rdbuf();
+  return ParseCameraJson(text.str(), path);
 }
 
 }  // namespace nasgrasp

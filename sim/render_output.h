@@ -19,6 +19,9 @@ void WriteFrame(const std::string& dir, const RgbdFrame& frame, const World& wor
 /// camera.json's content: width, height, fx, fy, cx, cy, near, far, X_WC (4x4 row-major).
 std::string CameraJson(const CameraConfig& camera);
 
+/// A camera from camera.json's content; `source` names it in errors.
+/// @throws std::runtime_error naming the source and what is missing.
+CameraConfig ParseCameraJson(const std::string& text, const std::string& source);
 /// Reads a camera.json (extra keys are ignored). @throws std::runtime_error naming the file.
 CameraConfig ReadCameraJson(const std::string& path);
 

@@ -1,6 +1,7 @@
-// The simulated dataset: two scenes written in Jacquard's format that the loader reads back, every
-// successful grasp centred on the object, the same seed giving the same files, and a rerun
-// skipping what is done.
+// The simulated dataset: scenes written in Jacquard's format that the loader reads back, every
+// successful grasp centred on an object, the same seed giving the same files whatever the number
+// of workers, a rerun skipping what is done and redoing what a kill left half-written, a scene
+// rebuilt from its saved description giving the same labels, no experiment object by default.
 
 #include <gtest/gtest.h>
 
@@ -28,7 +29,9 @@ DatasetGeneratorConfig Small(const fs::path& out) {
   config.out_dir = out.string();
   config.scenes = 2;
   config.seed = 11;
-  config.candidates = 6;
+  config.candidates.planned = 6;
+  config.candidates.max_draws = 30;
+  config.max_retests = 2;
   return config;
 }
 
@@ -40,7 +43,6 @@ TEST(DatasetGeneratorTest, ScenesReadBackWithGraspsOnTheObject) {
   EXPECT_EQ(GenerateDataset(Small(b), 1), 2);  // one worker instead of two: same files
   const auto refs = IndexDataset("sim:" + a.string());
   ASSERT_EQ(refs.size(), 2u);
-  int attempts = 0;
   for (const auto& ref : refs) {
     const GraspSample s = LoadSample(ref);
     EXPECT_EQ(s.rgb.size(), cv::Size(640, 480));
@@ -53,15 +55,56 @@ TEST(DatasetGeneratorTest, ScenesReadBackWithGraspsOnTheObject) {
     const std::string stem = fs::path(ref.grasps_path).filename().string();
     const std::string attempts_file = stem.substr(0, stem.size() - 11) + "_attempts.csv";
     const std::string text = ReadAll(folder / attempts_file);
-    attempts += static_cast<int>(std::count(text.begin(), text.end(), '\n')) - 1;
+    // Six planned candidates, each with its outcome; at most two positives re-tested.
+    int executed = 0, retests = 0, rows = 0;
+    std::stringstream lines(text);
+    std::string line;
+    std::getline(lines, line);
+    while (std::getline(lines, line)) {
+      ++rows;
+      retests += line.find(",1,success,") != std::string::npos || line.find(",1,failure,") != std::string::npos;
+      executed += line.find(",0,failure,none,") == std::string::npos;
+    }
+    EXPECT_LE(retests, 2);
+    EXPECT_TRUE(executed - retests == 6 || rows == 30 + retests) << text;
     EXPECT_EQ(ReadAll(ref.grasps_path),
               ReadAll(b / fs::relative(ref.grasps_path, a)));  // deterministic in the seed
+    EXPECT_EQ(text, ReadAll(b / fs::relative(folder / attempts_file, a)));
   }
-  EXPECT_EQ(attempts, 12);
   // A rerun finds everything done.
   const auto before = fs::last_write_time(refs[0].grasps_path);
   EXPECT_EQ(GenerateDataset(Small(a), 2), 2);
   EXPECT_EQ(fs::last_write_time(refs[0].grasps_path), before);
+}
+
+TEST(DatasetGeneratorTest, AKilledRunResumesWithEverySceneExactlyOnce) {
+  const fs::path dir = fs::temp_directory_path() / "nasgrasp_gen_kill", whole = fs::temp_directory_path() / "nasgrasp_gen_whole";
+  fs::remove_all(dir);
+  fs::remove_all(whole);
+  DatasetGeneratorConfig config = Small(dir);
+  config.scenes = 3;
+  ASSERT_EQ(GenerateDataset(config, 2), 3);
+  DatasetGeneratorConfig uninterrupted = Small(whole);
+  uninterrupted.scenes = 3;
+  ASSERT_EQ(GenerateDataset(uninterrupted, 1), 3);
+  // What a kill while scene 1 was being written leaves: its images, no grasps, no marker, a
+  // temporary file.
+  const auto refs = IndexDataset("sim:" + dir.string());
+  ASSERT_EQ(refs.size(), 3u);
+  const GraspSampleRef& killed = refs[1];
+  const std::string text = ReadAll(killed.grasps_path);
+  fs::remove(killed.grasps_path);
+  const std::string name = fs::path(killed.grasps_path).filename().string();
+  ASSERT_TRUE(fs::remove(dir / "_done" / name.substr(0, name.find('_'))));
+  { std::ofstream(killed.grasps_path + ".tmp.123") << "half"; }
+  EXPECT_EQ(IndexDataset("sim:" + dir.string()).size(), 2u);
+  EXPECT_EQ(GenerateDataset(config, 2), 3);
+  const auto resumed = IndexDataset("sim:" + dir.string());
+  ASSERT_EQ(resumed.size(), 3u);
+  for (const auto& ref : resumed) {
+    EXPECT_EQ(ReadAll(ref.grasps_path), ReadAll(whole / fs::relative(ref.grasps_path, dir))) << ref.id;
+  }
+  EXPECT_EQ(ReadAll(killed.grasps_path), text);
 }
 
 TEST(DatasetGeneratorTest, APhysicsBlowUpFailsOnlyItsSceneAndIsNotRetried) {
@@ -99,6 +142,38 @@ TEST(DatasetGeneratorTest, ADatasetReachedThroughSymbolicLinksLoads) {
   fs::create_directory_symlink(real, linked);  // and the dataset folder itself a link
   EXPECT_EQ(IndexDataset("sim:" + linked.string()).size(), 2u);
   EXPECT_EQ(IndexDataset("jacquard:" + linked.string()).size(), 2u);
+}
+
+// Last in the file: it renders in this process, and a worker forked after that would inherit
+// llvmpipe's state without its threads and hang (ctest runs every test in a process of its own).
+TEST(DatasetGeneratorTest, ASceneRebuiltFromItsSavedDescriptionGivesTheSameLabels) {
+  const fs::path dir = fs::temp_directory_path() / "nasgrasp_gen_rebuild";
+  fs::remove_all(dir);
+  DatasetGeneratorConfig config = Small(dir);
+  config.scenes = 1;
+  ASSERT_EQ(GenerateDataset(config, 1), 1);
+  const auto refs = IndexDataset("sim:" + dir.string());
+  ASSERT_EQ(refs.size(), 1u);
+  const std::string stem = refs[0].grasps_path.substr(0, refs[0].grasps_path.size() - 11);
+  RendererCache renderers;
+  const PreparedScene scene = RebuildScene(config, stem + "_scene.json", &renderers);
+  ASSERT_FALSE(scene.problem);
+  std::stringstream lines(ReadAll(stem + "_attempts.csv"));
+  std::string line;
+  std::getline(lines, line);
+  int compared = 0;
+  for (const Candidate& c : scene.candidates) {
+    do {
+      ASSERT_TRUE(std::getline(lines, line));
+    } while (line.find(",1,success,") != std::string::npos || line.find(",1,failure,") != std::string::npos);
+    if (!c.plan.command) continue;
+    const TrialResult result = scene.labeller->Label(*c.plan.command, c.target);
+    EXPECT_NE(line.find(result.grasp.success ? ",success," : ",failure,"), std::string::npos) << line;
+    ++compared;
+  }
+  EXPECT_EQ(compared, 6);
+  // The objects are procedural ones, saved with the dataset; none is an experiment object.
+  for (const auto& o : scene.scene.objects) EXPECT_EQ(o.source.rfind("procedural:", 0), 0u) << o.source;
 }
 
 }  // namespace

@@ -1,0 +1,165 @@
+#include "runner/dataset_stats.h"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "common/atomic_file.h"
+#include "model/grasp_dataset.h"
+#include "model/grasp_drawing.h"
+#include "runner/dataset_scene.h"
+
+namespace nasgrasp {
+namespace fs = std::filesystem;
+namespace {
+
+// The family of a procedural object's name ("box_17" -> "box"), "catalogue" otherwise.
+std::string FamilyOf(const std::string& source) {
+  if (source.rfind("catalogue:", 0) == 0) return "catalogue";
+  const std::string name = source.substr(source.find(':') + 1);
+  return name.substr(0, name.rfind('_'));
+}
+
+void CountAttempts(const std::string& path, DatasetStats* stats) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot read the attempts file");
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    ++stats->attempts;
+    std::vector<std::string> fields;
+    std::stringstream row(line);
+    for (std::string f; std::getline(row, f, ',');) fields.push_back(f);
+    if (fields.size() < 10) continue;
+    stats->successes += fields[7] == "success";
+    // Not executed: a failure with no reason (no command was planned).
+    stats->executed += !(fields[7] == "failure" && fields[8] == "none");
+  }
+}
+
+std::vector<fs::path> SceneFiles(const std::string& dir) {
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() > 11 && name.compare(name.size() - 11, 11, "_scene.json") == 0) files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+std::string StemOf(const fs::path& scene_json) {
+  const std::string s = scene_json.string();
+  return s.substr(0, s.size() - 11);
+}
+
+}  // namespace
+
+DatasetStats ComputeDatasetStats(const std::string& dir) {
+  DatasetStats stats;
+  std::set<std::string> objects;
+  std::vector<int> per_image;
+  for (const fs::path& file : SceneFiles(dir)) {
+    const std::string stem = StemOf(file);
+    if (!fs::exists(stem + "_grasps.txt")) continue;  // not finished
+    const DatasetScene scene = ReadSceneJson(file.string());
+    ++stats.scenes;
+    stats.piles += scene.objects.size() > 1;
+    ++stats.presets[scene.preset];
+    for (const auto& o : scene.objects) {
+      if (!objects.insert(o.source).second) continue;
+      ++stats.families[FamilyOf(o.source)];
+      if (o.source.rfind("catalogue:", 0) == 0 && IsExperimentObject(o.source.substr(10))) ++stats.experiment_objects;
+    }
+    CountAttempts(stem + "_attempts.csv", &stats);
+    const int n = static_cast<int>(ReadJacquardGrasps(stem + "_grasps.txt").size());
+    per_image.push_back(n);
+    stats.positives += n;
+  }
+  if (fs::exists(fs::path(dir) / "_done")) {
+    for (const auto& entry : fs::directory_iterator(fs::path(dir) / "_done")) {
+      stats.failed_scenes += ReadWholeFile(entry.path().string()).rfind("failed: ", 0) == 0;
+    }
+  }
+  stats.objects = static_cast<int>(objects.size());
+  if (!per_image.empty()) {
+    stats.positives_mean = double(stats.positives) / per_image.size();
+    std::sort(per_image.begin(), per_image.end());
+    const std::size_t m = per_image.size() / 2;
+    stats.positives_median = per_image.size() % 2 ? per_image[m] : 0.5 * (per_image[m - 1] + per_image[m]);
+  }
+  return stats;
+}
+
+std::string DatasetStatsJson(const DatasetStats& s) {
+  const nlohmann::json j{{"scenes", s.scenes},
+                         {"failed_scenes", s.failed_scenes},
+                         {"piles", s.piles},
+                         {"objects", s.objects},
+                         {"experiment_objects", s.experiment_objects},
+                         {"families", s.families},
+                         {"presets", s.presets},
+                         {"attempts", s.attempts},
+                         {"executed", s.executed},
+                         {"successes", s.successes},
+                         {"positives", s.positives},
+                         {"positives_per_image", {{"mean", s.positives_mean}, {"median", s.positives_median}}}};
+  return j.dump(2) + "\n";
+}
+
+std::pair<std::string, std::string> WriteDatasetPictures(const std::string& dir, const std::string& out_dir) {
+  fs::create_directories(out_dir);
+  std::vector<int> counts;
+  std::vector<std::string> stems;
+  for (const fs::path& file : SceneFiles(dir)) {
+    const std::string stem = StemOf(file);
+    if (!fs::exists(stem + "_grasps.txt")) continue;
+    counts.push_back(static_cast<int>(ReadJacquardGrasps(stem + "_grasps.txt").size()));
+    stems.push_back(stem);
+  }
+  // Histogram: 20 bins from 0 to the largest count.
+  const int bins = 20, W = 640, H = 360, margin = 40;
+  const int top = counts.empty() ? 1 : std::max(1, *std::max_element(counts.begin(), counts.end()));
+  std::vector<int> hist(bins, 0);
+  for (int c : counts) ++hist[std::min(bins - 1, c * bins / (top + 1))];
+  const int peak = std::max(1, *std::max_element(hist.begin(), hist.end()));
+  cv::Mat plot(H, W, CV_8UC3, cv::Scalar(255, 255, 255));
+  const double bw = double(W - 2 * margin) / bins;
+  for (int b = 0; b < bins; ++b) {
+    const int h = static_cast<int>(double(hist[b]) / peak * (H - 2 * margin));
+    cv::rectangle(plot, cv::Point(margin + int(b * bw) + 1, H - margin - h), cv::Point(margin + int((b + 1) * bw) - 1, H - margin),
+                  cv::Scalar(180, 120, 40), cv::FILLED);
+  }
+  cv::line(plot, {margin, H - margin}, {W - margin, H - margin}, cv::Scalar(0, 0, 0));
+  cv::putText(plot, "positives per image: 0 .. " + std::to_string(top) + " (" + std::to_string(counts.size()) + " images)",
+              {margin, H - 12}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0));
+  cv::putText(plot, "images per bin: 0 .. " + std::to_string(peak), {margin, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.5,
+              cv::Scalar(0, 0, 0));
+  const std::string histogram = (fs::path(out_dir) / "positives_histogram.png").string();
+  WriteAtomically(histogram, [&](const std::string& tmp) { return cv::imwrite(tmp, plot); });
+  // Contact sheet: up to 25 images spread over the dataset, 5 x 5 at 256 x 192.
+  const int n = std::min<int>(25, static_cast<int>(stems.size()));
+  cv::Mat sheet(5 * 192, 5 * 256, CV_8UC3, cv::Scalar(40, 40, 40));
+  for (int i = 0; i < n; ++i) {
+    const std::string& stem = stems[static_cast<std::size_t>(i) * stems.size() / n];
+    cv::Mat image = cv::imread(stem + "_RGB.png");
+    if (image.empty()) throw std::runtime_error(stem + "_RGB.png: cannot read the image");
+    for (const auto& g : ReadJacquardGrasps(stem + "_grasps.txt")) DrawGraspRectangle(&image, g, cv::Scalar(0, 200, 0));
+    cv::Mat tile;
+    cv::resize(image, tile, cv::Size(256, 192), 0, 0, cv::INTER_AREA);
+    cv::putText(tile, fs::path(stem).filename().string(), {4, 14}, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(255, 255, 255));
+    tile.copyTo(sheet(cv::Rect((i % 5) * 256, (i / 5) * 192, 256, 192)));
+  }
+  const std::string contact = (fs::path(out_dir) / "contact_sheet.png").string();
+  WriteAtomically(contact, [&](const std::string& tmp) { return cv::imwrite(tmp, sheet); });
+  return {histogram, contact};
+}
+
+}  // namespace nasgrasp

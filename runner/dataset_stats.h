@@ -1,0 +1,31 @@
+#pragma once
+// What a generated dataset holds (`nasgrasp dataset stats`): scenes, distinct objects and their
+// families, experiment objects among them, attempts and positives, positives per image, and two
+// pictures: a histogram of positives per image and a contact sheet of labelled images.
+
+#include <map>
+#include <string>
+
+namespace nasgrasp {
+
+struct DatasetStats {
+  int scenes = 0;             ///< scenes with their images and grasps on disk
+  int failed_scenes = 0;      ///< recorded as failed (physics blow-ups)
+  int piles = 0;              ///< scenes with more than one object
+  int objects = 0;            ///< distinct objects over all scenes
+  int experiment_objects = 0; ///< of those, catalogue objects the experiments use
+  std::map<std::string, int> families;  ///< distinct objects per family ("catalogue" for those)
+  long attempts = 0, executed = 0, successes = 0;  ///< rows of the attempts files; executed: planned
+  long positives = 0;         ///< rectangles in the grasps files
+  double positives_mean = 0.0, positives_median = 0.0;  ///< per image
+  std::map<std::string, int> presets;   ///< scenes per camera preset
+};
+
+/// Reads every scene of `dir`. @throws std::runtime_error naming a file that cannot be read.
+DatasetStats ComputeDatasetStats(const std::string& dir);
+std::string DatasetStatsJson(const DatasetStats& stats);
+/// Writes <out_dir>/positives_histogram.png and <out_dir>/contact_sheet.png (25 images with their
+/// positive rectangles). Returns the two paths.
+std::pair<std::string, std::string> WriteDatasetPictures(const std::string& dir, const std::string& out_dir);
+
+}  // namespace nasgrasp
