@@ -8,10 +8,11 @@
 namespace nasgrasp {
 
 LabellerConfig::LabellerConfig() {
-  // Shorter than a trial where the agreement with the full trial allows it (docs/dataset.md:
-  // on 40 scenes x 16 candidates, 45.5 -> 67.5 attempts/s, agreement 0.941 -> 0.955).
+  // Shorter than a trial where the agreement with the full trial allows it (docs/dataset.md):
+  // from 5 cm above the grasp (not 25 cm), lift 6 cm at 0.6 m/s, hold 0.15 s shaking, close at
+  // 0.15 m/s, 80 solver iterations. The trials' 0.1 s pause before closing stays: without it
+  // the agreement fell from 0.905 to 0.891 on the same 560 candidates.
   sequence.approach_height_m = 0.05;
-  sequence.settle_time_s = 0.02;
   sequence.lift_height_m = 0.06;
   sequence.lift_speed_mps = 0.6;
   sequence.hold_time_s = 0.15;

@@ -21,7 +21,8 @@ struct LabellerConfig {
   WorldConfig world;              ///< the trials' physics, 80 solver iterations (trials: 150)
   RobotConfig robot;              ///< the trials' gripper: URDF, pads, force limit; closes at 0.15 m/s
   GantryConfig gantry;
-  /// From 5 cm above the grasp; lift 6 cm at 0.6 m/s, hold 0.15 s shaking 1 cm at 4 Hz.
+  /// From 5 cm above the grasp; lift 6 cm at 0.6 m/s, hold 0.15 s shaking 1 cm at 4 Hz; the
+  /// trials' 0.1 s pause before closing.
   GraspSequenceConfig sequence;
   double settle_time_s = TrialConfig{}.settle_time_s;
   /// Piles: objects dropped from above their place settle this long instead.
