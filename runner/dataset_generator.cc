@@ -136,7 +136,13 @@ std::string LabelCandidates(const DatasetGeneratorConfig& config, const Prepared
       attempts += AttemptLine(g, c.target, false, nullptr, c.plan.problem);
       continue;
     }
-    const TrialResult result = p.labeller->Label(*c.plan.command, c.target);
+    TrialResult result;
+    try {
+      result = p.labeller->Label(*c.plan.command, c.target);
+    } catch (const std::exception& e) {  // a candidate that breaks the physics code fails alone
+      attempts += AttemptLine(g, c.target, false, nullptr, std::string("labelling failed: ") + e.what());
+      continue;
+    }
     attempts += AttemptLine(g, c.target, false, &result, "");
     if (!result.grasp.success) continue;
     ++summary->successes;
@@ -147,7 +153,12 @@ std::string LabelCandidates(const DatasetGeneratorConfig& config, const Prepared
     tight.width_m = std::min(gripper.stroke_m, result.grasp.contact_opening_m + config.retest_margin_m);
     PixelGrasp tg = g;
     tg.opening_px = WidthPx(p, g, tight.width_m);
-    const TrialResult again = p.labeller->Label(tight, c.target, retest);
+    TrialResult again;
+    try {
+      again = p.labeller->Label(tight, c.target, retest);
+    } catch (const std::exception& e) {
+      again.grasp.detail = std::string("labelling failed: ") + e.what();
+    }
     attempts += AttemptLine(tg, c.target, true, &again, "");
     ++summary->attempts;
     if (again.grasp.success) {

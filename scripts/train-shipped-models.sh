@@ -4,7 +4,9 @@
 # ran side by side on one thread each, then step 4.
 set -euo pipefail
 BIN=${BIN:-build/nasgrasp}
-# 1. The physics-labelled simulated dataset (1200 scenes, 12 attempts each; ~12 min).
+# 1. The physics-labelled simulated dataset (1200 scenes, 12 attempts each; ~12 min). This is the
+#    issue #6 generator: run this step with a build of commit ae32727 or earlier (today's generator
+#    makes the issue #13 data; the retrained models of issue #14 will use that).
 $BIN dataset generate --out runs/data/sim_v1 --scenes 1200 --seed 1 --jobs 2
 # 2. Model II (paper's genome), RGB-D, depth as height above the table, 12 epochs (~20 min).
 $BIN train --arch B,H,SE,L,A,H,SE,K --depth-scaling support --data sim:runs/data/sim_v1 --epochs 12 --batch 16 \
