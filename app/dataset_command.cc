@@ -97,13 +97,14 @@ struct AgreementFlags {
   std::uint64_t seed = 0;
   bool json = false;
   std::string out;
+  double trial_shift_mm = 0.0;
 };
 
 void Agreement(const AgreementFlags& f) {
   DatasetGeneratorConfig config;
   config.seed = f.seed;
   config.out_dir = (std::filesystem::temp_directory_path() / ("nasgrasp-agreement-" + std::to_string(f.seed))).string();
-  const AgreementTable table = MeasureAgreement(config, TrialConfig{}, f.scenes, f.candidates);
+  const AgreementTable table = MeasureAgreement(config, TrialConfig{}, f.scenes, f.candidates, 1e-3 * f.trial_shift_mm);
   const std::string text = f.json ? AgreementJson(table) : AgreementText(table);
   std::cout << text;
   if (!f.out.empty()) WriteFileAtomically(f.out, AgreementJson(table));
@@ -152,6 +153,8 @@ void RegisterDatasetCommand(CLI::App* app) {
   agreement->add_option("--seed", agree->seed, "The generator's seed")->capture_default_str();
   agreement->add_flag("--json", agree->json, "Print JSON");
   agreement->add_option("--out", agree->out, "Also write the JSON to this file");
+  agreement->add_option("--trial-shift-mm", agree->trial_shift_mm,
+                        "Compare the trial with itself, the object moved this far along X, instead of the labeller");
   agreement->callback([agree] { Agreement(*agree); });
 
   auto stats_dir = std::make_shared<std::string>();

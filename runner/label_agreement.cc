@@ -29,17 +29,20 @@ void Tally(const AgreementRow& row, AgreementTable* table) {
 }  // namespace
 
 AgreementTable MeasureAgreement(const DatasetGeneratorConfig& generator, const TrialConfig& trial, int scenes,
-                                int candidates) {
+                                int candidates, double trial_shift_m) {
   DatasetGeneratorConfig config = generator;
   config.candidates.planned = candidates;
   config.draw.pile_fraction = 0.0;  // the UR5 trial has one object
   RendererCache renderers;
   AgreementTable table;
+  if (trial_shift_m > 0.0) table.second = "trial moved " + FormatFixed(1000.0 * trial_shift_m, 2) + " mm";
   const auto t0 = std::chrono::steady_clock::now();
   for (int index = 0; index < scenes; ++index) {
     const PreparedScene scene = PrepareScene(config, index, &renderers);
     if (scene.problem) continue;
     const LabelledObject object = ResolveSceneObjects(scene.scene, config.out_dir).front();
+    ObjectPlacement shifted = object.placement;
+    shifted.x += trial_shift_m;
     for (const Candidate& c : scene.candidates) {
       if (!c.plan.command) {
         ++table.unplanned;
@@ -50,7 +53,13 @@ AgreementTable MeasureAgreement(const DatasetGeneratorConfig& generator, const T
       row.object = scene.scene.folder;
       row.grasp = c.grasp;
       auto start = std::chrono::steady_clock::now();
-      const TrialResult labelled = scene.labeller->Label(*c.plan.command, c.target);
+      TrialResult labelled;
+      if (trial_shift_m > 0.0) {
+        TrialScene moved = SetUpTrialScene(trial, object.spec, shifted);
+        labelled = GraspInScene(trial, &moved, *c.plan.command);
+      } else {
+        labelled = scene.labeller->Label(*c.plan.command, c.target);
+      }
       row.labeller_s = SecondsSince(start);
       start = std::chrono::steady_clock::now();
       TrialScene full = SetUpTrialScene(trial, object.spec, object.placement);
@@ -83,6 +92,7 @@ std::string AgreementJson(const AgreementTable& table) {
                              {"trial_detail", row.trial_detail}, {"labeller_detail", row.labeller_detail}});
   }
   const nlohmann::json j{
+      {"second", table.second},
       {"candidates", table.size()},
       {"unplanned", table.unplanned},
       {"table", {{"both_success", table.both_success}, {"both_failure", table.both_failure},
@@ -98,17 +108,17 @@ std::string AgreementJson(const AgreementTable& table) {
 std::string AgreementText(const AgreementTable& table) {
   std::ostringstream out;
   out << table.size() << " candidates executed both ways (" << table.unplanned << " had no command)\n\n"
-      << "|                    | labeller success | labeller failure |\n"
+      << "|                    | " << table.second << " success | " << table.second << " failure |\n"
       << "|--------------------|-----------------:|-----------------:|\n"
       << "| UR5 trial success  | " << table.both_success << " | " << table.trial_only << " |\n"
       << "| UR5 trial failure  | " << table.labeller_only << " | " << table.both_failure << " |\n\n"
       << "agreement " << FormatFixed(table.agreement(), 3) << "; the trial succeeded on "
       << FormatFixed(100.0 * table.trial_success_fraction(), 1) << " % of the candidates\n"
-      << "attempts/s: UR5 trial " << FormatFixed(table.size() / std::max(table.trial_s, 1e-9), 1) << ", labeller "
+      << "attempts/s: UR5 trial " << FormatFixed(table.size() / std::max(table.trial_s, 1e-9), 1) << ", " << table.second << " "
       << FormatFixed(table.size() / std::max(table.labeller_s, 1e-9), 1) << " (one core)\n";
   std::map<std::string, int> kinds;
   for (const auto& row : table.rows) {
-    if (row.trial_success != row.labeller_success) ++kinds["trial " + row.trial_reason + ", labeller " + row.labeller_reason];
+    if (row.trial_success != row.labeller_success) ++kinds["trial " + row.trial_reason + ", " + table.second + " " + row.labeller_reason];
   }
   if (!kinds.empty()) out << "\ndisagreements by outcome:\n";
   for (const auto& [kind, n] : kinds) out << "  " << n << "  " << kind << "\n";

@@ -27,6 +27,8 @@ struct AgreementTable {
   int trial_only = 0;     ///< the trial succeeded, the labeller did not
   int labeller_only = 0;  ///< the labeller succeeded, the trial did not
   int unplanned = 0;      ///< candidates without a command (no depth, finger check): not executed
+  /// What the trial is compared with: "labeller", or the trial itself with the object moved.
+  std::string second = "labeller";
   double trial_s = 0.0, labeller_s = 0.0;
 
   int size() const { return static_cast<int>(rows.size()); }
@@ -37,8 +39,10 @@ struct AgreementTable {
 /// Scenes 0 .. scenes-1 of `generator` drawn without piles (the trial has one object), `candidates`
 /// planned candidates each, both ways, with a progress line on stderr. The procedural objects
 /// are written to generator.out_dir/_objects.
+/// With trial_shift_m > 0 the second label is not the labeller's but a second UR5 trial with the
+/// object placed trial_shift_m further along X: how repeatable the trial itself is.
 AgreementTable MeasureAgreement(const DatasetGeneratorConfig& generator, const TrialConfig& trial, int scenes,
-                                int candidates);
+                                int candidates, double trial_shift_m = 0.0);
 
 /// The table as JSON: counts, agreement, class balance, attempts/s of both, disagreements.
 std::string AgreementJson(const AgreementTable& table);
