@@ -97,5 +97,32 @@ TEST(GripperLabellerTest, TheLabellerAndTheUr5TrialAgreeOnPrimitives) {
   }
 }
 
+TEST(GripperLabellerTest, ASuccessLiftsTheObjectTheGraspWasAimedAt) {
+  // Two cubes 12 cm apart; the grasp closes on the second one.
+  ObjectPlacement first, second;
+  second.y = 0.12;
+  const GripperLabeller labeller(LabellerConfig{}, {{Primitive("box"), first, 0.0}, {Primitive("box"), second, 0.0}});
+  ASSERT_EQ(labeller.object_count(), 2);
+  const GraspCommand on_second = Command({0.5, 0.12, 0.025}, 0.0);
+  const TrialResult aimed = labeller.Label(on_second, 1);
+  EXPECT_TRUE(aimed.grasp.success) << aimed.grasp.detail;
+  const TrialResult other = labeller.Label(on_second, 0);  // the first cube stays on the table
+  EXPECT_FALSE(other.grasp.success) << other.grasp.detail;
+  EXPECT_THROW(labeller.Label(on_second, 2), std::invalid_argument);
+}
+
+TEST(GripperLabellerTest, APileSettlesWithTheLaterObjectsOnTheEarlierOnes) {
+  // A cube dropped 5 cm above where another stands comes to rest on top of it.
+  const GripperLabeller labeller(LabellerConfig{}, {{Primitive("box"), ObjectPlacement{}, 0.0},
+                                                    {Primitive("box"), ObjectPlacement{}, 0.05}});
+  ASSERT_FALSE(labeller.problem());
+  const TrialResult top = labeller.Label(Command({0.5, 0.0, 0.075}, 0.0), 1);
+  const TrialResult bottom = labeller.Label(Command({0.5, 0.0, 0.075}, 0.0), 0);
+  EXPECT_NEAR(top.p_WO_rest.z() - bottom.p_WO_rest.z(), 0.05, 0.003);  // one 5 cm cube higher
+  EXPECT_NEAR(top.p_WO_rest.x(), 0.5, 0.01);
+  EXPECT_TRUE(top.grasp.success) << top.grasp.detail;
+  EXPECT_FALSE(bottom.grasp.success) << bottom.grasp.detail;  // the lower cube stays
+}
+
 }  // namespace
 }  // namespace nasgrasp
