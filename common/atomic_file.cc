@@ -27,7 +27,9 @@ bool SyncFile(const std::string& path) {
 
 void WriteAtomically(const std::string& path, const std::function<bool(const std::string& tmp)>& write) {
   const fs::path target(path);
-  const fs::path tmp = target.parent_path() / (".tmp_" + target.filename().string());
+  // The process id in the temporary name: two workers writing the same file (a dataset's shared
+  // object meshes) must not write into each other's temporary.
+  const fs::path tmp = target.parent_path() / (".tmp_" + std::to_string(::getpid()) + "_" + target.filename().string());
   std::string error;
   try {
     if (!write(tmp.string())) error = "write failed";

@@ -65,7 +65,8 @@ std::vector<GraspSampleRef> IndexJacquard(const fs::path& dir, const std::string
   std::vector<GraspSampleRef> refs;
   for (const auto& entry : fs::recursive_directory_iterator(dir, fs::directory_options::follow_directory_symlink)) {
     const std::string name = entry.path().filename().string();
-    if (!EndsWith(name, "_grasps.txt")) continue;
+    // A leading dot: a temporary a killed writer left (common/atomic_file.h), not a sample.
+    if (!EndsWith(name, "_grasps.txt") || name[0] == '.') continue;
     const std::string stem = name.substr(0, name.size() - 11);  // <scene>_<object>
     const fs::path folder = entry.path().parent_path();
     GraspSampleRef ref;

@@ -49,7 +49,8 @@ std::vector<fs::path> SceneFiles(const std::string& dir) {
   std::vector<fs::path> files;
   for (const auto& entry : fs::recursive_directory_iterator(dir)) {
     const std::string name = entry.path().filename().string();
-    if (name.size() > 11 && name.compare(name.size() - 11, 11, "_scene.json") == 0) files.push_back(entry.path());
+    const bool scene = name.size() > 11 && name.compare(name.size() - 11, 11, "_scene.json") == 0;
+    if (scene && name[0] != '.') files.push_back(entry.path());  // not a killed writer's temporary
   }
   std::sort(files.begin(), files.end());
   return files;

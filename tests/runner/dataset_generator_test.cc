@@ -96,7 +96,8 @@ TEST(DatasetGeneratorTest, AKilledRunResumesWithEverySceneExactlyOnce) {
   fs::remove(killed.grasps_path);
   const std::string name = fs::path(killed.grasps_path).filename().string();
   ASSERT_TRUE(fs::remove(dir / "_done" / name.substr(0, name.find('_'))));
-  { std::ofstream(killed.grasps_path + ".tmp.123") << "half"; }
+  const fs::path stale = fs::path(killed.grasps_path).parent_path() / (".tmp_123_" + fs::path(killed.grasps_path).filename().string());
+  { std::ofstream(stale) << "half"; }
   EXPECT_EQ(IndexDataset("sim:" + dir.string()).size(), 2u);
   EXPECT_EQ(GenerateDataset(config, 2), 3);
   const auto resumed = IndexDataset("sim:" + dir.string());
