@@ -14,7 +14,7 @@ namespace {
 
 struct TrainFlags {
   std::string arch = kModelTwo, input, rsc = "full", split = "image:5:0", out, milestones, crop = "center", init,
-              depth_scaling = "crop";
+              depth_scaling = "crop", labels = "positives";
   std::vector<std::string> data;
   int epochs = 10, batch = 16, max_steps = 0, crop_size = 224, network_size = 224, threads = 0;
   double lr = 1e-3, gamma = 0.1, fraction = 1.0;
@@ -43,6 +43,7 @@ void Run(const TrainFlags& f) {
   config.resume = f.resume;
   config.max_steps = f.max_steps;
   config.example.crop_size = f.crop_size;
+  config.example.labels = ParseQualityLabel(f.labels);
   config.eval.crop = f.crop;
   config.init_model = f.init;
   if (!f.milestones.empty()) {
@@ -76,6 +77,10 @@ void RegisterTrainCommand(CLI::App* app) {
   cmd->add_option("--fraction", f->fraction, "Random fraction of the training split")->capture_default_str();
   cmd->add_option("--seed", f->seed, "Initial weights, data order, augmentation")->capture_default_str();
   cmd->add_option("--split-seed", f->split_seed, "Which images fall in which fold (as eval's --seed)")
+      ->capture_default_str();
+  cmd->add_option("--labels", f->labels,
+                  "Quality target: positives (1 on each positive) or success-rate (the fraction of the "
+                  "candidates over a pixel that succeeded; a sim dataset's attempts give the failures)")
       ->capture_default_str();
   cmd->add_option("--crop-size", f->crop_size, "Side of the image region the network sees [px]")->capture_default_str();
   cmd->add_option("--network-size", f->network_size,

@@ -78,6 +78,8 @@ std::vector<GraspSampleRef> IndexJacquard(const fs::path& dir, const std::string
     ref.rgb_path = (folder / (stem + "_RGB.png")).string();
     ref.depth_path = (folder / (stem + "_" + depth_kind + "_depth.tiff")).string();
     ref.mask_path = (folder / (stem + "_mask.png")).string();
+    const fs::path attempts = folder / (stem + "_attempts.csv");
+    if (format == "sim" && fs::exists(attempts)) ref.attempts_path = attempts.string();
     refs.push_back(ref);
   }
   return refs;
@@ -205,6 +207,52 @@ std::vector<GraspRectangle> ReadJacquardGrasps(const std::string& path, int* ski
   return rects;
 }
 
+std::vector<GraspRectangle> ReadAttemptFailures(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw std::runtime_error(path + ": cannot open the attempts file");
+  const auto split = [](const std::string& line) {
+    std::vector<std::string> fields;
+    std::istringstream in(line);
+    for (std::string f; std::getline(in, f, ',');) fields.push_back(f);
+    return fields;
+  };
+  std::string line;
+  std::getline(file, line);
+  const std::vector<std::string> header = split(line);
+  const auto column = [&](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) throw std::runtime_error(path + ":1: no column '" + name + "' in the header");
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  const std::size_t u = column("u"), v = column("v"), angle = column("angle_rad"), opening = column("opening_px"),
+                    jaw = column("jaw_px"), outcome = column("outcome");
+  const std::size_t needed = std::max({u, v, angle, opening, jaw, outcome}) + 1;
+  std::vector<GraspRectangle> rects;
+  for (int line_number = 2; std::getline(file, line); ++line_number) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    const std::vector<std::string> f = split(line);
+    const std::string where = path + ":" + std::to_string(line_number);
+    if (f.size() < needed) throw std::runtime_error(where + ": expected at least " + std::to_string(needed) + " fields");
+    if (f[outcome] != "failure") continue;
+    GraspRectangle r;
+    try {
+      r.u = std::stod(f[u]);
+      r.v = std::stod(f[v]);
+      r.angle_rad = std::stod(f[angle]);
+      r.opening_px = std::stod(f[opening]);
+      r.jaw_px = std::stod(f[jaw]);
+    } catch (const std::exception&) {
+      throw std::runtime_error(where + ": not a number in '" + line + "'");
+    }
+    if (!std::isfinite(r.u + r.v + r.angle_rad + r.opening_px + r.jaw_px) || r.opening_px <= 0 || r.jaw_px <= 0) {
+      throw std::runtime_error(where + ": a non-finite or non-positive field in '" + line + "'");
+    }
+    rects.push_back(r);
+  }
+  return rects;
+}
+
 void WriteJacquardGrasps(const std::string& path, const std::vector<GraspRectangle>& grasps) {
   std::ofstream file(path);
   if (!file) throw std::runtime_error(path + ": cannot write the grasp file");
@@ -269,6 +317,7 @@ GraspSample LoadSample(const GraspSampleRef& ref) {
   }
   s.positives = ref.format == "cornell" ? ReadCornellRectangles(ref.grasps_path, &s.skipped_rectangles)
                                         : ReadJacquardGrasps(ref.grasps_path, &s.skipped_rectangles);
+  if (!ref.attempts_path.empty()) s.failures = ReadAttemptFailures(ref.attempts_path);
   return s;
 }
 

@@ -18,6 +18,7 @@ struct GraspSampleRef {
   std::string id;      ///< unique within the dataset, e.g. pcd0100 or 3_<object>
   std::string object;  ///< what object-wise splits group by
   std::string rgb_path, depth_path, grasps_path, mask_path;
+  std::string attempts_path;  ///< sim: every executed candidate and its outcome; empty when absent
 };
 
 struct GraspSample {
@@ -26,6 +27,7 @@ struct GraspSample {
   cv::Mat depth;  ///< CV_32FC1 metres; holes are 0
   cv::Mat mask;   ///< CV_8UC1 object mask, empty when the format has none
   std::vector<GraspRectangle> positives;
+  std::vector<GraspRectangle> failures;  ///< failed or rejected candidates (sim datasets), else empty
   int skipped_rectangles = 0;  ///< rectangles with NaN or degenerate corners
 };
 
@@ -40,6 +42,12 @@ GraspSample LoadSample(const GraspSampleRef& ref);
 /// Cornell rectangles: 4 lines "x y" per rectangle (CRLF tolerated), the first two corners
 /// spanning the opening. Rectangles with a NaN or a degenerate side are skipped and counted.
 std::vector<GraspRectangle> ReadCornellRectangles(const std::string& path, int* skipped = nullptr);
+
+/// The failed candidates of a simulated scene's `_attempts.csv` (the header names the columns):
+/// those executed and failed, and those the finger check rejected (outcome `failure`, reason
+/// `none`: a trial would not execute them either, so a detector ranking them first wastes a rank).
+/// @throws std::runtime_error naming the file and line of a malformed row.
+std::vector<GraspRectangle> ReadAttemptFailures(const std::string& path);
 
 /// Jacquard grasps "x;y;theta;opening;jaw" (pixels, degrees with y down): converted to the
 /// project's convention (angle = -theta). Consecutive lines at the same position and angle (the

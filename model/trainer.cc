@@ -39,9 +39,12 @@ GraspSample PreCrop(const GraspSample& s, int side) {
   if (!s.rgb.empty()) out.rgb = s.rgb(r).clone();
   if (!s.depth.empty()) out.depth = s.depth(r).clone();
   out.positives = s.positives;
-  for (auto& p : out.positives) {
-    p.u -= box.u0;
-    p.v -= box.v0;
+  out.failures = s.failures;
+  for (auto* rects : {&out.positives, &out.failures}) {
+    for (auto& p : *rects) {
+      p.u -= box.u0;
+      p.v -= box.v0;
+    }
   }
   return out;
 }
@@ -59,6 +62,7 @@ nlohmann::json ConfigJson(const TrainConfig& c) {
           {"seed", c.seed},
           {"crop_size", c.example.crop_size},
           {"network_size", c.arch.input_size},
+          {"labels", QualityLabelName(c.example.labels)},
           {"augment", {{"rotation_rad", c.example.augment.max_rotation_rad},
                        {"zoom", {c.example.augment.min_zoom, c.example.augment.max_zoom}},
                        {"shift_fraction", c.example.augment.max_shift_fraction}}},

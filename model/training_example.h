@@ -21,9 +21,20 @@ struct AugmentConfig {
   double max_shift_fraction = 0.2;        ///< of the crop size, each axis
 };
 
+/// What the quality map learns. kPositives: 1 on every positive rectangle (GG-CNN's convention).
+/// kSuccessRate: per pixel, the fraction of the candidates covering it that succeeded (positives,
+/// and a simulated dataset's failures and finger-check rejections: ReadAttemptFailures), angle and
+/// width averaged over the positives;
+/// the same as kPositives where a sample has no failures, except for that averaging.
+enum class QualityLabel { kPositives, kSuccessRate };
+const char* QualityLabelName(QualityLabel label);
+/// "positives" or "success-rate". @throws std::invalid_argument naming the valid values.
+QualityLabel ParseQualityLabel(const std::string& text);
+
 struct ExampleConfig {
   int crop_size = 224;     ///< side of the image region the network sees [px] (resized to spec.input_size)
   double width_scale_px = 150.0;  ///< width target = opening [network px] / this
+  QualityLabel labels = QualityLabel::kPositives;
   AugmentConfig augment;
 };
 
@@ -31,6 +42,7 @@ struct TrainingExample {
   torch::Tensor input;   ///< [C, n, n]
   torch::Tensor target;  ///< [4, n, n]: quality, cos 2theta, sin 2theta, width
   std::vector<GraspRectangle> positives;  ///< in network pixels
+  std::vector<GraspRectangle> failures;   ///< in network pixels
 };
 
 /// The mean of the positive rectangles' centres (the published crop centre); image centre when
@@ -44,7 +56,9 @@ TrainingExample MakeExample(const GraspSample& sample, const ArchSpec& spec, con
 /// The view transform used by MakeExample without augmentation: image -> network pixels.
 cv::Mat ViewTransform(Point2 centre, double crop_size, int network_size, double rotation_rad);
 
-/// Draws the target maps [4, n, n] of rectangles given in network pixels.
-torch::Tensor DrawTargets(const std::vector<GraspRectangle>& rects, int n, double width_scale_px);
+/// Draws the target maps [4, n, n] of rectangles given in network pixels (kPositives: the last
+/// rectangle drawn sets a pixel's angle and width; kSuccessRate: see QualityLabel).
+torch::Tensor DrawTargets(const std::vector<GraspRectangle>& positives, const std::vector<GraspRectangle>& failures,
+                          int n, double width_scale_px, QualityLabel labels);
 
 }  // namespace nasgrasp

@@ -1,6 +1,7 @@
 // Loaders on the real samples in ../shared/data (skipped when the samples are absent): rectangles
 // per file, the NaN rectangle skipped, Jacquard's angle convention (a ground-truth grasp drawn on
-// the image lies across the object), splits, and training views.
+// the image lies across the object), the attempts of a simulated scene, splits, and training views
+// with both kinds of quality label.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -201,6 +202,58 @@ TEST(TrainingExampleTest, TargetsSitOnTheRotatedGrasps) {
   EXPECT_NEAR(target[3][111][111], 60.0 / 150.0, 1e-5);
   EXPECT_FLOAT_EQ(target[0][5][5], 0.0f);
   EXPECT_EQ(ex.input.size(0), 4);
+}
+
+TEST(TrainingExampleTest, SuccessRateIsTheFractionOfTheCandidatesOverAPixelThatSucceeded) {
+  // Two positives and one failure on the same spot, at closing angles 0 and 90 degrees and
+  // openings 30 and 90 px: the spot holds 2/3, the angle and width are the positives' means.
+  const std::vector<GraspRectangle> positives{{50, 50, 0.0, 30, 10}, {50, 50, M_PI / 2, 90, 10}};
+  const std::vector<GraspRectangle> failures{{50, 50, 0.0, 30, 10}, {80, 80, 0.0, 30, 10}};
+  const torch::Tensor rate_maps = DrawTargets(positives, failures, 100, 150.0, QualityLabel::kSuccessRate);
+  const auto rate = rate_maps.accessor<float, 3>();
+  EXPECT_NEAR(rate[0][50][50], 2.0 / 3.0, 1e-6);
+  EXPECT_NEAR(rate[1][50][50], 0.0, 1e-6);               // mean of cos 0 and cos 180 degrees
+  EXPECT_NEAR(rate[3][50][50], 60.0 / 150.0, 1e-6);      // mean of 30 and 90 px
+  EXPECT_FLOAT_EQ(rate[0][80][80], 0.0f);                // a failure alone
+  EXPECT_FLOAT_EQ(rate[0][5][5], 0.0f);                  // never tried
+  // The second positive alone (its rectangle is 90 px long, the first only 30: the middle third
+  // of each along its closing line, here v for 90 degrees).
+  EXPECT_FLOAT_EQ(rate[0][50 - 12][50], 1.0f);
+  // The GG-CNN labels ignore the failures: the last positive drawn sets the angle and width.
+  const torch::Tensor positive_maps = DrawTargets(positives, failures, 100, 150.0, QualityLabel::kPositives);
+  const auto positive = positive_maps.accessor<float, 3>();
+  EXPECT_FLOAT_EQ(positive[0][50][50], 1.0f);
+  EXPECT_NEAR(positive[1][50][50], -1.0, 1e-6);
+  EXPECT_FLOAT_EQ(positive[0][80][80], 0.0f);
+  EXPECT_EQ(ParseQualityLabel(QualityLabelName(QualityLabel::kSuccessRate)), QualityLabel::kSuccessRate);
+  EXPECT_THAT(ErrorOf([] { ParseQualityLabel("rate"); }), HasSubstr("valid: positives, success-rate"));
+}
+
+TEST(SimLoaderTest, AttemptFailuresAreTheFailedAndRejectedCandidates) {
+  const fs::path path = fs::temp_directory_path() / "nasgrasp_attempts.csv";
+  {
+    std::ofstream f(path);
+    f << "u,v,angle_rad,opening_px,jaw_px,target,retest,outcome,reason,lift_m,detail\n"
+      << "10.00,20.00,0.50000,60.00,25.00,0,0,success,none,0.0600,lifted 0.060 m\n"
+      << "11.00,21.00,0.25000,61.00,25.00,0,0,failure,slipped,0.0100,the object rose only 0.010 m\n"
+      << "12.00,22.00,-0.2500,62.00,25.00,0,0,failure,none,0.0000,a finger would come down on a surface 9 mm high\n";
+  }
+  const auto failures = ReadAttemptFailures(path.string());
+  ASSERT_EQ(failures.size(), 2u);
+  EXPECT_DOUBLE_EQ(failures[0].u, 11.0);
+  EXPECT_DOUBLE_EQ(failures[0].angle_rad, 0.25);  // already in the project's convention
+  EXPECT_DOUBLE_EQ(failures[1].opening_px, 62.0);
+  {
+    std::ofstream f(path, std::ios::app);
+    f << "13.00,x,0.0,60.00,25.00,0,0,failure,missed,0.0,\n";
+  }
+  EXPECT_THAT(ErrorOf([&] { ReadAttemptFailures(path.string()); }), HasSubstr("nasgrasp_attempts.csv:5: not a number"));
+  {
+    std::ofstream f(path);
+    f << "u,v,angle_rad,opening_px,outcome\n";
+  }
+  EXPECT_THAT(ErrorOf([&] { ReadAttemptFailures(path.string()); }), HasSubstr(":1: no column 'jaw_px'"));
+  fs::remove(path);
 }
 
 }  // namespace
