@@ -1,4 +1,4 @@
-// `nasgrasp run EXPERIMENT.yaml`, `nasgrasp merge DIR...`, `nasgrasp check DIR --baseline FILE`:
+// `nasgrasp run EXPERIMENT.yaml`, `nasgrasp merge DIR...`, `nasgrasp check DIR --baseline FILE|--compare A,B`:
 // batch grasp experiments (runner/experiment_run.h, runner/report.h).
 
 #include <filesystem>
@@ -18,6 +18,33 @@ struct RunFlags {
   int jobs = 1;
   bool resume = false;
 };
+
+// @throws std::runtime_error naming the file when it cannot be read or is not JSON.
+nlohmann::json ReadJson(const std::string& path, const std::string& what) {
+  std::ifstream file(path);
+  if (!file) throw std::runtime_error(path + ": cannot open " + what);
+  try {
+    nlohmann::json j;
+    file >> j;
+    return j;
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": not valid JSON: " + e.what());
+  }
+}
+
+// `check DIR --compare A,B`: exit 1 unless A is significantly above B.
+void CompareInRun(const std::string& dir, const std::string& pair, double alpha) {
+  const auto comma = pair.find(',');
+  if (comma == std::string::npos || pair.find(',', comma + 1) != std::string::npos) {
+    throw std::invalid_argument("--compare '" + pair + "': expected two detector names, A,B");
+  }
+  const std::string a = pair.substr(0, comma), b = pair.substr(comma + 1);
+  const GapResult r = CompareDetectors(ReadJson(dir + "/summary.json", "(not a run folder?)"), a, b, alpha);
+  for (const auto& line : r.lines) std::cout << line << "\n";
+  std::cout << a << (r.significant ? " is significantly above " : " is not significantly above ") << b
+            << " (one-sided Fisher exact test, alpha " << alpha << ")\n";
+  if (!r.significant) ExitCode() = 1;
+}
 
 void PrintSummary(const std::string& dir) {
   nlohmann::json s;
@@ -97,22 +124,23 @@ void RegisterRunCommand(CLI::App* app) {
   auto dir = std::make_shared<std::string>();
   auto baseline = std::make_shared<std::string>();
   auto alpha = std::make_shared<double>(0.05);
-  auto* check = app->add_subcommand("check", "Exit 1 when success rates dropped significantly below a baseline");
+  auto gap = std::make_shared<std::string>();
+  auto* check = app->add_subcommand(
+      "check", "Exit 1 when success rates dropped significantly below a baseline, or (--compare A,B) when "
+               "detector A is not significantly above B");
   check->add_option("dir", *dir, "Run folder")->required();
-  check->add_option("--baseline", *baseline, "A summary.json to compare with (results/*.json)")->required();
+  auto* base_opt = check->add_option("--baseline", *baseline, "A summary.json to compare with (results/*.json)");
+  check->add_option("--compare", *gap, "A,B: is detector A significantly above B in this run (one-sided)")
+      ->excludes(base_opt);
   check->add_option("--alpha", *alpha, "Significance level (per object: Bonferroni)")->capture_default_str();
-  check->callback([dir, baseline, alpha] {
-    nlohmann::json now, base;
-    std::ifstream now_file(*dir + "/summary.json"), base_file(*baseline);
-    if (!now_file) throw std::runtime_error(*dir + "/summary.json: cannot open (not a run folder?)");
-    if (!base_file) throw std::runtime_error(*baseline + ": cannot open the baseline");
-    try {
-      now_file >> now;
-      base_file >> base;
-    } catch (const std::exception& e) {
-      throw std::runtime_error(*baseline + " or " + *dir + "/summary.json: not valid JSON: " + e.what());
+  check->callback([dir, baseline, gap, alpha] {
+    if (!gap->empty()) {
+      CompareInRun(*dir, *gap, *alpha);
+      return;
     }
-    const CheckResult r = CheckAgainstBaseline(now, base, *alpha);
+    if (baseline->empty()) throw std::invalid_argument("check: give --baseline FILE or --compare A,B");
+    const CheckResult r =
+        CheckAgainstBaseline(ReadJson(*dir + "/summary.json", "(not a run folder?)"), ReadJson(*baseline, "baseline"), *alpha);
     for (const auto& line : r.lines) std::cout << line << "\n";
     std::cout << (r.regressed ? "REGRESSION: success rate dropped significantly\n" : "no significant drop\n");
     if (r.regressed) ExitCode() = 1;

@@ -1,12 +1,16 @@
 # The same 100 target trials for every detector (paper tables 6 and 7): each detector faces the
-# same object poses and the same sensor noise. comparison.md holds the side-by-side table.
+# same object poses and the same sensor noise: the three networks trained here, the released
+# real-data GG-CNN (#11), the antipodal baseline and the hand-picked grasps (`hint`, the upper bound
+# the physics and grasp execution allow). comparison.md holds the side-by-side table.
 name: compare
 seed: 1
 detectors:
   - {name: model_ii,  model: ../results/models/model_ii.pt}
   - {name: ggcnn,     model: ../results/models/ggcnn.pt}
   - {name: grconvnet, model: ../results/models/grconvnet.pt}
+  - {name: ggcnn_released, torchscript: ../results/models/ggcnn_cornell_released/ggcnn_cornell.pt, preset: ggcnn}
   - {name: antipodal, baseline: antipodal}
+  - {name: hint,      baseline: hint}
 camera: {position: [0.5, 0.0, 0.70], target: [0.5, 0.0, 0.0], noise: {enabled: true}}
 trial: {force_limit_n: 40, lift_height_m: 0.20, hold_time_s: 1.0}
 objects:

@@ -7,7 +7,9 @@ detectors:
   - {name: model_ii,  model: ../results/models/model_ii.pt}
   - {name: ggcnn,     model: ../results/models/ggcnn.pt}
   - {name: grconvnet, model: ../results/models/grconvnet.pt}
+  - {name: ggcnn_released, torchscript: ../results/models/ggcnn_cornell_released/ggcnn_cornell.pt, preset: ggcnn}
   - {name: antipodal, baseline: antipodal}
+  - {name: hint,      baseline: hint}
 camera: {position: [0.5, 0.0, 0.70], target: [0.5, 0.0, 0.0], noise: {enabled: true}}
 trial: {finger_check: false, force_limit_n: 40, lift_height_m: 0.20, hold_time_s: 1.0}
 objects:

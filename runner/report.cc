@@ -261,4 +261,31 @@ CheckResult CheckAgainstBaseline(const nlohmann::json& summary, const nlohmann::
   return out;
 }
 
+GapResult CompareDetectors(const nlohmann::json& summary, const std::string& better, const std::string& worse,
+                           double alpha) {
+  const nlohmann::json& detectors = summary.at("per_detector");
+  for (const std::string& d : {better, worse}) {
+    if (!detectors.contains(d)) {
+      std::string names;
+      for (const auto& [name, unused] : detectors.items()) names += (names.empty() ? "" : ", ") + name;
+      throw std::runtime_error("detector '" + d + "' is not in this run (it has: " + names + ")");
+    }
+  }
+  GapResult out;
+  auto line = [&](const std::string& what, const nlohmann::json& a, const nlohmann::json& b) {
+    const int ka = a["successes"], na = a["trials"], kb = b["successes"], nb = b["trials"];
+    const double p = FisherLowerTail(kb, nb, ka, na);
+    char text[256];
+    std::snprintf(text, sizeof(text), "%-28s %3d/%-3d vs %3d/%-3d  p = %.4f", what.c_str(), ka, na, kb, nb, p);
+    out.lines.push_back(text);
+    return p;
+  };
+  const nlohmann::json &a = detectors[better], &b = detectors[worse];
+  out.significant = line(better + " > " + worse, a, b) < alpha;
+  for (const auto& [o, ao] : a["per_object"].items()) {
+    if (b["per_object"].contains(o)) line("  " + o, ao, b["per_object"][o]);
+  }
+  return out;
+}
+
 }  // namespace nasgrasp

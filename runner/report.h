@@ -29,4 +29,14 @@ struct CheckResult {
 /// flagging drops with p < alpha (per object: alpha / number of objects, Bonferroni).
 CheckResult CheckAgainstBaseline(const nlohmann::json& summary, const nlohmann::json& baseline, double alpha = 0.05);
 
+struct GapResult {
+  bool significant = false;        ///< `better` above `worse` overall with p < alpha
+  std::vector<std::string> lines;  ///< overall, then per object (p for information only)
+};
+/// Whether detector `better` succeeded significantly more often than `worse` in one run's summary
+/// (the same trials for both): one-sided Fisher exact test, p = P(`worse` doing this badly or worse
+/// if both shared one success rate). @throws std::runtime_error naming a detector not in the run.
+GapResult CompareDetectors(const nlohmann::json& summary, const std::string& better, const std::string& worse,
+                           double alpha = 0.05);
+
 }  // namespace nasgrasp

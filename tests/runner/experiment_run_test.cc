@@ -2,6 +2,7 @@
 // number of workers or shards, a killed run resumed ends with every trial exactly once, and the
 // regression check flags a much better baseline but not the run itself.
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -10,17 +11,21 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <thread>
 
 #include "common/file_lock.h"
 #include "runner/experiment_run.h"
 #include "runner/report.h"
+#include "tests/support/test_support.h"
 
 namespace nasgrasp {
 namespace {
 
 namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using nasgrasp::testing::ErrorOf;
 
 Experiment Small() {
   const fs::path path = fs::temp_directory_path() / "nasgrasp_small_experiment.yaml";
@@ -137,6 +142,32 @@ TEST(ReportTest, CheckFlagsAMuchBetterBaselineOnly) {
   EXPECT_NEAR(w.low, 0.352, 2e-3);  // Wilson interval of 20/40 at 95 %
   EXPECT_NEAR(w.high, 0.648, 2e-3);
   EXPECT_NEAR(FisherLowerTail(0, 5, 5, 5), 1.0 / 252.0, 1e-9);  // C(10,5) = 252
+}
+
+TEST(ReportTest, CompareDetectorsTellsASignificantGapFromANoisyOne) {
+  // The same 40 trials for three detectors: 38, 30 and 20 successes.
+  std::vector<TrialRecord> records;
+  const std::map<std::string, int> successes{{"strong", 38}, {"middling", 30}, {"weak", 20}};
+  for (const auto& [name, k] : successes) {
+    for (int i = 0; i < 40; ++i) {
+      TrialRecord r;
+      r.index = static_cast<int>(records.size());
+      r.detector = name;
+      r.object = i < 20 ? "a" : "b";
+      r.success = i < k;
+      r.reason = r.success ? FailureReason::kNone : FailureReason::kMissed;
+      records.push_back(r);
+    }
+  }
+  const nlohmann::json summary = Summarize(records, "compare");
+  const GapResult big = CompareDetectors(summary, "strong", "weak");
+  EXPECT_TRUE(big.significant);
+  EXPECT_THAT(big.lines[0], HasSubstr("38/40  vs  20/40"));
+  ASSERT_EQ(big.lines.size(), 3u);  // overall, then objects a and b
+  EXPECT_FALSE(CompareDetectors(summary, "weak", "strong").significant);  // one-sided
+  EXPECT_FALSE(CompareDetectors(summary, "middling", "middling").significant);
+  EXPECT_THAT(ErrorOf([&] { CompareDetectors(summary, "strong", "absent"); }),
+              HasSubstr("'absent' is not in this run (it has: middling, strong, weak)"));
 }
 
 }  // namespace
