@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The exact commands that made the shipped weights in results/models/ (issue #14, session 10; run
-# from the repository root after `make build`). Steps 2 and 3 ran side by side on one thread each,
-# then step 4 beside the evaluations; times are from that run on the 2-core machine (README
-# "Results").
+# from the repository root after `make build`). The three trainings ran two at a time, one
+# thread each; the times are from that run on the 2-core machine (docs/retraining.md has the
+# logs' key figures).
 set -euo pipefail
 BIN=${BIN:-build/nasgrasp}
 DATA=${DATA:-/var/tmp/nasgrasp/sim_v2}
@@ -17,9 +17,9 @@ $BIN dataset generate --out "$DATA" --scenes 968 --seed 1 --jobs 2
 # height above the fitted table (works on the simulated and the real samples).
 COMMON=(--depth-scaling support --data "sim:$DATA" --epochs 24 --batch 16 --lr 1e-3 --seed 0
         --split object:5:0 --threads 1)
-# 2. Model II (the paper's genome), RGB-D, 224 px (~37 min).
+# 2. Model II (the paper's genome), RGB-D, 224 px (~41 min).
 $BIN train --arch B,H,SE,L,A,H,SE,K "${COMMON[@]}" --out "$RUNS/model_ii"
-# 3. GG-CNN, depth only, 224 px (~50 min; its steps are limited by loading, not by the network).
+# 3. GG-CNN, depth only, 224 px (~54 min; its steps are limited by loading, not by the network).
 $BIN train --arch ggcnn --input depth "${COMMON[@]}" --out "$RUNS/ggcnn"
 # 4. GR-ConvNet, RGB-D, the 224 px region resized to 112 px (its steps at 224 px are ~6x slower
 #    than model II's here).

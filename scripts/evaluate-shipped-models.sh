@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# The evaluations behind the README's issue #14 tables, on the weights in results/models/ (run
+# from the repository root after `make build`; ~15 min on the 2-core machine). Writes the
+# baselines results/*.json that `nasgrasp check --baseline` compares with.
+set -euo pipefail
+BIN=${BIN:-build/nasgrasp}
+DATA=${DATA:-/var/tmp/nasgrasp/sim_v2}      # scripts/train-shipped-models.sh, step 1
+SHARED=${SHARED:-../shared/data}             # the real samples (optional)
+OUT=${OUT:-runs/evaluate}
+mkdir -p "$OUT"
+# 1. Rectangle metric: the held-out object-wise fold of the training data (objects never seen in
+#    training), the real Cornell and Jacquard samples; both crops.
+for m in model_ii ggcnn grconvnet; do
+  for crop in center gt; do
+    $BIN eval --model results/models/$m.pt --data "sim:$DATA" --split object:5:0 --crop $crop --json > "$OUT/eval_${m}_sim_$crop.json"
+    if [ -d "$SHARED/cornell" ]; then
+      $BIN eval --model results/models/$m.pt --data "cornell:$SHARED/cornell" --crop $crop --json > "$OUT/eval_${m}_cornell_$crop.json"
+      $BIN eval --model results/models/$m.pt --data "jacquard:$SHARED/jacquard" --crop-size 448 --crop $crop --json \
+        > "$OUT/eval_${m}_jacquard_$crop.json"
+    fi
+  done
+done
+# 2. Robot trials (the outcomes do not depend on --jobs), then the baselines.
+for e in targets distractors deformables unseen compare compare_no_finger_check; do
+  $BIN run experiments/$e.yaml --out "$OUT/$e" --jobs "${JOBS:-2}"
+done
+for e in targets distractors deformables unseen; do cp "$OUT/$e/summary.json" results/${e}_model_ii.json; done
+for e in compare compare_no_finger_check; do
+  cp "$OUT/$e/summary.json" results/$e.json
+  cp "$OUT/$e/comparison.md" results/$e.md
+done
+cp "$OUT/deformables/confusion.png" docs/figures/confusion_deformables.png
+# 3. The gaps the issue asks about (exit 1 = not significant; reported, not fatal here).
+for pair in model_ii,antipodal model_ii,ggcnn model_ii,grconvnet model_ii,ggcnn_released; do
+  for e in compare compare_no_finger_check; do
+    echo "== $e: $pair"
+    $BIN check "$OUT/$e" --compare $pair || true
+  done
+done
