@@ -18,7 +18,7 @@ struct GraspSampleRef {
   std::string id;      ///< unique within the dataset, e.g. pcd0100 or 3_<object>
   std::string object;  ///< what object-wise splits group by
   std::string rgb_path, depth_path, grasps_path, mask_path;
-  std::string attempts_path;  ///< sim: every executed candidate and its outcome; empty when absent
+  std::string attempts_path;  ///< sim: every candidate and its outcome; empty when absent
 };
 
 struct GraspSample {

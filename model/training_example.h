@@ -24,8 +24,8 @@ struct AugmentConfig {
 /// What the quality map learns. kPositives: 1 on every positive rectangle (GG-CNN's convention).
 /// kSuccessRate: per pixel, the fraction of the candidates covering it that succeeded (positives,
 /// and a simulated dataset's failures and finger-check rejections: ReadAttemptFailures), angle and
-/// width averaged over the positives;
-/// the same as kPositives where a sample has no failures, except for that averaging.
+/// width averaged over the positives; the same as kPositives where a sample has no failures,
+/// except for that averaging.
 enum class QualityLabel { kPositives, kSuccessRate };
 const char* QualityLabelName(QualityLabel label);
 /// "positives" or "success-rate". @throws std::invalid_argument naming the valid values.
