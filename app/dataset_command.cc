@@ -31,6 +31,8 @@ struct GenerateFlags {
   int candidates = CandidateConfig{}.planned;
   int objects = SceneDrawConfig{}.procedural_objects;
   bool include_experiment_objects = false;
+  std::string footprint_filter = PixelGraspConfig{}.footprint_filter;
+  double table_band_m = PixelGraspConfig{}.table_band_m;
 };
 
 void Generate(const GenerateFlags& f) {
@@ -41,6 +43,8 @@ void Generate(const GenerateFlags& f) {
   config.candidates.planned = f.candidates;
   config.draw.procedural_objects = f.objects;
   config.draw.include_experiment_objects = f.include_experiment_objects;
+  config.pixel_grasp.footprint_filter = f.footprint_filter;
+  config.pixel_grasp.table_band_m = f.table_band_m;
   const int done = GenerateDataset(config, f.jobs);
   const auto refs = IndexDataset("sim:" + f.out);
   int with_grasps = 0, positives = 0;
@@ -143,6 +147,14 @@ void RegisterDatasetCommand(CLI::App* app) {
   gen->add_option("--objects", flags->objects, "Procedural objects scenes draw from")->capture_default_str();
   gen->add_flag("--include-experiment-objects", flags->include_experiment_objects,
                 "Also train on the catalogue objects the experiments use (held out by default)");
+  gen->add_option("--footprint-filter", flags->footprint_filter,
+                  "How the candidates' finger footprints are read: median (3 x 3) or none (sessions 6-10)")
+      ->check(CLI::IsMember({"median", "none"}))
+      ->capture_default_str();
+  gen->add_option("--table-band-m", flags->table_band_m,
+                  "Footprints at most this high are the table (0: off, sessions 6-10) [m]")
+      ->check(CLI::Range(0.0, 0.02))
+      ->capture_default_str();
   gen->callback([flags] { Generate(*flags); });
 
   auto agree = std::make_shared<AgreementFlags>();

@@ -151,9 +151,10 @@ nlohmann::json GraspJson(const PixelGrasp& g, const CameraConfig* camera, const 
                    {"jaw_px", g.jaw_px}, {"quality", g.quality}};
   if (camera == nullptr) return j;
   const GripperPlanning planning{gripper, {}};
-  const PixelGraspPlan plan = PlanPixelGrasp(*camera, frame, g, PixelGraspConfig{}, planning);
+  const PixelGraspConfig config;
+  const PixelGraspPlan plan = PlanPixelGrasp(*camera, frame, g, config, planning);
   if (!figure_path.empty() && plan.planned) {
-    const cv::Mat figure = DrawGraspDepthFigure(*camera, frame, plan, planning);
+    const cv::Mat figure = DrawGraspDepthFigure(*camera, frame, plan, config, planning);
     WriteAtomically(figure_path, [&](const std::string& tmp) { return cv::imwrite(tmp, figure); });
   }
   if (!plan.planned) {

@@ -161,11 +161,15 @@ struct TrialFields {
     a->Visit("shake_amplitude_m", &s.shake_amplitude_m, AtLeast{0.0});
     a->Visit("shake_frequency_hz", &s.shake_frequency_hz, Positive{});
     a->Visit("approach_height_m", &s.approach_height_m, Positive{});
+    a->Visit("preshape_to_width", &s.preshape_to_width);
+    a->Visit("preshape_margin_m", &s.preshape_margin_m, InRange{0.0, 0.085});
     a->Visit("settle_time_s", &trial->settle_time_s, AtLeast{0.0});
     a->Visit("grasp_depth", &pixel_grasp->grasp_depth, OneOfText{{"footprints", "centre"}});
     a->Visit("descend_m", &pixel_grasp->descend_m, InRange{0.0, 0.1});
     a->Visit("finger_clearance_m", &pixel_grasp->finger_clearance_m, InRange{0.0, 0.05});
     a->Visit("footprint_margin_m", &pixel_grasp->footprint_margin_m, InRange{0.0, 0.02});
+    a->Visit("footprint_filter", &pixel_grasp->footprint_filter, OneOfText{{"median", "none"}});
+    a->Visit("table_band_m", &pixel_grasp->table_band_m, InRange{0.0, 0.02});
     a->Visit("finger_check", &pixel_grasp->finger_check);
     a->Visit("finger_check_top_k", &pixel_grasp->finger_check_top_k, InRange{1.0, 50.0});
     a->Visit("grasp_centre", &pixel_grasp->grasp_centre, OneOfText{{"pixel", "view_middle"}});

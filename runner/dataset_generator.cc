@@ -235,9 +235,46 @@ SceneSummary GenerateScene(const DatasetGeneratorConfig& config, int index, Rend
   return summary;
 }
 
+DatasetSettings SettingsOf(const DatasetGeneratorConfig& config) {
+  DatasetSettings s;
+  s.seed = config.seed;
+  s.candidates = config.candidates.planned;
+  s.procedural_objects = config.draw.procedural_objects;
+  s.include_experiment_objects = config.draw.include_experiment_objects;
+  s.footprint_filter = config.pixel_grasp.footprint_filter;
+  s.table_band_m = config.pixel_grasp.table_band_m;
+  return s;
+}
+
+void RecordOrCheckSettings(const DatasetGeneratorConfig& config) {
+  const fs::path path = fs::path(config.out_dir) / "_dataset.yaml";
+  const DatasetSettings wanted = SettingsOf(config);
+  if (!fs::exists(path)) {
+    const fs::path done = fs::path(config.out_dir) / "_done";
+    if (fs::exists(done) && !fs::is_empty(done)) {
+      throw std::runtime_error(config.out_dir + " has scenes but no _dataset.yaml, so the settings they were made with "
+                               "are unknown (a folder made before session 11): add the file as docs/dataset.md says");
+    }
+    fs::create_directories(config.out_dir);
+    WriteText(path, EmitYaml(WriteFields(wanted)));
+    return;
+  }
+  DatasetSettings recorded;
+  std::vector<std::string> problems;
+  ReadFields(LoadYamlFile(path.string(), "dataset settings"), &recorded, &problems);
+  if (problems.empty()) problems = DiffFields(recorded, wanted);
+  if (!problems.empty()) {
+    std::string text = path.string() + ": the folder was made with other settings (recorded -> asked for):";
+    for (const auto& p : problems) text += "\n  " + p;
+    throw std::runtime_error(text + "\nrerun with the recorded settings, or use another --out");
+  }
+}
+
 int GenerateDataset(const DatasetGeneratorConfig& config, int jobs) {
   if (config.scenes < 1) throw std::invalid_argument("--scenes must be >= 1");
   if (jobs < 1) throw std::invalid_argument("--jobs must be >= 1");
+  MedianFootprints(config.pixel_grasp);  // a bad filter name fails here, not in every worker
+  RecordOrCheckSettings(config);
   fs::create_directories(fs::path(config.out_dir) / "_done");
   auto done_count = [&] {
     int n = 0;

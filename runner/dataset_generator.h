@@ -16,6 +16,7 @@
 #include <string>
 #include <tuple>
 
+#include "common/config_fields.h"
 #include "runner/dataset_candidates.h"
 #include "runner/dataset_scene.h"
 #include "sim/depth_sensor.h"
@@ -89,9 +90,37 @@ std::vector<std::pair<int, std::string>> FailedScenes(const DatasetGeneratorConf
 /// Whether scene `index` is complete on disk (generated, or recorded as failed).
 bool SceneDone(const DatasetGeneratorConfig& config, int index);
 
+/// The settings a dataset folder's labels depend on besides the scene index, recorded in
+/// <out>/_dataset.yaml when the folder is started and checked on every resume, so that a folder
+/// never mixes scenes labelled under different settings.
+struct DatasetSettings {
+  std::uint64_t seed = 0;
+  int candidates = 0;
+  int procedural_objects = 0;
+  bool include_experiment_objects = false;
+  std::string footprint_filter;  ///< PixelGraspConfig's, how the candidates are planned
+  double table_band_m = 0.0;
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("seed", &seed);
+    a->Visit("candidates", &candidates, AtLeast{1.0});
+    a->Visit("procedural_objects", &procedural_objects, AtLeast{1.0});
+    a->Visit("include_experiment_objects", &include_experiment_objects);
+    a->Visit("footprint_filter", &footprint_filter, OneOfText{{"median", "none"}});
+    a->Visit("table_band_m", &table_band_m, InRange{0.0, 0.02});
+  }
+};
+DatasetSettings SettingsOf(const DatasetGeneratorConfig& config);
+
+/// Writes <out>/_dataset.yaml for a new folder, or checks a resumed folder's against `config`.
+/// @throws std::runtime_error naming the file and each differing field, or when the folder has
+/// scenes but no _dataset.yaml (made before session 11: docs/dataset.md says how to add one).
+void RecordOrCheckSettings(const DatasetGeneratorConfig& config);
+
 /// All scenes with `jobs` worker processes (scene i goes to worker i % jobs), resuming whatever is
-/// done, with a progress line on stderr. Returns the number of scenes on disk at the end.
-/// @throws std::runtime_error when a worker fails.
+/// done (RecordOrCheckSettings first), with a progress line on stderr. Returns the number of
+/// scenes on disk at the end. @throws std::runtime_error when a worker fails.
 int GenerateDataset(const DatasetGeneratorConfig& config, int jobs);
 
 }  // namespace nasgrasp

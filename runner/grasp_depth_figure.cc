@@ -28,13 +28,13 @@ void Label(cv::Mat* img, const std::string& text, cv::Point at, cv::Scalar colou
 }  // namespace
 
 cv::Mat DrawGraspDepthFigure(const CameraConfig& camera, const RgbdFrame& frame, const PixelGraspPlan& plan,
-                             const GripperPlanning& planning) {
+                             const PixelGraspConfig& config, const GripperPlanning& planning) {
   const GripperConfig& g = planning.gripper;
   const GraspCommand& c = plan.candidate;
   const Eigen::Vector2d centre = c.p_WT.head<2>(), along(std::cos(c.yaw), std::sin(c.yaw));
   std::vector<std::pair<double, double>> profile;  // (s, z), the highest surface in 1 mm columns
   for (double s = -kHalfSpan_m; s <= kHalfSpan_m + 1e-9; s += 0.001) {
-    const double z = HighestSurface(camera, frame, centre + s * along, along, 0.0005, 0.0015);
+    const double z = HighestSurface(camera, frame, centre + s * along, along, 0.0005, 0.0015, MedianFootprints(config));
     if (std::isfinite(z)) profile.emplace_back(s, z);
   }
   const double tcp = c.p_WT.z();

@@ -10,9 +10,9 @@
 
 namespace nasgrasp {
 
-/// BGR image, 800 x 450 px. `plan` must come from PlanPixelGrasp on the same frame (its
-/// candidate command is drawn whether or not the finger check accepted it).
+/// BGR image, 800 x 450 px. `plan` must come from PlanPixelGrasp with `config` on the same frame
+/// (its candidate command is drawn whether or not the finger check accepted it).
 cv::Mat DrawGraspDepthFigure(const CameraConfig& camera, const RgbdFrame& frame, const PixelGraspPlan& plan,
-                             const GripperPlanning& planning);
+                             const PixelGraspConfig& config, const GripperPlanning& planning);
 
 }  // namespace nasgrasp

@@ -26,10 +26,18 @@ double CentreSurfaceDepth(const RgbdFrame& frame, const PixelGrasp& grasp, int w
   return surface;
 }
 
+// The lowest the fingertips may go over a footprint whose highest surface is `finger_z`:
+// `finger_clearance_m` above it, or down to the table limit (min_tcp_z_m) when that surface is
+// the bare table, within `table_band_m` of z = 0 (the sensor's noise on it).
+double FingertipFloor(double finger_z, const PixelGraspConfig& config, const GripperConfig& g) {
+  const bool table = config.table_band_m > 0 && finger_z <= config.table_band_m;
+  return table ? config.min_tcp_z_m - g.tip_below_tcp_m : finger_z + config.finger_clearance_m;
+}
+
 // Why the fingers or the palm cannot go where the command puts them ("" when they can): the
-// fingertips must stay `finger_clearance_m` above what is under each finger, the palm as far
-// above what is under it, and the fingertips must reach below the top of what lies between the
-// fingers (by 1 cm, or half of its height when it is lower than 2 cm).
+// fingertips must stay above FingertipFloor of what is under each finger, the palm
+// `finger_clearance_m` above what is under it, and the fingertips must reach below the top of
+// what lies between the fingers (by 1 cm, or half of its height when it is lower than 2 cm).
 std::string FingerProblem(const PixelGraspPlan& plan, double tcp_z, const PixelGraspConfig& config,
                           const GripperConfig& g) {
   const double tips = tcp_z - g.tip_below_tcp_m;
@@ -37,7 +45,7 @@ std::string FingerProblem(const PixelGraspPlan& plan, double tcp_z, const PixelG
   const double reach = std::isfinite(top) ? top - std::min(kMinOverlap_m, 0.5 * std::max(0.0, top)) : INFINITY;
   const double deepest = std::min(tips, reach) + 1e-9;  // where the fingertips must be able to go
   const double finger = std::max(plan.finger_z_m[0], plan.finger_z_m[1]);
-  if (finger + config.finger_clearance_m > deepest) {
+  if (FingertipFloor(finger, config, g) > deepest) {
     return "a finger would come down on a surface " + Millimetres(finger, 0) + " high (the object between the fingers is " +
            Millimetres(top, 0) + " high)";
   }
@@ -86,8 +94,15 @@ Eigen::Vector3d ViewMiddle(const CameraConfig& camera, const RgbdFrame& frame, c
 
 }  // namespace
 
+bool MedianFootprints(const PixelGraspConfig& config) {
+  if (config.footprint_filter != "median" && config.footprint_filter != "none") {
+    throw std::invalid_argument("footprint_filter must be median or none, got '" + config.footprint_filter + "'");
+  }
+  return config.footprint_filter == "median";
+}
+
 double HighestSurface(const CameraConfig& camera, const RgbdFrame& frame, const Eigen::Vector2d& c,
-                      const Eigen::Vector2d& along, double half_along, double half_across) {
+                      const Eigen::Vector2d& along, double half_along, double half_across, bool median) {
   constexpr double kColumnTop_m = 0.35;  // pixels whose rays cross the column below this are read
   const Eigen::Vector2d across(-along.y(), along.x());
   const Eigen::Isometry3d X_CW = camera.X_WC.inverse();
@@ -104,18 +119,44 @@ double HighestSurface(const CameraConfig& camera, const RgbdFrame& frame, const 
       }
     }
   }
-  double highest = -INFINITY;
-  const int u0 = std::max(0, static_cast<int>(std::floor(lo.x()))), u1 = std::min(frame.width - 1, static_cast<int>(std::ceil(hi.x())));
-  const int v0 = std::max(0, static_cast<int>(std::floor(lo.y()))), v1 = std::min(frame.height - 1, static_cast<int>(std::ceil(hi.y())));
+  // The pixels' points in W over the rectangle's image box and a 1 px border (NaN: no return).
+  const int u0 = std::max(0, static_cast<int>(std::floor(lo.x())) - 1), u1 = std::min(frame.width - 1, static_cast<int>(std::ceil(hi.x())) + 1);
+  const int v0 = std::max(0, static_cast<int>(std::floor(lo.y())) - 1), v1 = std::min(frame.height - 1, static_cast<int>(std::ceil(hi.y())) + 1);
+  if (u1 < u0 || v1 < v0) return -INFINITY;
+  const int w = u1 - u0 + 1, h = v1 - v0 + 1;
+  std::vector<Eigen::Vector3d> points(static_cast<std::size_t>(w) * h, Eigen::Vector3d::Constant(NAN));
   for (int v = v0; v <= v1; ++v) {
     for (int u = u0; u <= u1; ++u) {
       const double d = frame.depth_at(u, v);
-      if (!(d > 0) || !std::isfinite(d)) continue;
-      const Eigen::Vector3d p = BackProjectToWorld(camera, u, v, d);
+      if (d > 0 && std::isfinite(d)) points[(v - v0) * w + (u - u0)] = BackProjectToWorld(camera, u, v, d);
+    }
+  }
+  double highest = -INFINITY;
+  double heights[9];
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const Eigen::Vector3d& p = points[y * w + x];
+      if (std::isnan(p.z())) continue;
       const Eigen::Vector2d r = p.head<2>() - c;
-      if (std::abs(r.dot(along)) <= half_along && std::abs(r.dot(across)) <= half_across) {
+      if (std::abs(r.dot(along)) > half_along || std::abs(r.dot(across)) > half_across) continue;
+      if (!median) {
         highest = std::max(highest, p.z());
+        continue;
       }
+      // The height as the median of the valid returns in the pixel's 3 x 3 neighbourhood: the
+      // sensor's noise no longer lifts the maximum of a few hundred pixels by 3 sigma, and a
+      // surface 2 px wide (a cup's rim) still counts.
+      int n = 0;
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int xx = x + dx, yy = y + dy;
+          if (xx < 0 || yy < 0 || xx >= w || yy >= h) continue;
+          const double z = points[yy * w + xx].z();
+          if (!std::isnan(z)) heights[n++] = z;
+        }
+      }
+      std::nth_element(heights, heights + n / 2, heights + n);
+      highest = std::max(highest, heights[n / 2]);
     }
   }
   return highest;
@@ -180,16 +221,18 @@ PixelGraspPlan PlanPixelGrasp(const CameraConfig& camera, const RgbdFrame& frame
   const Eigen::Vector2d along(std::cos(command.yaw), std::sin(command.yaw));
   const double opening = DescentOpening(planning.sequence, g.stroke_m, command.width_m);
   const double offset = 0.5 * (opening + g.pad_thickness_m);
-  plan.between_z_m = HighestSurface(camera, frame, c, along, 0.5 * opening, 0.5 * g.pad_width_m);
+  const bool median = MedianFootprints(config);
+  plan.between_z_m = HighestSurface(camera, frame, c, along, 0.5 * opening, 0.5 * g.pad_width_m, median);
   for (int side = 0; side < 2; ++side) {
     plan.finger_z_m[side] =
         HighestSurface(camera, frame, c + (side == 0 ? -offset : offset) * along, along,
-                       0.5 * g.pad_thickness_m + config.footprint_margin_m, 0.5 * g.pad_width_m + config.footprint_margin_m);
+                       0.5 * g.pad_thickness_m + config.footprint_margin_m, 0.5 * g.pad_width_m + config.footprint_margin_m,
+                       median);
   }
-  plan.palm_z_m = HighestSurface(camera, frame, c, along, 0.5 * g.palm_size_m.y(), 0.5 * g.palm_size_m.x());
+  plan.palm_z_m = HighestSurface(camera, frame, c, along, 0.5 * g.palm_size_m.y(), 0.5 * g.palm_size_m.x(), median);
   if (config.grasp_depth == "footprints") {
     const double finger = std::max(plan.finger_z_m[0], plan.finger_z_m[1]);
-    command.p_WT.z() = std::max({config.min_tcp_z_m, finger + config.finger_clearance_m + g.tip_below_tcp_m,
+    command.p_WT.z() = std::max({config.min_tcp_z_m, FingertipFloor(finger, config, g) + g.tip_below_tcp_m,
                                  plan.palm_z_m + config.finger_clearance_m - g.palm_above_tcp_m});
   } else if (config.grasp_depth != "centre") {
     throw std::invalid_argument("grasp_depth must be footprints or centre, got '" + config.grasp_depth + "'");

@@ -55,9 +55,14 @@ struct PixelGraspPlan {
 
 /// The highest surface [m in W] in the vertical column over a horizontal rectangle (centre c,
 /// half-extents along the unit direction `along` and across it), from the frame's depth: every
-/// pixel whose back-projected point falls inside it counts. -inf when none has a valid return.
+/// pixel whose back-projected point falls inside it counts, with its height read through the
+/// 3 x 3 median of its neighbours' when `median`. -inf when none has a valid return.
 double HighestSurface(const CameraConfig& camera, const RgbdFrame& frame, const Eigen::Vector2d& c,
-                      const Eigen::Vector2d& along, double half_along, double half_across);
+                      const Eigen::Vector2d& along, double half_along, double half_across, bool median);
+
+/// Whether config.footprint_filter asks for the 3 x 3 median. @throws std::invalid_argument for
+/// a value other than "median" or "none".
+bool MedianFootprints(const PixelGraspConfig& config);
 
 /// The grasp on a surface seen at `surface_depth_m` [m] as a command in W: the TCP
 /// config.descend_m below the back-projected surface point but not below config.min_tcp_z_m; the

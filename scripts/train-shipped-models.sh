@@ -10,8 +10,9 @@ RUNS=${RUNS:-/var/tmp/nasgrasp/train}
 # 1. The issue #13 dataset: procedural objects only (the experiments' objects are held out),
 #    dense gantry labels. The models were trained on its first 968 scenes (0-967), which is what
 #    this command makes (about 1 h with 2 jobs); --scenes 5000 continues the same run, and the
-#    first 968 scenes stay the same.
-$BIN dataset generate --out "$DATA" --scenes 968 --seed 1 --jobs 2
+#    first 968 scenes stay the same. Its candidates were planned with the sessions 6-10 footprint
+#    rule (the two last flags; the trials use the session 11 rule, docs/experiments.md).
+$BIN dataset generate --out "$DATA" --scenes 968 --seed 1 --jobs 2 --footprint-filter none --table-band-m 0
 # Same budget for every network: 24 epochs, batch 16, Adam 1e-3 (x0.1 after epochs 12 and 18),
 # object-wise split (fold 0 of 5 validates; the best epoch by its accuracy is kept), depth as
 # height above the fitted table (works on the simulated and the real samples).

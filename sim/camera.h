@@ -87,6 +87,14 @@ struct PixelGraspConfig {
   double min_tcp_z_m = 0.017;  ///< never lower (the fingertips stop 15 mm below the TCP) [m]
   int window_px = 2;           ///< half-size of the window the surface depth is read from [px]
   double finger_clearance_m = 0.005;  ///< fingertips and palm stay this far above what is under them [m]
+  /// How the surfaces under the fingers, the palm and between the fingers are read: "median":
+  /// each pixel's height is the median of its 3 x 3 neighbourhood before the highest is taken
+  /// (session 11); "none": the plain highest return (sessions 6-10, the shipped training data).
+  std::string footprint_filter = "median";
+  /// A finger footprint whose highest surface is at most this high is the bare table, and the
+  /// fingertips may go down to the table limit (min_tcp_z_m) there [m]; 0: off (sessions 6-10).
+  /// The default is 5 sigma of the trials' sensor noise at 0.70 m after the 3 x 3 median.
+  double table_band_m = 0.004;
   /// The finger footprints are read this much wider on every side [m]. 0 measured best on the
   /// target trials (docs/experiments.md): wider rejects more good grasps than it saves.
   double footprint_margin_m = 0.0;

@@ -108,6 +108,37 @@ TEST(DatasetGeneratorTest, AKilledRunResumesWithEverySceneExactlyOnce) {
   EXPECT_EQ(ReadAll(killed.grasps_path), text);
 }
 
+// A folder records the settings its labels depend on; a resume with others (another seed, the
+// sessions 6-10 footprint rule) is refused naming the field, before anything is written.
+TEST(DatasetGeneratorTest, AResumeWithOtherSettingsIsRefusedNamingTheField) {
+  const fs::path dir = fs::temp_directory_path() / "nasgrasp_gen_settings";
+  fs::remove_all(dir);
+  const DatasetGeneratorConfig config = Small(dir);
+  RecordOrCheckSettings(config);
+  const std::string recorded = ReadAll(dir / "_dataset.yaml");
+  EXPECT_NE(recorded.find("footprint_filter: median"), std::string::npos) << recorded;
+  RecordOrCheckSettings(config);  // the same settings: fine
+  DatasetGeneratorConfig other = config;
+  other.seed = 12;
+  other.pixel_grasp.footprint_filter = "none";
+  try {
+    GenerateDataset(other, 1);
+    ADD_FAILURE() << "a resume with another seed was accepted";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("_dataset.yaml"), std::string::npos) << what;
+    EXPECT_NE(what.find("seed: 11 -> 12"), std::string::npos) << what;
+    EXPECT_NE(what.find("footprint_filter: median -> none"), std::string::npos) << what;
+  }
+  EXPECT_FALSE(fs::exists(dir / "_done"));
+  EXPECT_EQ(ReadAll(dir / "_dataset.yaml"), recorded);
+  // Scenes without the file (a folder from before session 11): the settings are unknown.
+  fs::remove(dir / "_dataset.yaml");
+  fs::create_directories(dir / "_done");
+  { std::ofstream(dir / "_done" / "0") << "ok"; }
+  EXPECT_THROW(RecordOrCheckSettings(config), std::runtime_error);
+}
+
 TEST(DatasetGeneratorTest, APhysicsBlowUpFailsOnlyItsSceneAndIsNotRetried) {
   const fs::path dir = fs::temp_directory_path() / "nasgrasp_gen_nan";
   fs::remove_all(dir);

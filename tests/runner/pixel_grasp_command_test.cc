@@ -10,6 +10,7 @@
 #include <gmock/gmock.h>
 
 #include "objects/catalogue.h"
+#include "sim/depth_sensor.h"
 #include "sim/scene_object.h"
 
 namespace nasgrasp {
@@ -155,6 +156,31 @@ TEST(PixelGraspCommandTest, TheBottleIsGrippedOnItsNeckBecauseThePalmMustClearIt
   EXPECT_FALSE(beside.command.has_value());
 }
 
+// The thin plate (12 x 6 cm, 5 mm thick, its short side along Y) under the trials' sensor noise
+// (about 2 mm at 0.70 m). Read as the plain maximum, a few hundred noisy table returns put the
+// table under the fingers 5-6 mm up and the plate's top at 10-12 mm; with the fingertips 5 mm
+// above that, no grasp of the plate passed the finger check. Read through the 3 x 3 median,
+// the table under the fingers is the table and the fingertips go to the 2 mm table limit.
+TEST(PixelGraspCommandTest, TheThinPlateIsGrippedAtTheTableLimitUnderSensorNoise) {
+  RenderedScene plate = Render("thin_plate");
+  DepthSensorConfig sensor;
+  sensor.enabled = true;
+  ApplyDepthSensor(sensor, 7, {}, &plate.frame);
+  const GripperPlanning gripper;
+  PixelGrasp across = GraspAt(plate, 0.5, 0.0, 0.005);
+  across.opening_px = 0.07 * 615 / 0.695;  // 7 cm, the short side and a margin
+  const PixelGraspConfig config;
+  const PixelGraspPlan plan = PlanPixelGrasp(plate.camera, plate.frame, across, config, gripper);
+  ASSERT_TRUE(plan.command.has_value()) << plan.problem;
+  EXPECT_NEAR(plan.command->p_WT.z(), config.min_tcp_z_m, 1e-9);
+  EXPECT_LT(std::max(plan.finger_z_m[0], plan.finger_z_m[1]), config.table_band_m);
+  EXPECT_GT(plan.between_z_m, 0.004);  // the maximum of ~1,400 filtered returns: 3.5 sigma up
+  EXPECT_LT(plan.between_z_m, 0.0095);
+  // A finger footprint on the plate itself (the grasp 4 cm off along the closing line) is not
+  // the table: rejected.
+  const PixelGraspPlan off = PlanPixelGrasp(plate.camera, plate.frame, GraspAt(plate, 0.5, 0.04, 0.005), config, gripper);
+  EXPECT_FALSE(off.command.has_value());
+}
 
 // The cornell_kinect preset's camera: 1.18 m from (0.5, 0), 55 degrees from the vertical.
 CameraConfig Oblique() {
