@@ -207,7 +207,7 @@ std::vector<GraspRectangle> ReadJacquardGrasps(const std::string& path, int* ski
   return rects;
 }
 
-std::vector<GraspRectangle> ReadAttemptFailures(const std::string& path) {
+std::vector<AttemptRow> ReadAttempts(const std::string& path) {
   std::ifstream file(path);
   if (!file) throw std::runtime_error(path + ": cannot open the attempts file");
   const auto split = [](const std::string& line) {
@@ -225,17 +225,22 @@ std::vector<GraspRectangle> ReadAttemptFailures(const std::string& path) {
     return static_cast<std::size_t>(it - header.begin());
   };
   const std::size_t u = column("u"), v = column("v"), angle = column("angle_rad"), opening = column("opening_px"),
-                    jaw = column("jaw_px"), outcome = column("outcome");
-  const std::size_t needed = std::max({u, v, angle, opening, jaw, outcome}) + 1;
-  std::vector<GraspRectangle> rects;
+                    jaw = column("jaw_px"), outcome = column("outcome"), reason = column("reason");
+  const std::size_t needed = std::max({u, v, angle, opening, jaw, outcome, reason}) + 1;
+  std::vector<AttemptRow> rows;
   for (int line_number = 2; std::getline(file, line); ++line_number) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
     const std::vector<std::string> f = split(line);
     const std::string where = path + ":" + std::to_string(line_number);
     if (f.size() < needed) throw std::runtime_error(where + ": expected at least " + std::to_string(needed) + " fields");
-    if (f[outcome] != "failure") continue;
-    GraspRectangle r;
+    AttemptRow row;
+    row.outcome = f[outcome];
+    row.reason = f[reason];
+    if (row.outcome != "success" && row.outcome != "failure") {
+      throw std::runtime_error(where + ": outcome must be success or failure, got '" + row.outcome + "'");
+    }
+    GraspRectangle& r = row.grasp;
     try {
       r.u = std::stod(f[u]);
       r.v = std::stod(f[v]);
@@ -248,9 +253,17 @@ std::vector<GraspRectangle> ReadAttemptFailures(const std::string& path) {
     if (!std::isfinite(r.u + r.v + r.angle_rad + r.opening_px + r.jaw_px) || r.opening_px <= 0 || r.jaw_px <= 0) {
       throw std::runtime_error(where + ": a non-finite or non-positive field in '" + line + "'");
     }
-    rects.push_back(r);
+    rows.push_back(std::move(row));
   }
-  return rects;
+  return rows;
+}
+
+std::vector<GraspRectangle> ReadAttemptFailures(const std::string& path) {
+  std::vector<GraspRectangle> failures;
+  for (const AttemptRow& row : ReadAttempts(path)) {
+    if (row.outcome == "failure") failures.push_back(row.grasp);
+  }
+  return failures;
 }
 
 void WriteJacquardGrasps(const std::string& path, const std::vector<GraspRectangle>& grasps) {
@@ -297,7 +310,7 @@ cv::Mat ReadCornellPointCloud(const std::string& path, int width, int height) {
   return depth;
 }
 
-GraspSample LoadSample(const GraspSampleRef& ref) {
+GraspSample LoadSample(const GraspSampleRef& ref, bool with_failures) {
   GraspSample s;
   s.ref = ref;
   cv::cvtColor(ReadImage(ref.rgb_path, cv::IMREAD_COLOR, "RGB"), s.rgb, cv::COLOR_BGR2RGB);
@@ -317,7 +330,7 @@ GraspSample LoadSample(const GraspSampleRef& ref) {
   }
   s.positives = ref.format == "cornell" ? ReadCornellRectangles(ref.grasps_path, &s.skipped_rectangles)
                                         : ReadJacquardGrasps(ref.grasps_path, &s.skipped_rectangles);
-  if (!ref.attempts_path.empty()) s.failures = ReadAttemptFailures(ref.attempts_path);
+  if (with_failures && !ref.attempts_path.empty()) s.failures = ReadAttemptFailures(ref.attempts_path);
   return s;
 }
 

@@ -37,16 +37,27 @@ struct GraspSample {
 std::vector<GraspSampleRef> IndexDataset(const std::string& spec, const std::string& depth_kind = "");
 
 /// @throws std::runtime_error naming the file that cannot be read.
-GraspSample LoadSample(const GraspSampleRef& ref);
+/// The sample's images and positives; its failures too (sim datasets) when `with_failures`
+/// (what the success-rate labels need: reading them costs a parse of _attempts.csv).
+GraspSample LoadSample(const GraspSampleRef& ref, bool with_failures = false);
 
 /// Cornell rectangles: 4 lines "x y" per rectangle (CRLF tolerated), the first two corners
 /// spanning the opening. Rectangles with a NaN or a degenerate side are skipped and counted.
 std::vector<GraspRectangle> ReadCornellRectangles(const std::string& path, int* skipped = nullptr);
 
-/// The failed candidates of a simulated scene's `_attempts.csv` (the header names the columns):
-/// those executed and failed, and those the finger check rejected (outcome `failure`, reason
-/// `none`: a trial would not execute them either, so a detector ranking them first wastes a rank).
-/// @throws std::runtime_error naming the file and line of a malformed row.
+/// One row of a simulated scene's `_attempts.csv`: the candidate, its outcome (`success` or
+/// `failure`) and reason (`none` for a failure: not executed, the finger check rejected it).
+struct AttemptRow {
+  GraspRectangle grasp;
+  std::string outcome, reason;
+  bool executed() const { return !(outcome == "failure" && reason == "none"); }
+};
+/// Every row of an attempts file, its columns found by the header's names (the one reader of
+/// the format). @throws std::runtime_error naming the file and line of a malformed row.
+std::vector<AttemptRow> ReadAttempts(const std::string& path);
+/// The failed candidates of an attempts file: those executed and failed, and those the finger
+/// check rejected (a trial would not execute them either, so a detector ranking them first
+/// wastes a rank).
 std::vector<GraspRectangle> ReadAttemptFailures(const std::string& path);
 
 /// Jacquard grasps "x;y;theta;opening;jaw" (pixels, degrees with y down): converted to the

@@ -147,7 +147,7 @@ TrainingData LoadTrainingData(const TrainConfig& config) {
   TrainingData data;
   const int keep = static_cast<int>(std::ceil(config.example.crop_size * 1.7));
   for (int i : train_indices) {
-    GraspSample s = LoadSample(refs[i]);
+    GraspSample s = LoadSample(refs[i], config.example.labels == QualityLabel::kSuccessRate);
     if (s.positives.empty()) continue;  // nothing to learn from
     data.train.push_back(PreCrop(s, keep));
   }

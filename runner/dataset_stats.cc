@@ -29,19 +29,10 @@ std::string FamilyOf(const std::string& source) {
 }
 
 void CountAttempts(const std::string& path, DatasetStats* stats) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot read the attempts file");
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
+  for (const AttemptRow& row : ReadAttempts(path)) {
     ++stats->attempts;
-    std::vector<std::string> fields;
-    std::stringstream row(line);
-    for (std::string f; std::getline(row, f, ',');) fields.push_back(f);
-    if (fields.size() < 10) continue;
-    stats->successes += fields[7] == "success";
-    // Not executed: a failure with no reason (no command was planned).
-    stats->executed += !(fields[7] == "failure" && fields[8] == "none");
+    stats->successes += row.outcome == "success";
+    stats->executed += row.executed();
   }
 }
 

@@ -126,6 +126,18 @@ std::string Percent(double rate) {
   return text;
 }
 
+// The line both checks print for two summary entries, "what  k1/n1 vs[ baseline] k2/n2  p = ...",
+// and its p: the one-sided Fisher test that `first`'s rate is below `second`'s (`first_below`)
+// or above it.
+std::pair<std::string, double> CountsLine(const std::string& what, const nlohmann::json& first,
+                                          const nlohmann::json& second, const char* versus, bool first_below) {
+  const int k1 = first["successes"], n1 = first["trials"], k2 = second["successes"], n2 = second["trials"];
+  const double p = first_below ? FisherLowerTail(k1, n1, k2, n2) : FisherLowerTail(k2, n2, k1, n1);
+  char text[256];
+  std::snprintf(text, sizeof(text), "%-28s %3d/%-3d %s %3d/%-3d  p = %.4f", what.c_str(), k1, n1, versus, k2, n2, p);
+  return {text, p};
+}
+
 }  // namespace
 
 nlohmann::json Summarize(const std::vector<TrialRecord>& records, const std::string& name) {
@@ -232,14 +244,9 @@ void WriteRunOutputs(const std::string& dir_text, const std::vector<TrialRecord>
 CheckResult CheckAgainstBaseline(const nlohmann::json& summary, const nlohmann::json& baseline, double alpha) {
   CheckResult out;
   auto line = [&](const std::string& what, const nlohmann::json& now, const nlohmann::json& base, double level) {
-    const int k1 = now["successes"], n1 = now["trials"], k2 = base["successes"], n2 = base["trials"];
-    const double p = FisherLowerTail(k1, n1, k2, n2);
-    const bool drop = p < level;
-    char text[256];
-    std::snprintf(text, sizeof(text), "%-28s %3d/%-3d vs baseline %3d/%-3d  p = %.4f%s", what.c_str(), k1, n1, k2, n2,
-                  p, drop ? "  REGRESSED" : "");
-    out.lines.push_back(text);
-    return drop;
+    const auto [text, p] = CountsLine(what, now, base, "vs baseline", true);
+    out.lines.push_back(p < level ? text + "  REGRESSED" : text);
+    return p < level;
   };
   out.regressed = line("all", summary, baseline, alpha);
   int count = 0;
@@ -273,10 +280,7 @@ GapResult CompareDetectors(const nlohmann::json& summary, const std::string& bet
   }
   GapResult out;
   auto line = [&](const std::string& what, const nlohmann::json& a, const nlohmann::json& b) {
-    const int ka = a["successes"], na = a["trials"], kb = b["successes"], nb = b["trials"];
-    const double p = FisherLowerTail(kb, nb, ka, na);
-    char text[256];
-    std::snprintf(text, sizeof(text), "%-28s %3d/%-3d vs %3d/%-3d  p = %.4f", what.c_str(), ka, na, kb, nb, p);
+    const auto [text, p] = CountsLine(what, a, b, "vs", false);
     out.lines.push_back(text);
     return p;
   };

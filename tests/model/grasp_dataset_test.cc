@@ -243,11 +243,24 @@ TEST(SimLoaderTest, AttemptFailuresAreTheFailedAndRejectedCandidates) {
   EXPECT_DOUBLE_EQ(failures[0].u, 11.0);
   EXPECT_DOUBLE_EQ(failures[0].angle_rad, 0.25);  // already in the project's convention
   EXPECT_DOUBLE_EQ(failures[1].opening_px, 62.0);
+  // The one reader `dataset stats` counts with: outcome, reason, executed or not.
+  const auto rows = ReadAttempts(path.string());
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0].outcome, "success");
+  EXPECT_EQ(rows[1].reason, "slipped");
+  EXPECT_TRUE(rows[0].executed() && rows[1].executed());
+  EXPECT_FALSE(rows[2].executed());  // rejected by the finger check
   {
     std::ofstream f(path, std::ios::app);
     f << "13.00,x,0.0,60.00,25.00,0,0,failure,missed,0.0,\n";
   }
   EXPECT_THAT(ErrorOf([&] { ReadAttemptFailures(path.string()); }), HasSubstr("nasgrasp_attempts.csv:5: not a number"));
+  {
+    std::ofstream f(path);
+    f << "u,v,angle_rad,opening_px,jaw_px,target,retest,outcome,reason,lift_m,detail\n"
+      << "13.00,20.0,0.0,60.00,25.00,0,0,lifted,none,0.0,\n";
+  }
+  EXPECT_THAT(ErrorOf([&] { ReadAttempts(path.string()); }), HasSubstr(":2: outcome must be success or failure"));
   {
     std::ofstream f(path);
     f << "u,v,angle_rad,opening_px,outcome\n";
