@@ -5,6 +5,7 @@
 
 #include "app/arg_parsing.h"
 #include "app/commands.h"
+#include "common/config_fields.h"
 #include "sim/depth_sensor.h"
 #include "app/object_flags.h"
 #include "experiments/experiment_file.h"
@@ -28,11 +29,28 @@ struct RenderFlags {
   bool noise = false;
   bool kinect = false, filled = false, room = false, shadows = false;
   bool transparent = false;
+  std::string look;
   std::uint64_t seed = 0;
 };
 
+// --look: "realistic" or a YAML file of LookConfig's fields (sim/render_look.h).
+LookConfig LookFromFlag(const std::string& text) {
+  if (text.empty()) return {};
+  if (text == "realistic") return RealisticLook();
+  LookConfig look;
+  std::vector<std::string> problems;
+  ReadFields(LoadYamlFile(text, "look"), &look, &problems);
+  if (!problems.empty()) {
+    std::string message = text + ": ";
+    for (const auto& p : problems) message += p + "; ";
+    throw std::runtime_error(message.substr(0, message.size() - 2));
+  }
+  return look;
+}
+
 void Run(const RenderFlags& flags) {
   const ObjectSpec object = ObjectFromFlags(flags.object, flags.size, flags.scale, flags.mass_kg);
+  const LookConfig look = LookFromFlag(flags.look);
   const auto pose = ParseNumberList("--object-pose", flags.object_pose, 3, "X,Y,YAW (m, m, rad)");
   // The experiment file's camera rule: a preset, then --camera looking at the object.
   ExperimentCamera view;
@@ -52,6 +70,7 @@ void Run(const RenderFlags& flags) {
   Appearance appearance;
   appearance.room = flags.room;
   if (flags.transparent || placed.transparent) appearance.transparent.insert(placed.body_ids.front());
+  AddLookMaterials(look, world, placed, object, &appearance);
   for (int k = 0; k < 48; ++k) {
     robot.CommandArm(robot.ArmPositions(), JointVector::Zero());
     if (auto problem = world.Step()) throw std::runtime_error("simulation unstable: " + *problem);
@@ -59,8 +78,9 @@ void Run(const RenderFlags& flags) {
   Renderer renderer(camera.intrinsics);
   Lighting lighting;
   lighting.shadows = flags.shadows;
-  renderer.set_lighting(lighting);
+  renderer.set_lighting(WithLook(lighting, look));
   RgbdFrame frame = renderer.Render(world, camera.X_WC, appearance);
+  ApplyColourSensor(look, flags.seed, &frame.rgb);
   DepthSensorConfig sensor = flags.kinect ? DepthSensorConfig::KinectV1(flags.filled) : DepthSensorConfig{};
   sensor.enabled = flags.noise || flags.kinect;
   sensor.filled = flags.filled;
@@ -96,6 +116,9 @@ void RegisterRenderCommand(CLI::App* app) {
   cmd->add_flag("--shadows", flags->shadows, "Shadows from the key light (shadow mapping)");
   cmd->add_flag("--room", flags->room, "Render a floor and walls around the table (an oblique view's background)");
   cmd->add_flag("--transparent", flags->transparent, "Give the object the transparent material");
+  cmd->add_option("--look", flags->look,
+                  "realistic (textures, highlights, sRGB, ambient occlusion, colour noise) or a YAML file of "
+                  "the look's fields (docs/sensor.md, \"Appearance\")");
   cmd->add_option("--seed", flags->seed, "Seed of the sensor noise")->capture_default_str();
   cmd->callback([flags] { Run(*flags); });
 }

@@ -18,11 +18,11 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double FramesPerSecond(nasgrasp::Renderer* renderer, const nasgrasp::World& world,
-                       const Eigen::Isometry3d& X_WC, int frames) {
+                       const Eigen::Isometry3d& X_WC, int frames, const nasgrasp::Appearance& appearance = {}) {
   nasgrasp::RgbdFrame frame;
-  renderer->RenderInto(world, X_WC, &frame);  // warm-up: uploads meshes, sizes the buffers
+  renderer->RenderInto(world, X_WC, &frame, appearance);  // warm-up: uploads meshes, sizes the buffers
   const auto t0 = Clock::now();
-  for (int i = 0; i < frames; ++i) renderer->RenderInto(world, X_WC, &frame);
+  for (int i = 0; i < frames; ++i) renderer->RenderInto(world, X_WC, &frame, appearance);
   return frames / std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
@@ -39,7 +39,12 @@ int main(int argc, char** argv) {
   World scene;
   Robot robot(&scene, RobotConfig{}, JointVector::Zero());
   MoveToHome(&robot, GraspSequenceConfig{});
-  SpawnPrimitive(&scene, DefaultPrimitive("cylinder"), 0.5, 0.0, 0.0);
+  const BodyId object = SpawnPrimitive(&scene, DefaultPrimitive("cylinder"), 0.5, 0.0, 0.0);
+  // The realistic look (sim/render_look.h): a wood table, a shiny printed label on the object.
+  const LookConfig look = RealisticLook();
+  Appearance textured;
+  textured.materials[scene.table()] = look.table;
+  textured.materials[object] = Material{Material::Pattern::kLabel, {0.95, 0.95, 0.95}, 0.03, 0.5, 64.0};
   // The default camera does not see the robot at home; a side view shows all of it.
   const CameraConfig camera;
   const Eigen::Isometry3d X_side =
@@ -68,11 +73,17 @@ int main(int argc, char** argv) {
     lighting.shadows = true;
     renderer.set_lighting(lighting);
     const double shadowed = FramesPerSecond(&renderer, scene, camera.X_WC, frames);
-    renderer.set_lighting(Lighting{});
     std::printf("%-44s %10.1f %10.2f   (%.2f of the default camera's)\n",
                 (size + " trial scene, default camera, shadows").c_str(), shadowed, shadowed / base, shadowed / top);
+    // Shadows and the realistic look: textures, highlights, sRGB, ambient occlusion.
+    renderer.set_lighting(WithLook(lighting, look));
+    const double realistic = FramesPerSecond(&renderer, scene, camera.X_WC, frames, textured);
+    renderer.set_lighting(Lighting{});
+    std::printf("%-44s %10.1f %10.2f   (%.2f of the default camera's)\n",
+                (size + " trial scene, shadows + realistic look").c_str(), realistic, realistic / base,
+                realistic / top);
     if (w == 640) std::printf("renderer: %s\n", renderer.description().c_str());
   }
-  std::printf("target: >= 60 frames/s at 640x480 for the UR5 + table + object scene; >= 100 with shadows\n");
+  std::printf("target: >= 60 frames/s at 640x480 for the UR5 + table + object scene; >= 100 with shadows and textures\n");
   return 0;
 }

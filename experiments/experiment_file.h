@@ -18,6 +18,7 @@
 #include "model/map_conventions.h"
 #include "sim/camera.h"
 #include "sim/depth_sensor.h"
+#include "sim/render_look.h"
 #include "sim/single_trial.h"
 
 namespace nasgrasp {
@@ -115,6 +116,7 @@ struct ExperimentCamera {
   DepthSensorConfig noise;
   bool room = false;  ///< render a floor and walls around the table (sim/renderer.h, Appearance::room)
   bool shadows = false;  ///< shadows from the key light (sim/renderer.h, Lighting::shadows)
+  LookConfig look;       ///< textures, highlights, sRGB, ambient occlusion, colour noise (sim/render_look.h)
 
   /// Intrinsics and X_WC (image up along +X of W when looking straight down, else along +Z).
   CameraConfig Config() const;
@@ -143,6 +145,7 @@ struct ExperimentCamera {
     a->Visit("noise", &noise);
     if (Archive::kReading || room) a->Visit("room", &room);  // written only when used
     if (Archive::kReading || shadows) a->Visit("shadows", &shadows);
+    if (Archive::kReading || !look.IsPlain()) a->Visit("look", &look);  // written only when used
   }
 };
 

@@ -113,6 +113,7 @@ void CatalogueEntry::Serialize(Archive* a) {
   a->Visit("color", &color, ColorCheck);
   if (ColorCheck(color).empty()) rgba = Eigen::Vector4f(color[0], color[1], color[2], color.size() == 4 ? color[3] : 1.0);
   a->Visit("transparent", &transparent);
+  a->Visit("material", &material);
   GraspFields grasp_fields{&grasp};
   a->Require(a->Has("grasp"), "grasp", "missing (a hand-picked good top-down grasp: {x, y, z, yaw})");
   a->Visit("grasp", &grasp_fields);
@@ -190,6 +191,7 @@ ObjectSpec Catalogue::Spec(const CatalogueEntry& entry) const {
   spec.name = entry.name;
   spec.category = entry.category;
   spec.grasp_hint = entry.grasp;
+  spec.material = entry.material;
   if (entry.soft) {
     spec.soft = *entry.soft;
     spec.soft->mass_kg = entry.mass_kg;

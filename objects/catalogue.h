@@ -22,6 +22,7 @@ struct CatalogueEntry {
   double restitution = 0.0;
   Eigen::Vector4f rgba{0.7f, 0.7f, 0.7f, 1.0f};
   bool transparent = false;
+  std::optional<Material> material;  ///< pattern and highlights with textures on (sim/render_look.h)
   ObjectGraspHint grasp;
   /// Deformables: the soft-body model instead of a mesh (`soft:` block; its mass, friction and
   /// colour are the entry's).

@@ -87,7 +87,7 @@ TrialWorker::TrialWorker(const Experiment& experiment) : experiment_(experiment)
   renderer_ = std::make_unique<Renderer>(camera_.intrinsics);
   Lighting lighting;
   lighting.shadows = experiment.camera.shadows;
-  renderer_->set_lighting(lighting);
+  renderer_->set_lighting(WithLook(lighting, experiment.camera.look));
   for (const auto& d : experiment.detectors) {
     detectors_.push_back(d.baseline == "hint" ? nullptr : MakeDetector(d, experiment.crop_size, experiment.trial.robot.gripper.stroke_m));
   }
@@ -164,7 +164,9 @@ TrialRecord TrialWorker::Run(const TrialSpec& spec, const std::string& strip_dir
   Appearance appearance;
   appearance.room = experiment_.camera.room;
   if (scene.placed.transparent) appearance.transparent.insert(scene.placed.body_ids.begin(), scene.placed.body_ids.end());
+  AddLookMaterials(experiment_.camera.look, *scene.world, scene.placed, object_spec, &appearance);
   renderer_->RenderInto(*scene.world, camera_.X_WC, &frame, appearance);
+  ApplyColourSensor(experiment_.camera.look, ItemSeed(spec.seed, 0, 2), &frame.rgb);
   ApplyDepthSensor(experiment_.camera.noise, ItemSeed(spec.seed, 0, 1), appearance.TransparentMaskIds(), &frame,
                    camera_.intrinsics.fx);
   const bool want_cam = experiment_.outputs.strips != "none" && !strip_dir.empty();

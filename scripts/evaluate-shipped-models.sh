@@ -21,11 +21,11 @@ for m in model_ii ggcnn grconvnet; do
   done
 done
 # 2. Robot trials (the outcomes do not depend on --jobs), then the baselines.
-for e in targets distractors deformables unseen compare compare_no_finger_check; do
+for e in targets distractors deformables unseen compare compare_no_finger_check targets_realistic_look; do
   $BIN run experiments/$e.yaml --out "$OUT/$e" --jobs "${JOBS:-2}"
 done
 for e in targets distractors deformables unseen; do cp "$OUT/$e/summary.json" results/${e}_model_ii.json; done
-for e in compare compare_no_finger_check; do
+for e in compare compare_no_finger_check targets_realistic_look; do
   cp "$OUT/$e/summary.json" results/$e.json
   cp "$OUT/$e/comparison.md" results/$e.md
 done

@@ -6,7 +6,9 @@ add_library(nasgrasp_sim
   rigid_object.cc
   depth_sensor.cc
   egl_context.cc
+  render_look.cc
   render_meshes.cc
+  render_shaders.cc
   render_output.cc
   renderer.cc
   floating_gripper.cc

@@ -1,80 +1,15 @@
 #include "sim/renderer.h"
 
-#define GL_GLEXT_PROTOTYPES
-#include <GL/gl.h>
-#include <GL/glext.h>
-
 #include <cmath>
 #include <map>
 #include <stdexcept>
 
 #include "sim/egl_context.h"
 #include "sim/render_meshes.h"
+#include "sim/render_shaders.h"
 
 namespace nasgrasp {
 namespace {
-
-constexpr const char* kVertexShader = R"(#version 330 core
-layout(location = 0) in vec3 position;
-layout(location = 1) in vec3 normal;
-uniform mat4 mvp;
-uniform mat4 light_mvp;  // to the key light's clip space (shadow map)
-uniform mat3 normal_to_eye;
-out vec3 eye_normal;
-out vec4 light_position;
-void main() {
-  eye_normal = normal_to_eye * normal;
-  light_position = light_mvp * vec4(position, 1.0);
-  gl_Position = mvp * vec4(position, 1.0);
-}
-)";
-
-constexpr const char* kFragmentShader = R"(#version 330 core
-in vec3 eye_normal;
-in vec4 light_position;
-uniform vec4 colour;
-uniform uint body_id;
-uniform vec3 light_weights;  // ambient, head light, key light
-uniform vec3 key_direction;  // towards the key light, in the eye frame
-uniform int use_shadows;
-uniform sampler2DShadow shadow_map;
-layout(location = 0) out vec4 out_colour;
-layout(location = 1) out uint out_id;
-// 1 where the key light reaches the surface, 0 in the shadow, 3x3 percentage-closer filtered.
-float Lit() {
-  if (use_shadows == 0) return 1.0;
-  vec3 p = light_position.xyz / light_position.w * 0.5 + 0.5;
-  if (p.x < 0.0 || p.x > 1.0 || p.y < 0.0 || p.y > 1.0 || p.z > 1.0) return 1.0;
-  vec2 texel = 1.0 / vec2(textureSize(shadow_map, 0));
-  float lit = 0.0;
-  for (int i = -1; i <= 1; ++i)
-    for (int j = -1; j <= 1; ++j) lit += texture(shadow_map, vec3(p.xy + vec2(i, j) * texel, p.z - 0.002));
-  return lit / 9.0;
-}
-void main() {
-  // A head light plus a key light, two-sided: enough shape cues for people and networks.
-  vec3 n = normalize(eye_normal);
-  float head = abs(n.z);
-  float key = abs(dot(n, normalize(key_direction))) * Lit();
-  float light = light_weights.x + light_weights.y * head + light_weights.z * key;
-  out_colour = vec4(colour.rgb * light, colour.a);
-  out_id = body_id;
-}
-)";
-
-GLuint Compile(GLenum type, const char* source) {
-  const GLuint shader = glCreateShader(type);
-  glShaderSource(shader, 1, &source, nullptr);
-  glCompileShader(shader);
-  GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048];
-    glGetShaderInfoLog(shader, sizeof(log), nullptr, log);
-    throw std::runtime_error(std::string("renderer shader does not compile: ") + log);
-  }
-  return shader;
-}
 
 struct GpuMesh {
   GLuint vao = 0;
@@ -101,13 +36,27 @@ GpuMesh Upload(const internal::VertexSoup& soup) {
   return mesh;
 }
 
+// sRGB -> linear light, for one channel in [0, 1].
+double SrgbToLinear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
+
 }  // namespace
 
 struct Renderer::Gl {
   EglContext context;
-  GLuint program = 0;
-  GLint mvp_location = -1, normal_location = -1, colour_location = -1, id_location = -1;
-  GLint light_location = -1, key_location = -1, light_mvp_location = -1, shadows_location = -1;
+  // The variants of the one program (sim/render_shaders.h): the plain one and one per pattern
+  // of the look, built when first used; `shader` is the one in use.
+  using Program = internal::ShaderProgram;
+  Program plain;
+  std::map<int, Program> looks;  // by Material::Pattern
+  Program* shader = &plain;
+  // What every program drawing in this pass gets: the lights, shadows on or off, sRGB.
+  struct Pass {
+    int number = 0;
+    bool depth_only = false, look = false, shadows = false, srgb = false;
+    Eigen::Vector3f light_weights = Eigen::Vector3f::Zero(), key_eye = Eigen::Vector3f::UnitZ();
+  } pass;
+  void Use(Program* program);
+  Program* LookProgram(Material::Pattern pattern);
   // The key light's shadow map: a depth texture rendered from the light, and its transform.
   static constexpr int kShadowSize = 512;  // 4 mm per texel over the 2 m square; 1024 halved the frame rate
   GLuint shadow_framebuffer = 0, shadow_texture = 0;
@@ -128,8 +77,10 @@ struct Renderer::Gl {
   // This frame's camera: W -> GL eye, and the projection.
   Eigen::Matrix4d view = Eigen::Matrix4d::Identity(), projection = Eigen::Matrix4d::Identity();
 
-  void BeginFrame(int w, int h, const Lighting& lighting);
+  void BeginFrame(int w, int h);
   const GpuMesh& MeshOf(const ShapeDesc& shape, Eigen::Vector3d* scale);
+  void SetColour(const Eigen::Vector4f& rgba, float alpha);
+  void SetMaterial(const Material* material);
   void DrawShape(const ShapeDesc& shape, const Eigen::Matrix4d& X_WS, BodyId id, const Eigen::Vector4f& rgba,
                  float alpha);
   void DrawSoft(const World& world, const BodyInfo& body, const Eigen::Vector4f& rgba, float alpha);
@@ -157,30 +108,11 @@ double MetricDepth(double d, double near_m, double far_m) {
   return 2.0 * near_m * far_m / (far_m + near_m - (2.0 * d - 1.0) * (far_m - near_m));
 }
 
+
 Renderer::Renderer(const CameraIntrinsics& intrinsics)
     : intrinsics_(intrinsics), gl_(std::make_unique<Gl>()) {
   Gl& g = *gl_;
-  const GLuint vs = Compile(GL_VERTEX_SHADER, kVertexShader);
-  const GLuint fs = Compile(GL_FRAGMENT_SHADER, kFragmentShader);
-  g.program = glCreateProgram();
-  glAttachShader(g.program, vs);
-  glAttachShader(g.program, fs);
-  glLinkProgram(g.program);
-  GLint ok = 0;
-  glGetProgramiv(g.program, GL_LINK_STATUS, &ok);
-  if (!ok) throw std::runtime_error("renderer shader program does not link");
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  g.mvp_location = glGetUniformLocation(g.program, "mvp");
-  g.normal_location = glGetUniformLocation(g.program, "normal_to_eye");
-  g.colour_location = glGetUniformLocation(g.program, "colour");
-  g.id_location = glGetUniformLocation(g.program, "body_id");
-  g.light_location = glGetUniformLocation(g.program, "light_weights");
-  g.key_location = glGetUniformLocation(g.program, "key_direction");
-  g.light_mvp_location = glGetUniformLocation(g.program, "light_mvp");
-  g.shadows_location = glGetUniformLocation(g.program, "use_shadows");
-  glUseProgram(g.program);
-  glUniform1i(glGetUniformLocation(g.program, "shadow_map"), 0);  // texture unit 0
+  g.plain.Build(false, 0);
   glGenTextures(1, &g.shadow_texture);
   glBindTexture(GL_TEXTURE_2D, g.shadow_texture);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT32F, Gl::kShadowSize, Gl::kShadowSize, 0, GL_DEPTH_COMPONENT,
@@ -243,7 +175,8 @@ Renderer::~Renderer() {
   glDeleteFramebuffers(1, &g.framebuffer);
   glDeleteFramebuffers(1, &g.shadow_framebuffer);
   glDeleteTextures(1, &g.shadow_texture);
-  glDeleteProgram(g.program);
+  glDeleteProgram(g.plain.id);
+  for (auto& [pattern, program] : g.looks) glDeleteProgram(program.id);
 }
 
 std::string Renderer::description() const {
@@ -257,7 +190,7 @@ RgbdFrame Renderer::Render(const World& world, const Eigen::Isometry3d& X_WC, co
   return frame;
 }
 
-void Renderer::Gl::BeginFrame(int w, int h, const Lighting& lighting) {
+void Renderer::Gl::BeginFrame(int w, int h) {
   context.MakeCurrent();
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
   glViewport(0, 0, w, h);
@@ -270,11 +203,28 @@ void Renderer::Gl::BeginFrame(int w, int h, const Lighting& lighting) {
   glClearBufferfv(GL_COLOR, 0, background);
   glClearBufferuiv(GL_COLOR, 1, no_body);
   glClearBufferfv(GL_DEPTH, 0, &far_depth);
-  glUseProgram(program);
-  glUniform3f(light_location, static_cast<float>(lighting.ambient), static_cast<float>(lighting.head),
-              static_cast<float>(lighting.key));
-  glUniform3f(key_location, static_cast<float>(lighting.key_direction_C.x()),
-              -static_cast<float>(lighting.key_direction_C.y()), -static_cast<float>(lighting.key_direction_C.z()));
+}
+
+void Renderer::Gl::Use(Program* program) {
+  if (program != shader) glUseProgram(program->id);
+  shader = program;
+  if (program->pass == pass.number) return;
+  program->pass = pass.number;
+  glUniform3fv(program->light_location, 1, pass.light_weights.data());
+  glUniform3fv(program->key_location, 1, pass.key_eye.data());
+  glUniform1i(program->shadows_location, pass.shadows ? 1 : 0);
+  glUniform1i(program->srgb_location, pass.srgb ? 1 : 0);
+}
+
+Renderer::Gl::Program* Renderer::Gl::LookProgram(Material::Pattern pattern) {
+  const int key = static_cast<int>(pattern);
+  auto found = looks.find(key);
+  if (found == looks.end()) {
+    found = looks.emplace(key, Program{}).first;
+    found->second.Build(true, key);
+    glUseProgram(shader->id);  // Build left its own program in use
+  }
+  return &found->second;
 }
 
 // The unit mesh of a primitive (with the scale that sizes it) or the cached upload of a mesh.
@@ -310,11 +260,15 @@ void Renderer::Gl::DrawShape(const ShapeDesc& shape, const Eigen::Matrix4d& X_WS
   const Eigen::Matrix3d model_view = (view * model).topLeftCorner<3, 3>();
   const Eigen::Matrix3f normal_to_eye = model_view.inverse().transpose().cast<float>();
   const Eigen::Matrix4f light_mvp = (light_view_projection * model).cast<float>();
-  glUniformMatrix4fv(mvp_location, 1, GL_FALSE, mvp.data());
-  glUniformMatrix4fv(light_mvp_location, 1, GL_FALSE, light_mvp.data());
-  glUniformMatrix3fv(normal_location, 1, GL_FALSE, normal_to_eye.data());
-  glUniform4f(colour_location, rgba[0], rgba[1], rgba[2], alpha);
-  glUniform1ui(id_location, static_cast<GLuint>(id.value));
+  const Eigen::Matrix4f model_view4 = (view * model).cast<float>();
+  glUniformMatrix4fv(shader->mvp_location, 1, GL_FALSE, mvp.data());
+  glUniformMatrix4fv(shader->light_mvp_location, 1, GL_FALSE, light_mvp.data());
+  glUniformMatrix4fv(shader->model_view_location, 1, GL_FALSE, model_view4.data());
+  glUniformMatrix3fv(shader->normal_location, 1, GL_FALSE, normal_to_eye.data());
+  glUniform3f(shader->local_scale_location, static_cast<float>(scale.x()), static_cast<float>(scale.y()),
+              static_cast<float>(scale.z()));
+  SetColour(rgba, alpha);
+  glUniform1ui(shader->id_location, static_cast<GLuint>(id.value));
   glBindVertexArray(mesh.vao);
   glDrawArrays(GL_TRIANGLES, 0, mesh.vertex_count);
 }
@@ -338,11 +292,14 @@ void Renderer::Gl::DrawSoft(const World& world, const BodyInfo& body, const Eige
   const Eigen::Matrix4f mvp = (projection * view).cast<float>();
   const Eigen::Matrix4f light_mvp = light_view_projection.cast<float>();
   const Eigen::Matrix3f normal_to_eye = view.topLeftCorner<3, 3>().cast<float>();
-  glUniformMatrix4fv(mvp_location, 1, GL_FALSE, mvp.data());
-  glUniformMatrix4fv(light_mvp_location, 1, GL_FALSE, light_mvp.data());
-  glUniformMatrix3fv(normal_location, 1, GL_FALSE, normal_to_eye.data());
-  glUniform4f(colour_location, rgba[0], rgba[1], rgba[2], alpha);
-  glUniform1ui(id_location, static_cast<GLuint>(body.id.value));
+  const Eigen::Matrix4f model_view4 = view.cast<float>();
+  glUniformMatrix4fv(shader->mvp_location, 1, GL_FALSE, mvp.data());
+  glUniformMatrix4fv(shader->light_mvp_location, 1, GL_FALSE, light_mvp.data());
+  glUniformMatrix4fv(shader->model_view_location, 1, GL_FALSE, model_view4.data());
+  glUniformMatrix3fv(shader->normal_location, 1, GL_FALSE, normal_to_eye.data());
+  glUniform3f(shader->local_scale_location, 1.0f, 1.0f, 1.0f);  // the surface is given in W
+  SetColour(rgba, alpha);
+  glUniform1ui(shader->id_location, static_cast<GLuint>(body.id.value));
   glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(soup.size() / 6));
 }
 
@@ -355,6 +312,8 @@ void Renderer::Gl::DrawBodies(const World& world, const Appearance& appearance, 
       if (override_colour != appearance.colors.end()) return override_colour->second;
       return shape != nullptr ? shape->rgba : Eigen::Vector4f(0.9f, 0.8f, 0.3f, 1.0f);
     };
+    const auto material = appearance.materials.find(body.id);
+    SetMaterial(material == appearance.materials.end() ? nullptr : &material->second);
     if (body.soft) {
       DrawSoft(world, body, colour(body.visuals.empty() ? nullptr : &body.visuals[0]), alpha);
       continue;
@@ -364,6 +323,26 @@ void Renderer::Gl::DrawBodies(const World& world, const Appearance& appearance, 
       DrawShape(shape, X_WB * shape.X_LS.matrix(), body.id, colour(&shape), alpha);
     }
   }
+  SetMaterial(nullptr);
+}
+
+void Renderer::Gl::SetColour(const Eigen::Vector4f& rgba, float alpha) {
+  Eigen::Vector3f c = rgba.head<3>();
+  if (pass.srgb) c = c.unaryExpr([](float x) { return static_cast<float>(SrgbToLinear(x)); });
+  glUniform4f(shader->colour_location, c[0], c[1], c[2], alpha);
+}
+
+void Renderer::Gl::SetMaterial(const Material* m) {
+  const Material plain_material;
+  if (m == nullptr) m = &plain_material;
+  if (pass.depth_only || !pass.look) return;  // the plain program draws it
+  Use(LookProgram(m->pattern));
+  const Eigen::Vector3d second = pass.srgb ? Eigen::Vector3d(m->second.unaryExpr(&SrgbToLinear)) : m->second;
+  glUniform3f(shader->second_location, static_cast<float>(second.x()), static_cast<float>(second.y()),
+              static_cast<float>(second.z()));
+  glUniform1f(shader->pattern_scale_location, static_cast<float>(m->scale_m));
+  glUniform1f(shader->specular_location, static_cast<float>(m->specular));
+  glUniform1f(shader->shininess_location, static_cast<float>(m->shininess));
 }
 
 void Renderer::Gl::DrawRoom() {
@@ -449,8 +428,9 @@ void Renderer::RenderInto(const World& world, const Eigen::Isometry3d& X_WC, Rgb
   C_to_eye(1, 1) = -1.0;
   C_to_eye(2, 2) = -1.0;
   g.context.MakeCurrent();
-  glUseProgram(g.program);
-  if (lighting_.shadows) {  // the shadow pass: depth only, from the key light
+  if (lighting_.shadows) {  // the shadow pass: depth only, from the key light, the plain program
+    g.pass = Gl::Pass{g.pass.number + 1, true};
+    g.Use(&g.plain);
     g.light_view_projection = LightViewProjection(lighting_.key_direction_W, C_to_eye);
     glBindFramebuffer(GL_FRAMEBUFFER, g.shadow_framebuffer);
     glViewport(0, 0, Gl::kShadowSize, Gl::kShadowSize);
@@ -458,24 +438,29 @@ void Renderer::RenderInto(const World& world, const Eigen::Isometry3d& X_WC, Rgb
     glClear(GL_DEPTH_BUFFER_BIT);
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(2.0f, 4.0f);
-    glUniform1i(g.shadows_location, 0);
     g.view = Eigen::Matrix4d::Identity();
     g.projection = g.light_view_projection;
     g.DrawBodies(world, appearance, false);
     glDisable(GL_POLYGON_OFFSET_FILL);
     CheckGl("drawing the shadow map");
   }
-  g.BeginFrame(intrinsics_.width, intrinsics_.height, lighting_);
+  g.BeginFrame(intrinsics_.width, intrinsics_.height);
   g.view = C_to_eye * X_WC.inverse().matrix();
   g.projection = GlProjection(intrinsics_);
-  glUniform1i(g.shadows_location, lighting_.shadows ? 1 : 0);
+  // The main pass: the look's programs when this frame asks for the look (sRGB or a material),
+  // else the plain one throughout (about 3x cheaper on llvmpipe).
+  Gl::Pass& pass = g.pass;
+  pass = Gl::Pass{pass.number + 1, false, lighting_.srgb || !appearance.materials.empty(), lighting_.shadows,
+                  lighting_.srgb};
+  pass.light_weights = Eigen::Vector3d(lighting_.ambient, lighting_.head, lighting_.key).cast<float>();
+  pass.key_eye = Eigen::Vector3d(lighting_.key_direction_C.x(), -lighting_.key_direction_C.y(),
+                                 -lighting_.key_direction_C.z()).cast<float>();
   if (lighting_.shadows) {
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, g.shadow_texture);
-    const Eigen::Vector3d key_eye = g.view.topLeftCorner<3, 3>() * lighting_.key_direction_W.normalized();
-    glUniform3f(g.key_location, static_cast<float>(key_eye.x()), static_cast<float>(key_eye.y()),
-                static_cast<float>(key_eye.z()));
+    pass.key_eye = (g.view.topLeftCorner<3, 3>() * lighting_.key_direction_W.normalized()).cast<float>();
   }
+  g.Use(&g.plain);
   g.DrawBodies(world, appearance, false);
   if (appearance.room) g.DrawRoom();
   // Transparent pass: the colour blends, the mask names the transparent body, the depth buffer
@@ -489,6 +474,9 @@ void Renderer::RenderInto(const World& world, const Eigen::Isometry3d& X_WC, Rgb
   glBindVertexArray(0);
   CheckGl("drawing the scene");
   g.ReadBack(intrinsics_, out);
+  if (lighting_.ambient_occlusion > 0.0) {
+    ApplyAmbientOcclusion(lighting_.ambient_occlusion, intrinsics_.fx, out->width, out->height, out->depth, &out->rgb);
+  }
 }
 
 }  // namespace nasgrasp

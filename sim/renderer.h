@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sim/camera.h"
+#include "sim/render_look.h"
 #include "sim/world.h"
 
 namespace nasgrasp {
@@ -25,7 +26,8 @@ struct RgbdFrame {
   std::uint16_t id_at(int u, int v) const { return mask[static_cast<std::size_t>(v) * width + u]; }
 };
 
-/// Shading: colour x (ambient + head x |n.z| + key x |n . key direction| x lit), two-sided.
+/// Shading: colour x (ambient + head x |n.z| + key x |n . key direction| x lit), two-sided;
+/// a body's Material mixes a pattern into its colour and adds highlights (sim/render_shaders.h).
 struct Lighting {
   double ambient = 0.30, head = 0.45, key = 0.25;
   /// Towards the key light, in the camera frame C (X right, Y down, Z forward).
@@ -35,13 +37,23 @@ struct Lighting {
   /// a body stands between a surface and the light. Off by default (the shipped frames).
   bool shadows = false;
   Eigen::Vector3d key_direction_W{0.35, -0.25, 1.0};
+  bool srgb = false;               ///< the shaded colour encoded as sRGB (LookConfig::srgb)
+  double ambient_occlusion = 0.0;  ///< strength of ApplyAmbientOcclusion after the frame (0: off)
 };
+
+/// `lighting` with the look's sRGB encoding and ambient occlusion.
+inline Lighting WithLook(Lighting lighting, const LookConfig& look) {
+  lighting.srgb = look.srgb;
+  lighting.ambient_occlusion = look.ambient_occlusion;
+  return lighting;
+}
 
 /// How bodies look beyond their descriptions' colours, kept on the render side: colour overrides
 /// (a table tinted per dataset scene) and transparent bodies (glass, clear plastic).
 struct Appearance {
   std::map<BodyId, Eigen::Vector4f> colors;  ///< replaces every visual's colour of the body
   std::set<BodyId> transparent;              ///< drawn with the transparent material
+  std::map<BodyId, Material> materials;      ///< patterns and highlights (sim/render_look.h); plain if absent
   /// Render-only surroundings (not in the physics): a floor 0.75 m below the table top and the
   /// room's walls 1.5 m from the workspace, so an oblique camera sees a background where there
   /// would otherwise be no return. Mask value 0 (background).

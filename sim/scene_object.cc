@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "common/text_format.h"
+#include "sim/renderer.h"
 
 namespace nasgrasp {
 
@@ -93,6 +94,13 @@ ObjectSpec MeshTwinOfPrimitive(const std::string& shape_name, int segments) {
 WorldConfig WorldConfigFor(const ObjectSpec& spec, WorldConfig base) {
   if (spec.soft) base.substeps = std::max(base.substeps, spec.soft->substeps);
   return base;
+}
+
+void AddLookMaterials(const LookConfig& look, const World& world, const PlacedObject& placed, const ObjectSpec& spec,
+                      Appearance* appearance) {
+  if (!look.textures) return;
+  appearance->materials[world.table()] = look.table;
+  for (const BodyId id : placed.body_ids) appearance->materials[id] = spec.material.value_or(Material{});
 }
 
 PlacedObject PlaceObject(World* world, const ObjectSpec& spec, double x, double y, double yaw) {

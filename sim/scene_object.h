@@ -8,11 +8,14 @@
 
 #include "sim/grasp_executor.h"
 #include "sim/primitive_object.h"
+#include "sim/render_look.h"
 #include "sim/rigid_object.h"
 #include "sim/soft_object_spec.h"
 #include "sim/world.h"
 
 namespace nasgrasp {
+
+struct Appearance;  // sim/renderer.h
 
 /// A good top-down grasp in the object frame O (hand-picked, from the catalogue).
 struct ObjectGraspHint {
@@ -27,6 +30,7 @@ struct ObjectSpec {
   std::optional<RigidObjectSpec> rigid;
   std::optional<SoftObjectSpec> soft;
   std::optional<ObjectGraspHint> grasp_hint;
+  std::optional<Material> material;  ///< its look when an experiment turns textures on
 };
 
 /// An object placed in a world.
@@ -47,6 +51,11 @@ WorldConfig WorldConfigFor(const ObjectSpec& spec, WorldConfig base);
 /// Adds `spec` resting on the table at (x, y) turned by yaw [m, m, rad].
 /// @throws std::invalid_argument when the spec holds no object.
 PlacedObject PlaceObject(World* world, const ObjectSpec& spec, double x, double y, double yaw);
+
+/// With look.textures: `placed`'s bodies drawn with spec's material (plain without one) and the
+/// table with look.table; nothing otherwise.
+void AddLookMaterials(const LookConfig& look, const World& world, const PlacedObject& placed, const ObjectSpec& spec,
+                      Appearance* appearance);
 
 /// The catalogue's hand-picked grasp for an object standing at X_WO, as a command in W.
 GraspCommand HintedGrasp(const ObjectGraspHint& hint, const Eigen::Isometry3d& X_WO, double stroke_m);

@@ -253,7 +253,8 @@ TEST(ExperimentFileTest, OneDetectorEntryParsesInline) {
 
 TEST(ExperimentFileTest, CameraPresetWithOverridesRoundTrips) {
   const std::string path = Write("exp_camera_preset.yaml", R"(detector: {baseline: antipodal}
-camera: {preset: cornell_kinect, intrinsics: {fx: 530}, room: true, shadows: true}
+camera: {preset: cornell_kinect, intrinsics: {fx: 530}, room: true, shadows: true,
+         look: {textures: true, srgb: true, table: {pattern: checks, scale_m: 0.05}}}
 objects:
   - {name: box, poses: [[0.5, 0.0, 0.0]]}
 )");
@@ -264,10 +265,16 @@ objects:
   EXPECT_EQ(a.camera.intrinsics.fy, 525.0);  // from the preset
   EXPECT_TRUE(a.camera.room);
   EXPECT_TRUE(a.camera.shadows);
+  EXPECT_TRUE(a.camera.look.textures && a.camera.look.srgb);
+  EXPECT_EQ(a.camera.look.table.pattern, Material::Pattern::kChecks);
+  EXPECT_EQ(a.camera.look.table.scale_m, 0.05);
+  EXPECT_EQ(a.camera.look.ambient_occlusion, 0.0);  // not given: the default
   const Experiment b = LoadExperiment(Write("exp_camera_preset_rt.yaml", ResolvedYaml(a)));
   EXPECT_THAT(ExperimentDifferences(a, b), ::testing::IsEmpty());
   EXPECT_THAT(ErrorOf([] { LoadExperiment(Write("exp_bad_preset.yaml", "detector: {baseline: antipodal}\ncamera: {preset: webcam}\nobjects:\n  - {name: box, poses: [[0.5, 0.0, 0.0]]}\n")); }),
               HasSubstr("camera.preset: must be one of overhead_d435, cornell_kinect, oblique_d435 (got 'webcam')"));
+  EXPECT_THAT(ErrorOf([] { LoadExperiment(Write("exp_bad_look.yaml", "detector: {baseline: antipodal}\ncamera: {look: {gloss: 1}}\nobjects:\n  - {name: box, poses: [[0.5, 0.0, 0.0]]}\n")); }),
+              HasSubstr("camera.look.gloss"));
 }
 
 }  // namespace

@@ -12,3 +12,4 @@ nasgrasp_add_test(camera_test SOURCES camera_test.cc LIBS nasgrasp_sim ${OpenCV_
 target_include_directories(camera_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 nasgrasp_add_test(depth_sensor_test SOURCES depth_sensor_test.cc LIBS nasgrasp_sim)
 nasgrasp_add_test(gripper_labeller_test SOURCES gripper_labeller_test.cc LIBS nasgrasp_sim)
+nasgrasp_add_test(render_look_test SOURCES render_look_test.cc LIBS nasgrasp_sim)

@@ -1,0 +1,79 @@
+#include "sim/render_look.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "common/config_fields.h"
+
+namespace nasgrasp {
+
+bool LookConfig::operator==(const LookConfig& o) const { return DiffFields(*this, o).empty(); }
+
+LookConfig RealisticLook() {
+  LookConfig look;
+  look.textures = true;
+  look.srgb = true;
+  look.ambient_occlusion = 0.35;
+  look.colour_noise = 2.0;
+  return look;
+}
+
+void ApplyAmbientOcclusion(double strength, double fx_px, int w, int h, const std::vector<float>& depth,
+                           std::vector<std::uint8_t>* rgb) {
+  constexpr double kRadius_m = 0.015;  // the neighbourhood: about 1.5 cm on the surface
+  constexpr double kFull_m = 0.06;     // a dip this deep below the neighbourhood is fully occluded
+  if (strength <= 0.0 || w <= 0 || h <= 0) return;
+  std::vector<float> valid_depths;
+  for (float d : depth) {
+    if (d > 0) valid_depths.push_back(d);
+  }
+  if (valid_depths.empty()) return;
+  std::nth_element(valid_depths.begin(), valid_depths.begin() + valid_depths.size() / 2, valid_depths.end());
+  const double median = valid_depths[valid_depths.size() / 2];
+  const double sigma_px = std::max(1.0, kRadius_m * fx_px / median);
+  // The neighbourhood's depth over the valid pixels only (normalised convolution).
+  cv::Mat z(h, w, CV_32F, const_cast<float*>(depth.data()));
+  cv::Mat valid = cv::Mat(z > 0) / 255;
+  valid.convertTo(valid, CV_32F);
+  // At a quarter of the resolution: the neighbourhood is 10-20 px wide, and the blur at full size
+  // cost more than the frame's drawing.
+  constexpr int kDown = 4;
+  cv::Mat weighted = z.mul(valid), small_weighted, small_valid, blurred, weights;
+  const cv::Size small((w + kDown - 1) / kDown, (h + kDown - 1) / kDown), kernel(0, 0);
+  cv::resize(weighted, small_weighted, small, 0, 0, cv::INTER_AREA);
+  cv::resize(valid, small_valid, small, 0, 0, cv::INTER_AREA);
+  cv::GaussianBlur(small_weighted, small_weighted, kernel, std::max(0.5, sigma_px / kDown));
+  cv::GaussianBlur(small_valid, small_valid, kernel, std::max(0.5, sigma_px / kDown));
+  cv::resize(small_weighted, blurred, z.size(), 0, 0, cv::INTER_LINEAR);
+  cv::resize(small_valid, weights, z.size(), 0, 0, cv::INTER_LINEAR);
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const float d = z.at<float>(v, u), wsum = weights.at<float>(v, u);
+      if (!(d > 0) || wsum <= 1e-6f) continue;
+      const double dip = d - blurred.at<float>(v, u) / wsum;  // > 0: behind its surroundings
+      const double occlusion = std::clamp(dip / kFull_m, 0.0, 1.0);
+      const double factor = 1.0 - strength * occlusion;
+      for (int c = 0; c < 3; ++c) {
+        std::uint8_t& px = (*rgb)[(static_cast<std::size_t>(v) * w + u) * 3 + c];
+        px = static_cast<std::uint8_t>(std::lround(px * factor));
+      }
+    }
+  }
+}
+
+void ApplyColourSensor(const LookConfig& look, std::uint64_t seed, std::vector<std::uint8_t>* rgb) {
+  const bool gains = look.white_balance != Eigen::Vector3d::Ones();
+  if (!gains && look.colour_noise <= 0.0) return;
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> noise(0.0, look.colour_noise);
+  for (std::size_t i = 0; i < rgb->size(); ++i) {
+    double value = (*rgb)[i] * look.white_balance[static_cast<int>(i % 3)];
+    if (look.colour_noise > 0.0) value += noise(rng);
+    (*rgb)[i] = static_cast<std::uint8_t>(std::clamp(std::lround(value), 0L, 255L));
+  }
+}
+
+}  // namespace nasgrasp

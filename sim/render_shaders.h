@@ -1,0 +1,27 @@
+#pragma once
+// The renderer's GLSL programs (sim/renderer.cc), all from one source. Shading: colour x
+// (ambient + head x |n.z| + key x |n . key| x lit), two-sided, plus optional Blinn-Phong
+// highlights and a procedural material pattern (sim/render_look.h); with sRGB output the colours
+// are read as sRGB (decoded on the CPU), shaded in linear light and encoded again.
+
+#define GL_GLEXT_PROTOTYPES
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+namespace nasgrasp::internal {
+
+/// One compiled variant of the renderer's program (render_shaders.cc) and its uniforms'
+/// locations (-1 where the variant has none).
+struct ShaderProgram {
+  GLuint id = 0;
+  GLint mvp_location = -1, normal_location = -1, colour_location = -1, id_location = -1;
+  GLint light_location = -1, key_location = -1, light_mvp_location = -1, shadows_location = -1;
+  GLint model_view_location = -1, local_scale_location = -1, second_location = -1;
+  GLint pattern_scale_location = -1, specular_location = -1, shininess_location = -1, srgb_location = -1;
+  int pass = -1;  ///< the renderer's pass whose uniforms it holds
+  /// Compiles and links the variant (`look`: the look's shading; `pattern`: Material::Pattern's
+  /// number) and leaves it in use. @throws std::runtime_error with the compiler's log.
+  void Build(bool look, int pattern);
+};
+
+}  // namespace nasgrasp::internal
