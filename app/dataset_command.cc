@@ -33,6 +33,7 @@ struct GenerateFlags {
   bool include_experiment_objects = false;
   std::string footprint_filter = PixelGraspConfig{}.footprint_filter;
   double table_band_m = PixelGraspConfig{}.table_band_m;
+  bool textures = false;
 };
 
 void Generate(const GenerateFlags& f) {
@@ -45,6 +46,7 @@ void Generate(const GenerateFlags& f) {
   config.draw.include_experiment_objects = f.include_experiment_objects;
   config.pixel_grasp.footprint_filter = f.footprint_filter;
   config.pixel_grasp.table_band_m = f.table_band_m;
+  config.draw.textures = f.textures;
   const int done = GenerateDataset(config, f.jobs);
   const auto refs = IndexDataset("sim:" + f.out);
   int with_grasps = 0, positives = 0;
@@ -155,6 +157,8 @@ void RegisterDatasetCommand(CLI::App* app) {
                   "Footprints at most this high are the table (0: off, sessions 6-10) [m]")
       ->check(CLI::Range(0.0, 0.02))
       ->capture_default_str();
+  gen->add_flag("--textures", flags->textures,
+                "Draw each scene's look: materials, highlights, sRGB, occlusion, shadows, colour noise (docs/sensor.md)");
   gen->callback([flags] { Generate(*flags); });
 
   auto agree = std::make_shared<AgreementFlags>();

@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "common/atomic_file.h"
+#include "common/seeding.h"
 #include "common/worker_processes.h"
 #include "model/antipodal_detector.h"
 #include "model/grasp_dataset.h"
@@ -85,10 +86,17 @@ PreparedScene Prepare(const DatasetGeneratorConfig& config, DatasetScene drawn, 
   if (!p.problem && config.inject_nan_scenes.count(scene.index)) p.problem = InjectNan(world, p.object_ids.front());
   if (p.problem) return p;
   Renderer* renderer = renderers->For(scene.camera.intrinsics);
-  renderer->set_lighting(scene.lighting);
+  renderer->set_lighting(WithLook(scene.lighting, scene.look));
   Appearance appearance;
   appearance.colors[world->table()] = scene.table_rgba;
+  if (scene.look.textures) {
+    appearance.materials[world->table()] = scene.look.table;
+    for (int i = 0; i < p.labeller->object_count(); ++i) {
+      for (const BodyId id : p.labeller->settled_object(i).body_ids) appearance.materials[id] = scene.materials.at(i);
+    }
+  }
   p.frame = renderer->Render(*world, scene.camera.X_WC, appearance);
+  ApplyColourSensor(scene.look, ItemSeed(scene.sensor_seed, 0, 1), &p.frame.rgb);
   p.noisy = p.frame;
   ApplyDepthSensor(config.sensor, scene.sensor_seed, {}, &p.noisy, scene.camera.intrinsics.fx);
   const GripperPlanning planning{config.labeller.robot.gripper, config.labeller.sequence};
@@ -243,6 +251,7 @@ DatasetSettings SettingsOf(const DatasetGeneratorConfig& config) {
   s.include_experiment_objects = config.draw.include_experiment_objects;
   s.footprint_filter = config.pixel_grasp.footprint_filter;
   s.table_band_m = config.pixel_grasp.table_band_m;
+  s.textures = config.draw.textures;
   return s;
 }
 

@@ -100,6 +100,7 @@ struct DatasetSettings {
   bool include_experiment_objects = false;
   std::string footprint_filter;  ///< PixelGraspConfig's, how the candidates are planned
   double table_band_m = 0.0;
+  bool textures = false;  ///< SceneDrawConfig's
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -109,6 +110,7 @@ struct DatasetSettings {
     a->Visit("include_experiment_objects", &include_experiment_objects);
     a->Visit("footprint_filter", &footprint_filter, OneOfText{{"median", "none"}});
     a->Visit("table_band_m", &table_band_m, InRange{0.0, 0.02});
+    a->Visit("textures", &textures);
   }
 };
 DatasetSettings SettingsOf(const DatasetGeneratorConfig& config);

@@ -10,6 +10,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "common/config_fields.h"
 #include "common/seeding.h"
 #include "objects/catalogue.h"
 #include "objects/procedural_objects.h"
@@ -131,6 +132,12 @@ DatasetScene DrawDatasetScene(const SceneDrawConfig& config, std::uint64_t seed,
                                      shade * static_cast<float>(u(0.7, 1.0)), 1.0f);
   scene.sensor_seed = ItemSeed(seed, static_cast<std::uint64_t>(index), 1);
   scene.candidate_seed = ItemSeed(seed, static_cast<std::uint64_t>(index), 2);
+  if (config.textures) {
+    DrawnLook drawn = DrawLook(ItemSeed(seed, static_cast<std::uint64_t>(index), 3), count);
+    scene.look = drawn.look;
+    scene.materials = drawn.objects;
+    scene.lighting.shadows = drawn.shadows;
+  }
   return scene;
 }
 
@@ -165,7 +172,7 @@ std::string SceneJson(const DatasetScene& scene) {
                        {"yaw", o.placement.yaw}, {"drop_height_m", o.drop_height_m}});
   }
   const Lighting& l = scene.lighting;
-  const nlohmann::json j{
+  nlohmann::json j{
       {"index", scene.index},
       {"folder", scene.folder},
       {"objects", objects},
@@ -176,8 +183,34 @@ std::string SceneJson(const DatasetScene& scene) {
       {"table_rgba", {scene.table_rgba[0], scene.table_rgba[1], scene.table_rgba[2], scene.table_rgba[3]}},
       {"sensor_seed", scene.sensor_seed},
       {"candidate_seed", scene.candidate_seed}};
+  if (!scene.look.IsPlain()) {  // through the field tables, as YAML text: written only when drawn
+    nlohmann::json materials = nlohmann::json::array();
+    for (const Material& m : scene.materials) materials.push_back(EmitYaml(WriteFields(m)));
+    j["look"] = {{"config", EmitYaml(WriteFields(scene.look))}, {"shadows", scene.lighting.shadows},
+                 {"materials", materials}};
+  }
   return j.dump(2) + "\n";
 }
+
+namespace {
+
+// A scene file's "look" block (SceneJson), through the field tables.
+void ReadSceneLook(const nlohmann::json& j, DatasetScene* scene, std::string* field) {
+  std::vector<std::string> problems;
+  *field = "look.config";
+  ReadFields(YAML::Load(j.at("config").get<std::string>()), &scene->look, &problems);
+  *field = "look.shadows";
+  scene->lighting.shadows = j.at("shadows").get<bool>();
+  *field = "look.materials";
+  for (const auto& m : j.at("materials")) {
+    scene->materials.emplace_back();
+    ReadFields(YAML::Load(m.get<std::string>()), &scene->materials.back(), &problems);
+  }
+  if (scene->materials.size() != scene->objects.size()) problems.push_back("one material per object");
+  if (!problems.empty()) throw std::runtime_error(problems.front());
+}
+
+}  // namespace
 
 DatasetScene ReadSceneJson(const std::string& path) {
   std::ifstream in(path);
@@ -219,6 +252,7 @@ DatasetScene ReadSceneJson(const std::string& path) {
     scene.sensor_seed = j.at("sensor_seed").get<std::uint64_t>();
     field = "candidate_seed";
     scene.candidate_seed = j.at("candidate_seed").get<std::uint64_t>();
+    if (j.contains("look")) ReadSceneLook(j.at("look"), &scene, &field);
     return scene;
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": field '" + field + "': " + e.what());

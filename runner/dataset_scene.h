@@ -34,6 +34,10 @@ struct SceneDrawConfig {
   double camera_jitter_m = 0.03;     ///< camera position, each axis
   double camera_target_jitter_m = 0.02;
   double lighting_jitter = 0.1;      ///< of each lighting weight
+  /// Draw each scene's look from DrawLook (sim/render_look.h: materials for the table and each
+  /// object, sRGB, occlusion, shadows, colour noise), from a stream of its own: the rest of the
+  /// scene is drawn as without it. `dataset generate --textures`.
+  bool textures = false;
 };
 
 struct SceneObjectRef {
@@ -52,6 +56,10 @@ struct DatasetScene {
   Lighting lighting;
   Eigen::Vector4f table_rgba{0.5f, 0.4f, 0.3f, 1.0f};
   std::uint64_t sensor_seed = 0, candidate_seed = 0;
+  /// With SceneDrawConfig::textures: the look (plain otherwise), one material per object of
+  /// `objects`, and the key light's shadows in `lighting`.
+  LookConfig look;
+  std::vector<Material> materials;
 };
 
 /// Scene `index` of `seed`. Writes the procedural objects it uses into <dataset_dir>/_objects

@@ -21,6 +21,35 @@ LookConfig RealisticLook() {
   return look;
 }
 
+DrawnLook DrawLook(std::uint64_t seed, int object_count) {
+  std::mt19937_64 rng(seed);
+  auto u = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+  auto colour = [&] { return Eigen::Vector3d(u(0.05, 0.95), u(0.05, 0.95), u(0.05, 0.95)); };
+  using P = Material::Pattern;
+  DrawnLook drawn;
+  LookConfig& look = drawn.look;
+  look.textures = true;
+  const P tables[] = {P::kWood, P::kCloth, P::kPaper, P::kChecks, P::kNoise, P::kPlain};
+  look.table.pattern = tables[static_cast<int>(u(0, 6)) % 6];
+  look.table.second = look.table.pattern == P::kWood ? Eigen::Vector3d(u(0.2, 0.4), u(0.12, 0.25), u(0.05, 0.15)) : colour();
+  look.table.scale_m = u(0.005, 0.04);
+  look.srgb = true;
+  look.ambient_occlusion = u(0.0, 0.5);
+  look.white_balance = Eigen::Vector3d(u(0.9, 1.1), 1.0, u(0.9, 1.1));
+  look.colour_noise = u(0.0, 4.0);
+  drawn.shadows = u(0, 1) < 0.5;
+  for (int i = 0; i < object_count; ++i) {
+    Material m;
+    m.pattern = static_cast<P>(static_cast<int>(u(0, 8)) % 8);
+    m.second = colour();
+    m.scale_m = u(0.005, 0.04);
+    m.specular = u(0, 1) < 0.5 ? 0.0 : u(0.1, 0.6);
+    m.shininess = u(16.0, 128.0);
+    drawn.objects.push_back(m);
+  }
+  return drawn;
+}
+
 void ApplyAmbientOcclusion(double strength, double fx_px, int w, int h, const std::vector<float>& depth,
                            std::vector<std::uint8_t>* rgb) {
   constexpr double kRadius_m = 0.015;  // the neighbourhood: about 1.5 cm on the surface

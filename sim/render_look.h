@@ -67,6 +67,18 @@ struct LookConfig {
 /// ambient occlusion 0.35, colour noise 2 levels.
 LookConfig RealisticLook();
 
+/// The appearance distribution the dataset generator draws from (`dataset generate --textures`),
+/// one draw per scene, from `seed` only: the table's material (wood, cloth, paper, checks, noise
+/// or plain), sRGB, ambient occlusion in [0, 0.5], white balance gains in [0.9, 1.1], colour
+/// noise in [0, 4] levels; and one material per object (any pattern, a random second colour,
+/// period 5-40 mm, highlights on half of them).
+struct DrawnLook {
+  LookConfig look;
+  bool shadows = false;  ///< half the scenes
+  std::vector<Material> objects;
+};
+DrawnLook DrawLook(std::uint64_t seed, int object_count);
+
 /// Darkens `rgb` ([h,w,3]) where the depth ([h,w] m, 0 = no return) lies behind its
 /// neighbourhood's (a Gaussian of about 1.5 cm at the frame's median depth; a dip of 6 cm or
 /// more darkens by `strength`): the table beside an

@@ -176,6 +176,33 @@ TEST(DatasetGeneratorTest, ADatasetReachedThroughSymbolicLinksLoads) {
   EXPECT_EQ(IndexDataset("jacquard:" + linked.string()).size(), 2u);
 }
 
+// `--textures` draws each scene's look from a stream of its own: the same scene, the same depth
+// and the same labels, other colours; the look is saved with the scene.
+TEST(DatasetGeneratorTest, TexturesChangeTheColoursOnly) {
+  const fs::path plain_dir = fs::temp_directory_path() / "nasgrasp_gen_plain",
+                 textured_dir = fs::temp_directory_path() / "nasgrasp_gen_textured";
+  fs::remove_all(plain_dir);
+  fs::remove_all(textured_dir);
+  DatasetGeneratorConfig plain = Small(plain_dir), textured = Small(textured_dir);
+  plain.scenes = textured.scenes = 1;
+  textured.draw.textures = true;
+  ASSERT_EQ(GenerateDataset(plain, 1), 1);
+  ASSERT_EQ(GenerateDataset(textured, 1), 1);
+  const auto a = IndexDataset("sim:" + plain_dir.string()), b = IndexDataset("sim:" + textured_dir.string());
+  ASSERT_EQ(a.size(), 1u);
+  ASSERT_EQ(b.size(), 1u);
+  EXPECT_EQ(fs::relative(a[0].grasps_path, plain_dir), fs::relative(b[0].grasps_path, textured_dir));
+  EXPECT_EQ(ReadAll(a[0].grasps_path), ReadAll(b[0].grasps_path));
+  EXPECT_EQ(ReadAll(a[0].depth_path), ReadAll(b[0].depth_path));
+  EXPECT_NE(ReadAll(a[0].rgb_path), ReadAll(b[0].rgb_path));
+  const std::string stem = b[0].grasps_path.substr(0, b[0].grasps_path.size() - 11);
+  const DatasetScene scene = ReadSceneJson(stem + "_scene.json");
+  EXPECT_TRUE(scene.look.textures);
+  EXPECT_EQ(scene.materials.size(), scene.objects.size());
+  EXPECT_EQ(SceneJson(scene), ReadAll(stem + "_scene.json"));  // reads back what it wrote
+  EXPECT_NE(ReadAll(textured_dir / "_dataset.yaml").find("textures: true"), std::string::npos);
+}
+
 // Last in the file: it renders in this process, and a worker forked after that would inherit
 // llvmpipe's state without its threads and hang (ctest runs every test in a process of its own).
 TEST(DatasetGeneratorTest, ASceneRebuiltFromItsSavedDescriptionGivesTheSameLabels) {
