@@ -2,6 +2,9 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <Eigen/Core>
+
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -68,6 +71,51 @@ void ApplyProjectorShadows(double fx_px, double baseline_m, int w, int h, std::v
   }
 }
 
+namespace {
+
+// The poorly seen surfaces of DepthSensorConfig (steep, dark, highlights) become holes. Their
+// random numbers come after every other draw of the frame, and only when one is asked for, so
+// frames without them are those of before.
+void ApplyPoorReturns(const DepthSensorConfig& config, const std::vector<float>& clean, double fx_px,
+                      std::mt19937_64* rng, RgbdFrame* frame) {
+  const bool colour = frame->rgb.size() == frame->depth.size() * 3;
+  const bool steep = config.steep_hole_probability > 0.0, dark = colour && config.dark_hole_probability > 0.0,
+             highlight = colour && config.highlight_hole_probability > 0.0;
+  if (!steep && !dark && !highlight) return;
+  if (steep && !(fx_px > 0.0)) throw std::invalid_argument("ApplyDepthSensor: steep surfaces need the frame's focal length");
+  const int w = frame->width, h = frame->height;
+  const double cos_steep = std::cos(config.steep_angle_deg * M_PI / 180.0);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  auto at = [&](int u, int v) { return static_cast<double>(clean[static_cast<std::size_t>(v) * w + u]); };
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const std::size_t i = static_cast<std::size_t>(v) * w + u;
+      const double draw = uniform(*rng);
+      const float z = clean[i];
+      if (!(z > 0.0f) || !(frame->depth[i] > 0.0f)) continue;
+      const std::uint8_t* c = &frame->rgb[i * 3];
+      double p = 0.0;
+      if (dark && 0.299 * c[0] + 0.587 * c[1] + 0.114 * c[2] < config.dark_level) p = std::max(p, config.dark_hole_probability);
+      if (highlight && std::min({c[0], c[1], c[2]}) >= config.highlight_level) {
+        p = std::max(p, config.highlight_hole_probability);
+      }
+      if (steep && u > 0 && v > 0 && u + 1 < w && v + 1 < h) {
+        const double zx = at(u + 1, v), zxm = at(u - 1, v), zy = at(u, v + 1), zym = at(u, v - 1);
+        if (zx > 0 && zxm > 0 && zy > 0 && zym > 0) {
+          // The surface normal in C from the depth's slope per metre across the image, against
+          // the ray through the pixel (the principal point taken at the image centre).
+          const double gx = (zx - zxm) / 2.0 * fx_px / z, gy = (zy - zym) / 2.0 * fx_px / z;
+          const Eigen::Vector3d n(-gx, -gy, 1.0), ray((u - 0.5 * (w - 1)) / fx_px, (v - 0.5 * (h - 1)) / fx_px, 1.0);
+          if (std::abs(n.dot(ray)) / (n.norm() * ray.norm()) < cos_steep) p = std::max(p, config.steep_hole_probability);
+        }
+      }
+      if (draw < p) frame->depth[i] = 0.0f;
+    }
+  }
+}
+
+}  // namespace
+
 void ApplyDepthSensor(const DepthSensorConfig& config, std::uint64_t seed,
                       const std::set<int>& transparent_ids, RgbdFrame* frame, double fx_px) {
   const int w = frame->width, h = frame->height;
@@ -117,6 +165,7 @@ void ApplyDepthSensor(const DepthSensorConfig& config, std::uint64_t seed,
       depth[i] = config.disparity_step_px > 0.0 ? Quantised(noisy, config) : noisy;
     }
   }
+  ApplyPoorReturns(config, clean, fx_px, &rng, frame);
   if (config.filled) FillHoles(w, h, &depth);
 }
 

@@ -34,6 +34,16 @@ struct DepthSensorConfig {
   double disparity_step_px = 0.0;
   double disparity_focal_px = 580.0;  ///< the depth sensor's own focal length [px] (Kinect v1 IR: ~580)
   bool filled = false;  ///< holes inpainted at the end (OpenCV Navier-Stokes), as the Cornell files
+  /// Surfaces a sensor sees badly return nothing with these probabilities (all 0 by default):
+  /// seen more than steep_angle_deg from head-on (the angle between the surface normal, from the
+  /// depth's gradient, and the viewing ray), dark (RGB luminance below dark_level, of 255), and
+  /// specular highlights (every channel at or above highlight_level).
+  double steep_angle_deg = 75.0;
+  double steep_hole_probability = 0.0;
+  double dark_level = 30.0;
+  double dark_hole_probability = 0.0;
+  double highlight_level = 250.0;
+  double highlight_hole_probability = 0.0;
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -51,6 +61,12 @@ struct DepthSensorConfig {
                "needs projector_baseline_m > 0 (disparity = focal x baseline / depth)");
     a->Visit("disparity_focal_px", &disparity_focal_px, Positive{});
     a->Visit("filled", &filled);
+    a->Visit("steep_angle_deg", &steep_angle_deg, InRange{0.0, 90.0});
+    a->Visit("steep_hole_probability", &steep_hole_probability, InRange{0.0, 1.0});
+    a->Visit("dark_level", &dark_level, InRange{0.0, 255.0});
+    a->Visit("dark_hole_probability", &dark_hole_probability, InRange{0.0, 1.0});
+    a->Visit("highlight_level", &highlight_level, InRange{0.0, 255.0});
+    a->Visit("highlight_hole_probability", &highlight_hole_probability, InRange{0.0, 1.0});
   }
   /// A Kinect v1-like structured-light sensor: 7.5 cm baseline, 1/8 px disparity steps at 580 px,
   /// noise 1 mm + 2.5 mm/m^2 x z^2 correlated over 4 px; holes filled when `filled`.

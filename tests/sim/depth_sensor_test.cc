@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -84,6 +85,64 @@ TEST(DepthSensor, FilledHasNoHolesAndTheSeedDecides) {
   // Projector shadows need the focal length.
   RgbdFrame e = BlockOnTable();
   EXPECT_THROW(ApplyDepthSensor(kinect, 5, {}, &e), std::invalid_argument);
+}
+
+// Surfaces a sensor sees badly: a ramp steeper than the limit loses its returns, a flat table
+// keeps them; dark and saturated (highlight) pixels return nothing at probability 1; with the
+// probabilities at 0 (the default) the frame is that of before, the random stream included.
+TEST(DepthSensor, SteepDarkAndHighlightPixelsBecomeHoles) {
+  RgbdFrame f;
+  f.width = kW;
+  f.height = kH;
+  f.depth.assign(kW * kH, 1.0f);
+  f.mask.assign(kW * kH, 1);
+  f.rgb.assign(kW * kH * 3, 128);
+  // Columns 270-369, around the image centre: a ramp whose depth grows 5 mm per pixel, 1.0 to
+  // 1.5 m, seen 66-68 degrees from head-on (atan(0.005 x 580 / z) against the ray); columns
+  // 100-109 black, 500-509 white.
+  for (int v = 0; v < kH; ++v) {
+    for (int u = 270; u < 370; ++u) f.depth[v * kW + u] = 1.0f + 0.005f * (u - 270);
+    for (int u = 100; u < 110; ++u) std::fill_n(&f.rgb[(v * kW + u) * 3], 3, 5);
+    for (int u = 500; u < 510; ++u) std::fill_n(&f.rgb[(v * kW + u) * 3], 3, 255);
+  }
+  DepthSensorConfig config;
+  config.enabled = true;
+  config.sigma_base_m = config.sigma_per_m2 = 0.0;
+  config.invalid_fraction = 0.0;
+  config.edge_hole_probability = 0.0;
+  RgbdFrame before = f;
+  ApplyDepthSensor(config, 3, {}, &before, kFx);
+  config.steep_angle_deg = 60.0;
+  config.steep_hole_probability = 1.0;
+  config.dark_hole_probability = 1.0;
+  config.highlight_hole_probability = 1.0;
+  RgbdFrame after = f;
+  ApplyDepthSensor(config, 3, {}, &after, kFx);
+  auto holes = [&](const RgbdFrame& g, int u0, int u1) {
+    int n = 0;
+    for (int v = 1; v + 1 < kH; ++v) {
+      for (int u = u0; u < u1; ++u) n += !(g.depth[v * kW + u] > 0);
+    }
+    return n;
+  };
+  const int rows = kH - 2;
+  EXPECT_EQ(holes(after, 272, 368), 96 * rows);  // the ramp, away from its two kinks
+  EXPECT_EQ(holes(after, 100, 110), 10 * rows);  // dark
+  EXPECT_EQ(holes(after, 500, 510), 10 * rows);  // highlight
+  EXPECT_EQ(holes(after, 380, 490), 0);          // the flat grey table
+  EXPECT_EQ(holes(before, 0, kW), 0);
+  config.steep_angle_deg = 75.0;  // the ramp (at most 68 degrees) is no longer steep enough
+  RgbdFrame milder = f;
+  ApplyDepthSensor(config, 3, {}, &milder, kFx);
+  EXPECT_EQ(holes(milder, 272, 368), 0);
+  // The defaults (probabilities 0) draw nothing more: the noisy frame is the same as before.
+  DepthSensorConfig noisy;
+  noisy.enabled = true;
+  RgbdFrame x = f, y = f;
+  ApplyDepthSensor(noisy, 9, {}, &x, kFx);
+  noisy.steep_angle_deg = 30.0;  // a limit without a probability changes nothing
+  ApplyDepthSensor(noisy, 9, {}, &y, kFx);
+  EXPECT_EQ(x.depth, y.depth);
 }
 
 }  // namespace
