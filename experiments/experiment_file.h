@@ -117,6 +117,7 @@ struct ExperimentCamera {
   bool room = false;  ///< render a floor and walls around the table (sim/renderer.h, Appearance::room)
   bool shadows = false;  ///< shadows from the key light (sim/renderer.h, Lighting::shadows)
   LookConfig look;       ///< textures, highlights, sRGB, ambient occlusion, colour noise (sim/render_look.h)
+  bool self_filter = false;  ///< the robot's pixels return no depth (sim/depth_sensor.h, ApplySelfFilter)
 
   /// Intrinsics and X_WC (image up along +X of W when looking straight down, else along +Z).
   CameraConfig Config() const;
@@ -146,6 +147,7 @@ struct ExperimentCamera {
     if (Archive::kReading || room) a->Visit("room", &room);  // written only when used
     if (Archive::kReading || shadows) a->Visit("shadows", &shadows);
     if (Archive::kReading || !look.IsPlain()) a->Visit("look", &look);  // written only when used
+    if (Archive::kReading || self_filter) a->Visit("self_filter", &self_filter);
   }
 };
 

@@ -61,6 +61,15 @@ void WriteStrip(const std::string& path, const RgbdFrame& frame, const Detection
   WriteAtomically(path, [&](const std::string& tmp) { return cv::imwrite(tmp, strip); });
 }
 
+// The mask values of the robot's bodies: every body of a trial's world but the table and the object.
+std::set<int> RobotMaskIds(const World& world, const PlacedObject& placed) {
+  std::set<int> robot;
+  for (const BodyInfo& body : world.bodies()) robot.insert(body.id.value);
+  robot.erase(world.table().value);
+  for (const BodyId id : placed.body_ids) robot.erase(id.value);
+  return robot;
+}
+
 }  // namespace
 
 std::vector<TrialSpec> PlanTrials(const Experiment& experiment) {
@@ -169,6 +178,7 @@ TrialRecord TrialWorker::Run(const TrialSpec& spec, const std::string& strip_dir
   ApplyColourSensor(experiment_.camera.look, ItemSeed(spec.seed, 0, 2), &frame.rgb);
   ApplyDepthSensor(experiment_.camera.noise, ItemSeed(spec.seed, 0, 1), appearance.TransparentMaskIds(), &frame,
                    camera_.intrinsics.fx);
+  if (experiment_.camera.self_filter) ApplySelfFilter(RobotMaskIds(*scene.world, scene.placed), &frame);
   const bool want_cam = experiment_.outputs.strips != "none" && !strip_dir.empty();
   const auto command = ChooseGrasp(spec, object_spec, scene, frame, want_cam, &detection, &r);
   if (!command) {

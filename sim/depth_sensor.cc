@@ -116,6 +116,12 @@ void ApplyPoorReturns(const DepthSensorConfig& config, const std::vector<float>&
 
 }  // namespace
 
+void ApplySelfFilter(const std::set<int>& body_ids, RgbdFrame* frame) {
+  for (std::size_t i = 0; i < frame->depth.size(); ++i) {
+    if (body_ids.count(frame->mask[i])) frame->depth[i] = 0.0f;
+  }
+}
+
 void ApplyDepthSensor(const DepthSensorConfig& config, std::uint64_t seed,
                       const std::set<int>& transparent_ids, RgbdFrame* frame, double fx_px) {
   const int w = frame->width, h = frame->height;

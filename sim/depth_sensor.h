@@ -80,6 +80,10 @@ struct DepthSensorConfig {
 void ApplyDepthSensor(const DepthSensorConfig& config, std::uint64_t seed,
                       const std::set<int>& transparent_ids, RgbdFrame* frame, double fx_px = 0.0);
 
+/// A robot self filter: every pixel whose mask value is in `body_ids` (the arm's and the
+/// gripper's bodies) returns nothing, as a pipeline that knows the arm's pose removes it.
+void ApplySelfFilter(const std::set<int>& body_ids, RgbdFrame* frame);
+
 /// The pixels of `depth` ([h,w] metres, 0 = no return) that a projector `baseline_m` to the
 /// camera's right (+X of C) cannot light: set to 0. A row is scanned from the projector's side; a
 /// pixel whose projector column is not left of the nearest one seen so far is in shadow.

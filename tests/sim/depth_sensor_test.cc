@@ -145,5 +145,17 @@ TEST(DepthSensor, SteepDarkAndHighlightPixelsBecomeHoles) {
   EXPECT_EQ(x.depth, y.depth);
 }
 
+TEST(DepthSensor, TheSelfFilterRemovesOnlyTheNamedBodies) {
+  RgbdFrame f = BlockOnTable();
+  for (int v = 0; v < kH; ++v) {
+    for (int u = 300; u < 340; ++u) f.mask[v * kW + u] = 7;  // the block: a robot link
+  }
+  ApplySelfFilter({7}, &f);
+  for (int v = 0; v < kH; ++v) {
+    EXPECT_EQ(f.depth[v * kW + 320], 0.0f);
+    EXPECT_EQ(f.depth[v * kW + 100], 1.0f);
+  }
+}
+
 }  // namespace
 }  // namespace nasgrasp
