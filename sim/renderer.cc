@@ -108,7 +108,6 @@ double MetricDepth(double d, double near_m, double far_m) {
   return 2.0 * near_m * far_m / (far_m + near_m - (2.0 * d - 1.0) * (far_m - near_m));
 }
 
-
 Renderer::Renderer(const CameraIntrinsics& intrinsics)
     : intrinsics_(intrinsics), gl_(std::make_unique<Gl>()) {
   Gl& g = *gl_;
