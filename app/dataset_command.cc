@@ -104,12 +104,27 @@ struct AgreementFlags {
   bool json = false;
   std::string out;
   double trial_shift_mm = 0.0;
+  std::string footprint_filter = PixelGraspConfig{}.footprint_filter;
+  double table_band_m = PixelGraspConfig{}.table_band_m;
 };
+
+// The footprint rule's two options, the same for `generate` and `agreement`.
+void AddFootprintOptions(CLI::App* cmd, std::string* filter, double* band) {
+  cmd->add_option("--footprint-filter", *filter,
+                  "How the candidates' finger footprints are read: median (3 x 3) or none (sessions 6-10)")
+      ->check(CLI::IsMember({"median", "none"}))
+      ->capture_default_str();
+  cmd->add_option("--table-band-m", *band, "Footprints at most this high are the table (0: off, sessions 6-10) [m]")
+      ->check(CLI::Range(0.0, 0.02))
+      ->capture_default_str();
+}
 
 void Agreement(const AgreementFlags& f) {
   DatasetGeneratorConfig config;
   config.seed = f.seed;
   config.out_dir = (std::filesystem::temp_directory_path() / ("nasgrasp-agreement-" + std::to_string(f.seed))).string();
+  config.pixel_grasp.footprint_filter = f.footprint_filter;
+  config.pixel_grasp.table_band_m = f.table_band_m;
   const AgreementTable table = MeasureAgreement(config, TrialConfig{}, f.scenes, f.candidates, 1e-3 * f.trial_shift_mm);
   const std::string text = f.json ? AgreementJson(table) : AgreementText(table);
   std::cout << text;
@@ -149,14 +164,7 @@ void RegisterDatasetCommand(CLI::App* app) {
   gen->add_option("--objects", flags->objects, "Procedural objects scenes draw from")->capture_default_str();
   gen->add_flag("--include-experiment-objects", flags->include_experiment_objects,
                 "Also train on the catalogue objects the experiments use (held out by default)");
-  gen->add_option("--footprint-filter", flags->footprint_filter,
-                  "How the candidates' finger footprints are read: median (3 x 3) or none (sessions 6-10)")
-      ->check(CLI::IsMember({"median", "none"}))
-      ->capture_default_str();
-  gen->add_option("--table-band-m", flags->table_band_m,
-                  "Footprints at most this high are the table (0: off, sessions 6-10) [m]")
-      ->check(CLI::Range(0.0, 0.02))
-      ->capture_default_str();
+  AddFootprintOptions(gen, &flags->footprint_filter, &flags->table_band_m);
   gen->add_flag("--textures", flags->textures,
                 "Draw each scene's look: materials, highlights, sRGB, occlusion, shadows, colour noise (docs/sensor.md)");
   gen->callback([flags] { Generate(*flags); });
@@ -167,6 +175,7 @@ void RegisterDatasetCommand(CLI::App* app) {
   agreement->add_option("--scenes", agree->scenes, "Scenes 0 .. N-1 of the generator")->capture_default_str();
   agreement->add_option("--candidates", agree->candidates, "Candidates per scene")->capture_default_str();
   agreement->add_option("--seed", agree->seed, "The generator's seed")->capture_default_str();
+  AddFootprintOptions(agreement, &agree->footprint_filter, &agree->table_band_m);
   agreement->add_flag("--json", agree->json, "Print JSON");
   agreement->add_option("--out", agree->out, "Also write the JSON to this file");
   agreement->add_option("--trial-shift-mm", agree->trial_shift_mm,
