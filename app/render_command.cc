@@ -40,11 +40,7 @@ LookConfig LookFromFlag(const std::string& text) {
   LookConfig look;
   std::vector<std::string> problems;
   ReadFields(LoadYamlFile(text, "look"), &look, &problems);
-  if (!problems.empty()) {
-    std::string message = text + ": ";
-    for (const auto& p : problems) message += p + "; ";
-    throw std::runtime_error(message.substr(0, message.size() - 2));
-  }
+  ThrowIfProblems(text, "look", problems);
   return look;
 }
 

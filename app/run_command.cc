@@ -47,8 +47,7 @@ void CompareInRun(const std::string& dir, const std::string& pair, double alpha)
 }
 
 void PrintSummary(const std::string& dir) {
-  nlohmann::json s;
-  std::ifstream(dir + "/summary.json") >> s;
+  const nlohmann::json s = ReadJson(dir + "/summary.json", "the run's summary");
   std::printf("%s: %d/%d trials succeeded (%.1f%%, 95%% CI %.1f-%.1f%%)\n", s["name"].get<std::string>().c_str(),
               s["successes"].get<int>(), s["trials"].get<int>(), 100 * s["rate"].get<double>(),
               100 * s["ci95"][0].get<double>(), 100 * s["ci95"][1].get<double>());

@@ -271,10 +271,11 @@ void RecordOrCheckSettings(const DatasetGeneratorConfig& config) {
   DatasetSettings recorded;
   std::vector<std::string> problems;
   ReadFields(LoadYamlFile(path.string(), "dataset settings"), &recorded, &problems);
-  if (problems.empty()) problems = DiffFields(recorded, wanted);
-  if (!problems.empty()) {
+  ThrowIfProblems(path.string(), "dataset settings", problems);
+  const std::vector<std::string> differences = DiffFields(recorded, wanted);
+  if (!differences.empty()) {
     std::string text = path.string() + ": the folder was made with other settings (recorded -> asked for):";
-    for (const auto& p : problems) text += "\n  " + p;
+    for (const auto& d : differences) text += "\n  " + d;
     throw std::runtime_error(text + "\nrerun with the recorded settings, or use another --out");
   }
 }

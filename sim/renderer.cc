@@ -332,9 +332,9 @@ void Renderer::Gl::SetColour(const Eigen::Vector4f& rgba, float alpha) {
 }
 
 void Renderer::Gl::SetMaterial(const Material* m) {
+  if (pass.depth_only || !pass.look) return;  // the plain program draws it
   const Material plain_material;
   if (m == nullptr) m = &plain_material;
-  if (pass.depth_only || !pass.look) return;  // the plain program draws it
   Use(LookProgram(m->pattern));
   const Eigen::Vector3d second = pass.srgb ? Eigen::Vector3d(m->second.unaryExpr(&SrgbToLinear)) : m->second;
   glUniform3f(shader->second_location, static_cast<float>(second.x()), static_cast<float>(second.y()),
