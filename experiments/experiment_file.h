@@ -177,7 +177,7 @@ struct TrialFields {
     a->Visit("table_band_m", &pixel_grasp->table_band_m, InRange{0.0, 0.02});
     a->Visit("finger_check", &pixel_grasp->finger_check);
     a->Visit("finger_check_top_k", &pixel_grasp->finger_check_top_k, InRange{1.0, 50.0});
-    a->Visit("grasp_centre", &pixel_grasp->grasp_centre, OneOfText{{"pixel", "view_middle"}});
+    a->Visit("grasp_centre", &pixel_grasp->grasp_centre, OneOfText{{"pixel", "view_middle", "closing_middle"}});
   }
 };
 

@@ -57,7 +57,11 @@ SceneSummary FailedScene(const DatasetGeneratorConfig& config, SceneSummary summ
 
 }  // namespace
 
-DatasetGeneratorConfig::DatasetGeneratorConfig() { sensor.enabled = true; }
+DatasetGeneratorConfig::DatasetGeneratorConfig() {
+  sensor.enabled = true;
+  // A label is for the grasp drawn at its pixel: the candidates are executed where they are drawn.
+  pixel_grasp.grasp_centre = "pixel";
+}
 
 bool SceneDone(const DatasetGeneratorConfig& config, int index) { return fs::exists(DoneMarker(config, index)); }
 

@@ -59,19 +59,17 @@ std::string FingerProblem(const PixelGraspPlan& plan, double tcp_z, const PixelG
   return "";
 }
 
-// The surface point p_WS moved along the camera's horizontal viewing direction to the middle of
-// the object points seen in a slab around that line (the pads' width across it, up to `reach_m`
-// on either side along it, more than 8 mm above the table): between the 3rd and the 97th
-// percentile of their positions along the line, so that a few noisy table returns do not count.
-// p_WS unchanged when the camera looks straight down or sees no object there.
-Eigen::Vector3d ViewMiddle(const CameraConfig& camera, const RgbdFrame& frame, const Eigen::Vector3d& p_WS,
-                           double half_width_m, double reach_m) {
+// p_WS moved along the horizontal unit direction `dir` to the middle of the object points seen in
+// a slab around that line (`half_width_m` across it, up to `reach_m` on either side along it, more
+// than 8 mm above the table): between the 3rd and the 97th percentile of their positions along the
+// line, so that a few noisy table returns do not count. p_WS unchanged where fewer than 30 points
+// are seen there (no object, or one too thin to stand out of the sensor noise).
+Eigen::Vector3d MiddleAlong(const CameraConfig& camera, const RgbdFrame& frame, const Eigen::Vector3d& p_WS,
+                            const Eigen::Vector2d& dir, double half_width_m, double reach_m) {
   constexpr double kObjectAbove_m = 0.008, kTail = 0.03;
-  Eigen::Vector2d view = (p_WS - camera.X_WC.translation()).head<2>();
-  if (view.norm() < 0.05 * (p_WS - camera.X_WC.translation()).norm()) return p_WS;  // straight down
-  view.normalize();
-  const Eigen::Vector2d across(-view.y(), view.x());
-  std::vector<double> along;  // object points' positions along `view`, relative to p_WS [m]
+  constexpr std::size_t kMinPoints = 30;
+  const Eigen::Vector2d across(-dir.y(), dir.x());
+  std::vector<double> along;  // object points' positions along `dir`, relative to p_WS [m]
   for (int v = 0; v < frame.height; ++v) {
     for (int u = 0; u < frame.width; ++u) {
       const double d = frame.depth_at(u, v);
@@ -79,17 +77,36 @@ Eigen::Vector3d ViewMiddle(const CameraConfig& camera, const RgbdFrame& frame, c
       const Eigen::Vector3d p = BackProjectToWorld(camera, u, v, d);
       if (p.z() <= kObjectAbove_m) continue;
       const Eigen::Vector2d r = (p - p_WS).head<2>();
-      const double s = r.dot(view);
+      const double s = r.dot(dir);
       if (std::abs(r.dot(across)) <= half_width_m && std::abs(s) <= reach_m) along.push_back(s);
     }
   }
-  if (along.empty()) return p_WS;
+  if (along.size() < kMinPoints) return p_WS;
   std::sort(along.begin(), along.end());
   const double lo = along[static_cast<std::size_t>(kTail * (along.size() - 1))];
   const double hi = along[static_cast<std::size_t>((1.0 - kTail) * (along.size() - 1))];
   Eigen::Vector3d moved = p_WS;
-  moved.head<2>() += 0.5 * (lo + hi) * view;
+  moved.head<2>() += 0.5 * (lo + hi) * dir;
   return moved;
+}
+
+// "view_middle": along the camera's horizontal viewing direction (unchanged when the camera looks
+// straight down at p_WS). "closing_middle": along the jaws' closing line, so that both fingers
+// meet what lies between them at once. Object points up to config.centre_reach_m away count.
+Eigen::Vector2d GraspCentre(const CameraConfig& camera, const RgbdFrame& frame, const Eigen::Vector3d& p_WS,
+                            const GraspCommand& command, const PixelGraspConfig& config, const GripperConfig& g) {
+  if (config.grasp_centre == "pixel") return command.p_WT.head<2>();
+  if (config.grasp_centre == "closing_middle") {
+    const Eigen::Vector2d closing(std::cos(command.yaw), std::sin(command.yaw));
+    return MiddleAlong(camera, frame, p_WS, closing, 0.5 * g.pad_width_m, config.centre_reach_m).head<2>();
+  }
+  if (config.grasp_centre != "view_middle") {
+    throw std::invalid_argument("grasp_centre must be pixel, view_middle or closing_middle, got '" +
+                                config.grasp_centre + "'");
+  }
+  Eigen::Vector2d view = (p_WS - camera.X_WC.translation()).head<2>();
+  if (view.norm() < 0.05 * (p_WS - camera.X_WC.translation()).norm()) return command.p_WT.head<2>();  // straight down
+  return MiddleAlong(camera, frame, p_WS, view.normalized(), 0.5 * g.pad_width_m, config.centre_reach_m).head<2>();
 }
 
 }  // namespace
@@ -212,11 +229,7 @@ PixelGraspPlan PlanPixelGrasp(const CameraConfig& camera, const RgbdFrame& frame
   const GripperConfig& g = planning.gripper;
   GraspCommand command = ImageGraspToCommand(camera, grasp, surface, config, g.stroke_m);
   plan.centre_z_m = p_WS.z();
-  if (config.grasp_centre == "view_middle") {
-    command.p_WT.head<2>() = ViewMiddle(camera, frame, p_WS, 0.5 * g.pad_width_m, config.view_middle_reach_m).head<2>();
-  } else if (config.grasp_centre != "pixel") {
-    throw std::invalid_argument("grasp_centre must be pixel or view_middle, got '" + config.grasp_centre + "'");
-  }
+  command.p_WT.head<2>() = GraspCentre(camera, frame, p_WS, command, config, g);
   const Eigen::Vector2d c = command.p_WT.head<2>();
   const Eigen::Vector2d along(std::cos(command.yaw), std::sin(command.yaw));
   const double opening = DescentOpening(planning.sequence, g.stroke_m, command.width_m);

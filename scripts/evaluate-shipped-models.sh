@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The evaluations behind the README's issue #14 tables, on the weights in results/models/ (run
-# from the repository root after `make build`; ~15 min on the 2-core machine). Writes the
+# from the repository root after `make build`; ~25 min on the 2-core machine). Writes the
 # baselines results/*.json that `nasgrasp check --baseline` compares with.
 set -euo pipefail
 BIN=${BIN:-build/nasgrasp}
@@ -21,18 +21,21 @@ for m in model_ii ggcnn grconvnet; do
   done
 done
 # 2. Robot trials (the outcomes do not depend on --jobs), then the baselines.
-for e in targets distractors deformables unseen compare compare_no_finger_check targets_realistic_look; do
+for e in targets distractors deformables unseen compare compare_no_finger_check compare_as_predicted \
+         targets_realistic_look ggcnn_released ggcnn_released_cornell_kinect ggcnn_released_oblique_d435; do
   $BIN run experiments/$e.yaml --out "$OUT/$e" --jobs "${JOBS:-2}"
 done
 for e in targets distractors deformables unseen; do cp "$OUT/$e/summary.json" results/${e}_model_ii.json; done
-for e in compare compare_no_finger_check targets_realistic_look; do
+for e in compare compare_no_finger_check compare_as_predicted targets_realistic_look ggcnn_released; do
   cp "$OUT/$e/summary.json" results/$e.json
   cp "$OUT/$e/comparison.md" results/$e.md
 done
+# (results/ggcnn_released_presets.md is the three ggcnn_released* runs side by side.)
+for e in ggcnn_released_cornell_kinect ggcnn_released_oblique_d435; do cp "$OUT/$e/summary.json" results/$e.json; done
 cp "$OUT/deformables/confusion.png" docs/figures/confusion_deformables.png
 # 3. The gaps the issue asks about (exit 1 = not significant; reported, not fatal here).
 for pair in model_ii,antipodal model_ii,ggcnn model_ii,grconvnet model_ii,ggcnn_released; do
-  for e in compare compare_no_finger_check; do
+  for e in compare compare_no_finger_check compare_as_predicted; do
     echo "== $e: $pair"
     $BIN check "$OUT/$e" --compare $pair || true
   done

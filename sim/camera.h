@@ -104,9 +104,11 @@ struct PixelGraspConfig {
   /// "pixel": the TCP above the surface point the grasp's centre pixel sees; "view_middle": that
   /// point moved, along the camera's horizontal viewing direction, to the middle of the object
   /// seen there (an oblique camera sees an object's front face, whose points lie off the object's
-  /// middle; looking straight down nothing moves). docs/experiments.md, "Grasp centre".
-  std::string grasp_centre = "pixel";
-  double view_middle_reach_m = 0.10;  ///< "view_middle": object points this far along the view count [m]
+  /// middle; looking straight down nothing moves); "closing_middle" (session 12): moved along the
+  /// jaws' closing line to the middle of the object points seen on it, so that the open fingers
+  /// clear the object on both sides (sessions 1-11: "pixel"). docs/experiments.md, "Grasp centre".
+  std::string grasp_centre = "closing_middle";
+  double centre_reach_m = 0.10;  ///< "view_middle", "closing_middle": object points this far along count [m]
 };
 
 }  // namespace nasgrasp

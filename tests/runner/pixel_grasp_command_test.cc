@@ -126,6 +126,7 @@ TEST(PixelGraspCommandTest, AFingerOnTheCanIsRejectedAndTheNextRankedGraspTried)
   // 2 cm off the axis along the closing line: the open finger's footprint lands on the can's top.
   const PixelGrasp off = GraspAt(can, 0.5, 0.02, 0.12), centred = GraspAt(can, 0.5, 0.0, 0.12);
   PixelGraspConfig config;
+  config.grasp_centre = "pixel";  // each grasp where it is drawn
   const PixelGraspPlan rejected = PlanPixelGrasp(can.camera, can.frame, off, config, gripper);
   EXPECT_FALSE(rejected.command.has_value());
   EXPECT_THAT(rejected.problem, ::testing::HasSubstr("finger would come down on a surface"));
@@ -176,9 +177,11 @@ TEST(PixelGraspCommandTest, TheThinPlateIsGrippedAtTheTableLimitUnderSensorNoise
   EXPECT_LT(std::max(plan.finger_z_m[0], plan.finger_z_m[1]), config.table_band_m);
   EXPECT_GT(plan.between_z_m, 0.004);  // the maximum of ~1,400 filtered returns: 3.5 sigma up
   EXPECT_LT(plan.between_z_m, 0.0095);
-  // A finger footprint on the plate itself (the grasp 4 cm off along the closing line) is not
-  // the table: rejected.
-  const PixelGraspPlan off = PlanPixelGrasp(plate.camera, plate.frame, GraspAt(plate, 0.5, 0.04, 0.005), config, gripper);
+  // A finger footprint on the plate itself (the grasp 4 cm off along the closing line, kept
+  // there) is not the table: rejected.
+  PixelGraspConfig kept = config;
+  kept.grasp_centre = "pixel";
+  const PixelGraspPlan off = PlanPixelGrasp(plate.camera, plate.frame, GraspAt(plate, 0.5, 0.04, 0.005), kept, gripper);
   EXPECT_FALSE(off.command.has_value());
 }
 
@@ -236,6 +239,7 @@ TEST(PixelGraspCommandTest, ViewMiddleCentresAnObliquelySeenObject) {
   const PixelGrasp g = At({su / n, sv / n}, 0.0, 60);  // closing across the image: along Y of W
   PixelGraspConfig config;
   config.finger_check = false;
+  config.grasp_centre = "pixel";
   const GripperPlanning gripper;
   const PixelGraspPlan pixel = PlanPixelGrasp(camera, frame, g, config, gripper);
   config.grasp_centre = "view_middle";
@@ -253,6 +257,43 @@ TEST(PixelGraspCommandTest, ViewMiddleCentresAnObliquelySeenObject) {
   EXPECT_TRUE(a.candidate.p_WT.isApprox(b.candidate.p_WT, 1e-12));
 }
 
+
+// The ring (8 cm across, 2 cm high) leaves the fully open fingers 2.5 mm on either side when the
+// grasp is centred on it. 8 mm off along the closing line, `pixel` puts the far finger on the
+// ring; `closing_middle` moves the centre to the middle of what lies on the closing line and
+// the fingers clear it. Across the closing line nothing moves.
+TEST(PixelGraspCommandTest, ClosingMiddleCentresTheJawsOnTheRing) {
+  const RenderedScene ring = Render("ring");
+  const GripperPlanning gripper;
+  PixelGraspConfig config;
+  config.grasp_centre = "pixel";
+  const PixelGrasp off = GraspAt(ring, 0.5, 0.008, 0.0);
+  const PixelGraspPlan pixel = PlanPixelGrasp(ring.camera, ring.frame, off, config, gripper);
+  EXPECT_FALSE(pixel.command.has_value());
+  EXPECT_THAT(pixel.problem, ::testing::HasSubstr("finger would come down on a surface"));
+  config.grasp_centre = "closing_middle";
+  const PixelGraspPlan middle = PlanPixelGrasp(ring.camera, ring.frame, off, config, gripper);
+  ASSERT_TRUE(middle.command.has_value()) << middle.problem;
+  EXPECT_NEAR(middle.command->p_WT.y(), 0.0, 0.0015);
+  EXPECT_NEAR(middle.command->p_WT.x(), pixel.candidate.p_WT.x(), 1e-9);
+
+  // Under the trials' sensor noise (about 2 mm) the returns of the 5 mm plate that stand more than
+  // 8 mm up lie all over the plate: the centre still moves to its middle. 10 cm from anything,
+  // the table's few such returns move nothing.
+  RenderedScene plate = Render("thin_plate");
+  DepthSensorConfig sensor;
+  sensor.enabled = true;
+  ApplyDepthSensor(sensor, 7, {}, &plate.frame);
+  const PixelGraspPlan on_plate = PlanPixelGrasp(plate.camera, plate.frame, GraspAt(plate, 0.5, 0.01, 0.005), config, gripper);
+  ASSERT_TRUE(on_plate.planned);
+  EXPECT_NEAR(on_plate.candidate.p_WT.y(), 0.0, 0.003);
+  const PixelGrasp bare = GraspAt(plate, 0.5, 0.15, 0.0);
+  const PixelGraspPlan a = PlanPixelGrasp(plate.camera, plate.frame, bare, config, gripper);
+  config.grasp_centre = "pixel";
+  const PixelGraspPlan b = PlanPixelGrasp(plate.camera, plate.frame, bare, config, gripper);
+  ASSERT_TRUE(a.planned && b.planned);
+  EXPECT_TRUE(a.candidate.p_WT.isApprox(b.candidate.p_WT, 1e-12));
+}
 
 // A grasp whose centre is not where objects stand (here 40 cm above the table: the arm's height
 // at home, seen by an oblique camera) is rejected, and the next-ranked one tried.
