@@ -49,6 +49,10 @@ int main(int argc, char** argv) {
   const CameraConfig camera;
   const Eigen::Isometry3d X_side =
       CameraConfig::LookAt({0.9, -0.9, 0.8}, {0.3, 0.0, 0.3}, Eigen::Vector3d::UnitZ());
+  // Looking away from everything: no fragment is drawn, so this is the frame's floor cost
+  // (clearing, reading back and converting the colour, mask and depth buffers).
+  const Eigen::Isometry3d X_away =
+      CameraConfig::LookAt({3.0, 3.0, 0.5}, {6.0, 6.0, 0.5}, Eigen::Vector3d::UnitZ());
 
   std::printf("%-44s %10s %10s\n", "case", "frames/s", "vs base");
   for (auto [w, h] : {std::pair{640, 480}, std::pair{224, 224}}) {
@@ -60,10 +64,13 @@ int main(int argc, char** argv) {
     k.cy = (h - 1) / 2.0;
     Renderer renderer(k);
     const double base = FramesPerSecond(&renderer, empty, camera.X_WC, frames);
+    const double nothing = FramesPerSecond(&renderer, empty, X_away, frames);
     const double top = FramesPerSecond(&renderer, scene, camera.X_WC, frames);
     const double side = FramesPerSecond(&renderer, scene, X_side, frames);
     const std::string size = std::to_string(w) + "x" + std::to_string(h);
     std::printf("%-44s %10.1f %10.2f\n", (size + " baseline: empty table").c_str(), base, 1.0);
+    std::printf("%-44s %10.1f %10.2f\n", (size + " nothing in view (clear + read back)").c_str(), nothing,
+                nothing / base);
     std::printf("%-44s %10.1f %10.2f\n", (size + " trial scene, default camera").c_str(), top,
                 top / base);
     std::printf("%-44s %10.1f %10.2f\n", (size + " trial scene, side view (whole UR5)").c_str(),

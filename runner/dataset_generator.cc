@@ -256,6 +256,7 @@ DatasetSettings SettingsOf(const DatasetGeneratorConfig& config) {
   s.footprint_filter = config.pixel_grasp.footprint_filter;
   s.table_band_m = config.pixel_grasp.table_band_m;
   s.textures = config.draw.textures;
+  s.look_version = config.draw.textures ? kLookVersion : 0;
   return s;
 }
 

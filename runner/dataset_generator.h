@@ -101,6 +101,9 @@ struct DatasetSettings {
   std::string footprint_filter;  ///< PixelGraspConfig's, how the candidates are planned
   double table_band_m = 0.0;
   bool textures = false;  ///< SceneDrawConfig's
+  /// kLookVersion for a textured folder, 0 for a plain one; a textured folder whose file has no
+  /// such line was drawn by session 11's renderer (1) and reads as 0, so a resume is refused.
+  int look_version = 0;
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -111,6 +114,7 @@ struct DatasetSettings {
     a->Visit("footprint_filter", &footprint_filter, OneOfText{{"median", "none"}});
     a->Visit("table_band_m", &table_band_m, InRange{0.0, 0.02});
     a->Visit("textures", &textures);
+    a->Visit("look_version", &look_version, AtLeast{0.0});
   }
 };
 DatasetSettings SettingsOf(const DatasetGeneratorConfig& config);

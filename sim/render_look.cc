@@ -54,41 +54,42 @@ void ApplyAmbientOcclusion(double strength, double fx_px, int w, int h, const st
                            std::vector<std::uint8_t>* rgb) {
   constexpr double kRadius_m = 0.015;  // the neighbourhood: about 1.5 cm on the surface
   constexpr double kFull_m = 0.06;     // a dip this deep below the neighbourhood is fully occluded
+  constexpr std::size_t kMedianStride = 7;  // the median depth from every 7th pixel: the scale only
   if (strength <= 0.0 || w <= 0 || h <= 0) return;
   std::vector<float> valid_depths;
-  for (float d : depth) {
-    if (d > 0) valid_depths.push_back(d);
+  for (std::size_t i = 0; i < depth.size(); i += kMedianStride) {
+    if (depth[i] > 0) valid_depths.push_back(depth[i]);
   }
   if (valid_depths.empty()) return;
   std::nth_element(valid_depths.begin(), valid_depths.begin() + valid_depths.size() / 2, valid_depths.end());
   const double median = valid_depths[valid_depths.size() / 2];
   const double sigma_px = std::max(1.0, kRadius_m * fx_px / median);
-  // The neighbourhood's depth over the valid pixels only (normalised convolution).
+  // The neighbourhood's depth over the valid pixels only (normalised convolution), at a quarter
+  // of the resolution: the neighbourhood is 10-20 px wide, and the blur at full size cost more
+  // than the frame's drawing. Only the neighbourhood's depth comes back to full size.
   cv::Mat z(h, w, CV_32F, const_cast<float*>(depth.data()));
   cv::Mat valid = cv::Mat(z > 0) / 255;
   valid.convertTo(valid, CV_32F);
-  // At a quarter of the resolution: the neighbourhood is 10-20 px wide, and the blur at full size
-  // cost more than the frame's drawing.
   constexpr int kDown = 4;
-  cv::Mat weighted = z.mul(valid), small_weighted, small_valid, blurred, weights;
+  cv::Mat weighted = z.mul(valid), small_weighted, small_valid, around;
   const cv::Size small((w + kDown - 1) / kDown, (h + kDown - 1) / kDown), kernel(0, 0);
   cv::resize(weighted, small_weighted, small, 0, 0, cv::INTER_AREA);
   cv::resize(valid, small_valid, small, 0, 0, cv::INTER_AREA);
   cv::GaussianBlur(small_weighted, small_weighted, kernel, std::max(0.5, sigma_px / kDown));
   cv::GaussianBlur(small_valid, small_valid, kernel, std::max(0.5, sigma_px / kDown));
-  cv::resize(small_weighted, blurred, z.size(), 0, 0, cv::INTER_LINEAR);
-  cv::resize(small_valid, weights, z.size(), 0, 0, cv::INTER_LINEAR);
+  cv::Mat small_around = small_weighted / cv::max(small_valid, 1e-6f);
+  small_around.setTo(0.0f, small_valid <= 1e-6f);  // no valid pixel near: nothing to compare with
+  cv::resize(small_around, around, z.size(), 0, 0, cv::INTER_LINEAR);
+  const float scale = static_cast<float>(strength / kFull_m);
   for (int v = 0; v < h; ++v) {
-    for (int u = 0; u < w; ++u) {
-      const float d = z.at<float>(v, u), wsum = weights.at<float>(v, u);
-      if (!(d > 0) || wsum <= 1e-6f) continue;
-      const double dip = d - blurred.at<float>(v, u) / wsum;  // > 0: behind its surroundings
-      const double occlusion = std::clamp(dip / kFull_m, 0.0, 1.0);
-      const double factor = 1.0 - strength * occlusion;
-      for (int c = 0; c < 3; ++c) {
-        std::uint8_t& px = (*rgb)[(static_cast<std::size_t>(v) * w + u) * 3 + c];
-        px = static_cast<std::uint8_t>(std::lround(px * factor));
-      }
+    const float* d_row = z.ptr<float>(v);
+    const float* a_row = around.ptr<float>(v);
+    std::uint8_t* px = rgb->data() + static_cast<std::size_t>(v) * w * 3;
+    for (int u = 0; u < w; ++u, px += 3) {
+      const float d = d_row[u], a = a_row[u];
+      if (!(d > 0) || !(a > 0) || d <= a) continue;  // not behind its surroundings
+      const float factor = 1.0f - std::min(static_cast<float>(strength), (d - a) * scale);
+      for (int c = 0; c < 3; ++c) px[c] = static_cast<std::uint8_t>(px[c] * factor + 0.5f);
     }
   }
 }

@@ -37,6 +37,12 @@ struct Material {
   }
 };
 
+/// Which renderer drew a look's pixels, bumped whenever they change for the same look and seed,
+/// so that a textured dataset never mixes scenes from two (runner/dataset_generator.h).
+/// 1: session 11; 2: session 12 (4 shadow taps instead of 9, the ambient occlusion's
+/// neighbourhood divided at a quarter of the resolution, sRGB encoded as the pixels are stored).
+constexpr int kLookVersion = 2;
+
 /// The look of every frame of an experiment (`camera.look`, fixed per experiment) or of a
 /// `nasgrasp render`.
 struct LookConfig {

@@ -43,25 +43,28 @@ uniform vec4 colour;
 uniform uint body_id;
 uniform vec3 light_weights;  // ambient, head light, key light
 uniform vec3 key_direction;  // towards the key light, in the eye frame
-uniform int use_shadows;
 uniform sampler2DShadow shadow_map;
 uniform vec3 second;
 uniform float pattern_scale; // [m]
 uniform float specular;
 uniform float shininess;
-uniform int use_srgb;
 layout(location = 0) out vec4 out_colour;
 layout(location = 1) out uint out_id;
 // 1 where the key light reaches the surface, 0 in the shadow, 3x3 percentage-closer filtered.
 float Lit() {
-  if (use_shadows == 0) return 1.0;
+#if SHADOWS
   vec3 p = light_position.xyz / light_position.w * 0.5 + 0.5;
   if (p.x < 0.0 || p.x > 1.0 || p.y < 0.0 || p.y > 1.0 || p.z > 1.0) return 1.0;
   vec2 texel = 1.0 / vec2(textureSize(shadow_map, 0));
   float lit = 0.0;
-  for (int i = -1; i <= 1; ++i)
-    for (int j = -1; j <= 1; ++j) lit += texture(shadow_map, vec3(p.xy + vec2(i, j) * texel, p.z - 0.002));
-  return lit / 9.0;
+  for (int i = 0; i < 4; ++i) {
+    vec2 offset = vec2(i < 2 ? -0.5 : 0.5, (i & 1) == 0 ? -0.5 : 0.5) * texel;
+    lit += texture(shadow_map, vec3(p.xy + offset, p.z - 0.002));
+  }
+  return lit / 4.0;
+#else
+  return 1.0;  // a variant of its own: llvmpipe would run the taps even behind a uniform switch
+#endif
 }
 #if LOOK
 float Hash(vec3 p) {
@@ -111,10 +114,6 @@ float PatternWeight(vec3 p) {
   return 0.0;
 #endif
 }
-vec3 Srgb(vec3 c) {  // linear -> sRGB
-  c = clamp(c, 0.0, 1.0);
-  return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(0.0031308, c));
-}
 #endif
 void main() {
   // A head light plus a key light, two-sided: enough shape cues for people and networks.
@@ -135,7 +134,7 @@ void main() {
     shaded += specular * (light_weights.y * pow(abs(dot(n, v)), shininess) +
                           light_weights.z * lit * pow(abs(dot(n, h)), shininess)) * vec3(1.0);
   }
-  out_colour = vec4(use_srgb != 0 ? Srgb(shaded) : shaded, colour.a);
+  out_colour = vec4(shaded, colour.a);  // an sRGB pass encodes it as it is stored (renderer.cc)
 #else
   float head = abs(n.z);
   float key = abs(dot(n, normalize(key_direction))) * Lit();
@@ -146,10 +145,10 @@ void main() {
 }
 )";
 
-// A variant's source: the version line, LOOK and PATTERN defined, then `body`.
-std::string ShaderSource(const char* body, bool look, int pattern) {
-  return std::string("#version 330 core\n#define LOOK ") + (look ? "1" : "0") + "\n#define PATTERN " +
-         std::to_string(pattern) + "\n" + body;
+// A variant's source: the version line, LOOK, PATTERN and SHADOWS defined, then `body`.
+std::string ShaderSource(const char* body, const ShaderVariant& variant) {
+  return std::string("#version 330 core\n#define LOOK ") + (variant.look ? "1" : "0") + "\n#define PATTERN " +
+         std::to_string(variant.pattern) + "\n#define SHADOWS " + (variant.shadows ? "1" : "0") + "\n" + body;
 }
 
 GLuint Compile(GLenum type, const char* source) {
@@ -168,9 +167,9 @@ GLuint Compile(GLenum type, const char* source) {
 
 }  // namespace
 
-void ShaderProgram::Build(bool with_look, int pattern) {
-  const std::string vertex = ShaderSource(internal::kVertexShader, with_look, pattern);
-  const std::string fragment = ShaderSource(internal::kFragmentShader, with_look, pattern);
+void ShaderProgram::Build(const ShaderVariant& variant) {
+  const std::string vertex = ShaderSource(internal::kVertexShader, variant);
+  const std::string fragment = ShaderSource(internal::kFragmentShader, variant);
   const GLuint vs = Compile(GL_VERTEX_SHADER, vertex.c_str());
   const GLuint fs = Compile(GL_FRAGMENT_SHADER, fragment.c_str());
   id = glCreateProgram();
@@ -185,10 +184,10 @@ void ShaderProgram::Build(bool with_look, int pattern) {
   const std::pair<GLint*, const char*> uniforms[] = {
       {&mvp_location, "mvp"}, {&normal_location, "normal_to_eye"}, {&colour_location, "colour"},
       {&id_location, "body_id"}, {&light_location, "light_weights"}, {&key_location, "key_direction"},
-      {&light_mvp_location, "light_mvp"}, {&shadows_location, "use_shadows"}, {&model_view_location, "model_view"},
+      {&light_mvp_location, "light_mvp"}, {&model_view_location, "model_view"},
       {&local_scale_location, "local_scale"}, {&second_location, "second"},
       {&pattern_scale_location, "pattern_scale"}, {&specular_location, "specular"},
-      {&shininess_location, "shininess"}, {&srgb_location, "use_srgb"}};
+      {&shininess_location, "shininess"}};
   for (const auto& [location, name] : uniforms) *location = glGetUniformLocation(id, name);  // -1: not in this variant
   glUseProgram(id);
   glUniform1i(glGetUniformLocation(id, "shadow_map"), 0);  // texture unit 0

@@ -10,18 +10,28 @@
 
 namespace nasgrasp::internal {
 
+/// Which variant of the program: the look's shading, Material::Pattern's number, shadows from
+/// the key light's map. Each is compiled in or out, never switched by a uniform: llvmpipe runs
+/// the code a uniform switches off (the shadow taps cost the plain frames 2.7x, measured).
+struct ShaderVariant {
+  bool look = false;
+  int pattern = 0;
+  bool shadows = false;
+  int Key() const { return (pattern * 2 + (look ? 1 : 0)) * 2 + (shadows ? 1 : 0); }
+};
+
 /// One compiled variant of the renderer's program (render_shaders.cc) and its uniforms'
 /// locations (-1 where the variant has none).
 struct ShaderProgram {
   GLuint id = 0;
   GLint mvp_location = -1, normal_location = -1, colour_location = -1, id_location = -1;
-  GLint light_location = -1, key_location = -1, light_mvp_location = -1, shadows_location = -1;
+  GLint light_location = -1, key_location = -1, light_mvp_location = -1;
   GLint model_view_location = -1, local_scale_location = -1, second_location = -1;
-  GLint pattern_scale_location = -1, specular_location = -1, shininess_location = -1, srgb_location = -1;
+  GLint pattern_scale_location = -1, specular_location = -1, shininess_location = -1;
   int pass = -1;  ///< the renderer's pass whose uniforms it holds
-  /// Compiles and links the variant (`look`: the look's shading; `pattern`: Material::Pattern's
-  /// number) and leaves it in use. @throws std::runtime_error with the compiler's log.
-  void Build(bool look, int pattern);
+  /// Compiles and links the variant and leaves it in use.
+  /// @throws std::runtime_error with the compiler's log.
+  void Build(const ShaderVariant& variant);
 };
 
 }  // namespace nasgrasp::internal

@@ -43,12 +43,11 @@ double SrgbToLinear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 
 
 struct Renderer::Gl {
   EglContext context;
-  // The variants of the one program (sim/render_shaders.h): the plain one and one per pattern
-  // of the look, built when first used; `shader` is the one in use.
+  // The variants of the one program (sim/render_shaders.h), built when first used (the plain one
+  // when the renderer is made); `shader` is the one in use.
   using Program = internal::ShaderProgram;
-  Program plain;
-  std::map<int, Program> looks;  // by Material::Pattern
-  Program* shader = &plain;
+  std::map<int, Program> programs;  // by ShaderVariant::Key()
+  Program* shader = nullptr;
   // What every program drawing in this pass gets: the lights, shadows on or off, sRGB.
   struct Pass {
     int number = 0;
@@ -56,7 +55,8 @@ struct Renderer::Gl {
     Eigen::Vector3f light_weights = Eigen::Vector3f::Zero(), key_eye = Eigen::Vector3f::UnitZ();
   } pass;
   void Use(Program* program);
-  Program* LookProgram(Material::Pattern pattern);
+  Program* Variant(const internal::ShaderVariant& variant);
+  Program* Plain() { return Variant({false, 0, pass.shadows && !pass.depth_only}); }
   // The key light's shadow map: a depth texture rendered from the light, and its transform.
   static constexpr int kShadowSize = 512;  // 4 mm per texel over the 2 m square; 1024 halved the frame rate
   GLuint shadow_framebuffer = 0, shadow_texture = 0;
@@ -111,7 +111,7 @@ double MetricDepth(double d, double near_m, double far_m) {
 Renderer::Renderer(const CameraIntrinsics& intrinsics)
     : intrinsics_(intrinsics), gl_(std::make_unique<Gl>()) {
   Gl& g = *gl_;
-  g.plain.Build(false, 0);
+  g.shader = g.Variant({});
   glGenTextures(1, &g.shadow_texture);
   glBindTexture(GL_TEXTURE_2D, g.shadow_texture);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT32F, Gl::kShadowSize, Gl::kShadowSize, 0, GL_DEPTH_COMPONENT,
@@ -143,7 +143,9 @@ Renderer::Renderer(const CameraIntrinsics& intrinsics)
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, attachment, GL_RENDERBUFFER, buffer);
     return buffer;
   };
-  g.colour_buffer = make_buffer(GL_RGBA8, GL_COLOR_ATTACHMENT0);
+  // sRGB storage: a pass with sRGB output turns GL_FRAMEBUFFER_SRGB on and the stores encode (in
+  // llvmpipe's blend stage, cheaper than a pow in the shader); off, the bytes are stored as drawn.
+  g.colour_buffer = make_buffer(GL_SRGB8_ALPHA8, GL_COLOR_ATTACHMENT0);
   g.id_buffer = make_buffer(GL_R16UI, GL_COLOR_ATTACHMENT1);
   g.depth_buffer = make_buffer(GL_DEPTH_COMPONENT32F, GL_DEPTH_ATTACHMENT);
   const GLenum draw_buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
@@ -174,8 +176,7 @@ Renderer::~Renderer() {
   glDeleteFramebuffers(1, &g.framebuffer);
   glDeleteFramebuffers(1, &g.shadow_framebuffer);
   glDeleteTextures(1, &g.shadow_texture);
-  glDeleteProgram(g.plain.id);
-  for (auto& [pattern, program] : g.looks) glDeleteProgram(program.id);
+  for (auto& [key, program] : g.programs) glDeleteProgram(program.id);
 }
 
 std::string Renderer::description() const {
@@ -211,17 +212,14 @@ void Renderer::Gl::Use(Program* program) {
   program->pass = pass.number;
   glUniform3fv(program->light_location, 1, pass.light_weights.data());
   glUniform3fv(program->key_location, 1, pass.key_eye.data());
-  glUniform1i(program->shadows_location, pass.shadows ? 1 : 0);
-  glUniform1i(program->srgb_location, pass.srgb ? 1 : 0);
 }
 
-Renderer::Gl::Program* Renderer::Gl::LookProgram(Material::Pattern pattern) {
-  const int key = static_cast<int>(pattern);
-  auto found = looks.find(key);
-  if (found == looks.end()) {
-    found = looks.emplace(key, Program{}).first;
-    found->second.Build(true, key);
-    glUseProgram(shader->id);  // Build left its own program in use
+Renderer::Gl::Program* Renderer::Gl::Variant(const internal::ShaderVariant& variant) {
+  auto found = programs.find(variant.Key());
+  if (found == programs.end()) {
+    found = programs.emplace(variant.Key(), Program{}).first;
+    found->second.Build(variant);
+    if (shader != nullptr) glUseProgram(shader->id);  // Build left its own program in use
   }
   return &found->second;
 }
@@ -335,7 +333,7 @@ void Renderer::Gl::SetMaterial(const Material* m) {
   if (pass.depth_only || !pass.look) return;  // the plain program draws it
   const Material plain_material;
   if (m == nullptr) m = &plain_material;
-  Use(LookProgram(m->pattern));
+  Use(Variant({true, static_cast<int>(m->pattern), pass.shadows}));
   const Eigen::Vector3d second = pass.srgb ? Eigen::Vector3d(m->second.unaryExpr(&SrgbToLinear)) : m->second;
   glUniform3f(shader->second_location, static_cast<float>(second.x()), static_cast<float>(second.y()),
               static_cast<float>(second.z()));
@@ -429,7 +427,7 @@ void Renderer::RenderInto(const World& world, const Eigen::Isometry3d& X_WC, Rgb
   g.context.MakeCurrent();
   if (lighting_.shadows) {  // the shadow pass: depth only, from the key light, the plain program
     g.pass = Gl::Pass{g.pass.number + 1, true};
-    g.Use(&g.plain);
+    g.Use(g.Plain());
     g.light_view_projection = LightViewProjection(lighting_.key_direction_W, C_to_eye);
     glBindFramebuffer(GL_FRAMEBUFFER, g.shadow_framebuffer);
     glViewport(0, 0, Gl::kShadowSize, Gl::kShadowSize);
@@ -459,7 +457,8 @@ void Renderer::RenderInto(const World& world, const Eigen::Isometry3d& X_WC, Rgb
     glBindTexture(GL_TEXTURE_2D, g.shadow_texture);
     pass.key_eye = (g.view.topLeftCorner<3, 3>() * lighting_.key_direction_W.normalized()).cast<float>();
   }
-  g.Use(&g.plain);
+  if (pass.srgb) glEnable(GL_FRAMEBUFFER_SRGB);  // after the clear: the background stays as given
+  g.Use(g.Plain());
   g.DrawBodies(world, appearance, false);
   if (appearance.room) g.DrawRoom();
   // Transparent pass: the colour blends, the mask names the transparent body, the depth buffer
@@ -470,6 +469,7 @@ void Renderer::RenderInto(const World& world, const Eigen::Isometry3d& X_WC, Rgb
   g.DrawBodies(world, appearance, true);
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
+  glDisable(GL_FRAMEBUFFER_SRGB);  // the read-back takes the stored bytes
   glBindVertexArray(0);
   CheckGl("drawing the scene");
   g.ReadBack(intrinsics_, out);

@@ -200,7 +200,16 @@ TEST(DatasetGeneratorTest, TexturesChangeTheColoursOnly) {
   EXPECT_TRUE(scene.look.textures);
   EXPECT_EQ(scene.materials.size(), scene.objects.size());
   EXPECT_EQ(SceneJson(scene), ReadAll(stem + "_scene.json"));  // reads back what it wrote
-  EXPECT_NE(ReadAll(textured_dir / "_dataset.yaml").find("textures: true"), std::string::npos);
+  const std::string recorded = ReadAll(textured_dir / "_dataset.yaml");
+  EXPECT_NE(recorded.find("textures: true"), std::string::npos) << recorded;
+  EXPECT_NE(recorded.find("look_version: " + std::to_string(kLookVersion)), std::string::npos) << recorded;
+  EXPECT_NE(ReadAll(plain_dir / "_dataset.yaml").find("look_version: 0"), std::string::npos);
+  // A textured folder from session 11 has no look_version line: its shadows and ambient
+  // occlusion came from another renderer, and a resume is refused.
+  std::string old = recorded;
+  old.erase(old.find("look_version"), old.find('\n', old.find("look_version")) - old.find("look_version") + 1);
+  { std::ofstream(textured_dir / "_dataset.yaml") << old; }
+  EXPECT_THROW(RecordOrCheckSettings(textured), std::runtime_error);
 }
 
 // Last in the file: it renders in this process, and a worker forked after that would inherit
