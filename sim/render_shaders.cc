@@ -50,7 +50,8 @@ uniform float specular;
 uniform float shininess;
 layout(location = 0) out vec4 out_colour;
 layout(location = 1) out uint out_id;
-// 1 where the key light reaches the surface, 0 in the shadow, 3x3 percentage-closer filtered.
+// 1 where the key light reaches the surface, 0 in the shadow: percentage-closer filtered over 4
+// bilinear taps (each compares 2 x 2 texels) at the corners of the texel around the point.
 float Lit() {
 #if SHADOWS
   vec3 p = light_position.xyz / light_position.w * 0.5 + 0.5;
