@@ -157,16 +157,22 @@ TEST(PixelGraspCommandTest, TheBottleIsGrippedOnItsNeckBecauseThePalmMustClearIt
   EXPECT_FALSE(beside.command.has_value());
 }
 
+// The thin plate seen through the trials' depth-sensor model (seed 7).
+RenderedScene NoisyPlate() {
+  RenderedScene plate = Render("thin_plate");
+  DepthSensorConfig sensor;
+  sensor.enabled = true;
+  ApplyDepthSensor(sensor, 7, {}, &plate.frame);
+  return plate;
+}
+
 // The thin plate (12 x 6 cm, 5 mm thick, its short side along Y) under the trials' sensor noise
 // (about 2 mm at 0.70 m). Read as the plain maximum, a few hundred noisy table returns put the
 // table under the fingers 5-6 mm up and the plate's top at 10-12 mm; with the fingertips 5 mm
 // above that, no grasp of the plate passed the finger check. Read through the 3 x 3 median,
 // the table under the fingers is the table and the fingertips go to the 2 mm table limit.
 TEST(PixelGraspCommandTest, TheThinPlateIsGrippedAtTheTableLimitUnderSensorNoise) {
-  RenderedScene plate = Render("thin_plate");
-  DepthSensorConfig sensor;
-  sensor.enabled = true;
-  ApplyDepthSensor(sensor, 7, {}, &plate.frame);
+  const RenderedScene plate = NoisyPlate();
   const GripperPlanning gripper;
   PixelGrasp across = GraspAt(plate, 0.5, 0.0, 0.005);
   across.opening_px = 0.07 * 615 / 0.695;  // 7 cm, the short side and a margin
@@ -280,10 +286,7 @@ TEST(PixelGraspCommandTest, ClosingMiddleCentresTheJawsOnTheRing) {
   // Under the trials' sensor noise (about 2 mm) the returns of the 5 mm plate that stand more than
   // 8 mm up lie all over the plate: the centre still moves to its middle. 10 cm from anything,
   // the table's few such returns move nothing.
-  RenderedScene plate = Render("thin_plate");
-  DepthSensorConfig sensor;
-  sensor.enabled = true;
-  ApplyDepthSensor(sensor, 7, {}, &plate.frame);
+  const RenderedScene plate = NoisyPlate();
   const PixelGraspPlan on_plate = PlanPixelGrasp(plate.camera, plate.frame, GraspAt(plate, 0.5, 0.01, 0.005), config, gripper);
   ASSERT_TRUE(on_plate.planned);
   EXPECT_NEAR(on_plate.candidate.p_WT.y(), 0.0, 0.003);
