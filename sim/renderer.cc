@@ -56,7 +56,7 @@ struct Renderer::Gl {
   } pass;
   void Use(Program* program);
   Program* Variant(const internal::ShaderVariant& variant);
-  Program* Plain() { return Variant({false, 0, pass.shadows && !pass.depth_only}); }
+  Program* Plain() { return Variant({false, 0, pass.shadows}); }  // a depth-only pass has shadows off
   // The key light's shadow map: a depth texture rendered from the light, and its transform.
   static constexpr int kShadowSize = 512;  // 4 mm per texel over the 2 m square; 1024 halved the frame rate
   GLuint shadow_framebuffer = 0, shadow_texture = 0;
