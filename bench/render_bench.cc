@@ -1,6 +1,7 @@
 // Render benchmark: render + read-back frames per second of the trial scene (UR5 + gripper +
 // table + one object) at 640x480 and 224x224, against a baseline measured in the same run
-// (an empty table at the same size: the fixed cost of clearing and reading back a frame).
+// (an empty table at the same size: the fixed cost of clearing and reading back a frame); then
+// the same scene with shadows, with shadows and textures, and with the whole realistic look.
 // Usage: render_bench [--frames N]
 
 #include <chrono>
@@ -17,12 +18,17 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// `sensor`: also the colour sensor's white balance and noise, as a trial applies them to its frame.
 double FramesPerSecond(nasgrasp::Renderer* renderer, const nasgrasp::World& world,
-                       const Eigen::Isometry3d& X_WC, int frames, const nasgrasp::Appearance& appearance = {}) {
+                       const Eigen::Isometry3d& X_WC, int frames, const nasgrasp::Appearance& appearance = {},
+                       const nasgrasp::LookConfig* sensor = nullptr) {
   nasgrasp::RgbdFrame frame;
   renderer->RenderInto(world, X_WC, &frame, appearance);  // warm-up: uploads meshes, sizes the buffers
   const auto t0 = Clock::now();
-  for (int i = 0; i < frames; ++i) renderer->RenderInto(world, X_WC, &frame, appearance);
+  for (int i = 0; i < frames; ++i) {
+    renderer->RenderInto(world, X_WC, &frame, appearance);
+    if (sensor != nullptr) nasgrasp::ApplyColourSensor(*sensor, i, &frame.rgb);
+  }
   return frames / std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
@@ -82,9 +88,14 @@ int main(int argc, char** argv) {
     const double shadowed = FramesPerSecond(&renderer, scene, camera.X_WC, frames);
     std::printf("%-44s %10.1f %10.2f   (%.2f of the default camera's)\n",
                 (size + " trial scene, default camera, shadows").c_str(), shadowed, shadowed / base, shadowed / top);
-    // Shadows and the realistic look: textures, highlights, sRGB, ambient occlusion.
+    // Shadows and textures: the table's wood, a shiny printed label on the object.
+    const double textures = FramesPerSecond(&renderer, scene, camera.X_WC, frames, textured);
+    std::printf("%-44s %10.1f %10.2f   (%.2f of the default camera's)\n",
+                (size + " trial scene, shadows + textures").c_str(), textures, textures / base, textures / top);
+    // The whole realistic look, as a trial frame gets it: textures and highlights, sRGB, ambient
+    // occlusion, then the colour sensor's white balance and noise.
     renderer.set_lighting(WithLook(lighting, look));
-    const double realistic = FramesPerSecond(&renderer, scene, camera.X_WC, frames, textured);
+    const double realistic = FramesPerSecond(&renderer, scene, camera.X_WC, frames, textured, &look);
     renderer.set_lighting(Lighting{});
     std::printf("%-44s %10.1f %10.2f   (%.2f of the default camera's)\n",
                 (size + " trial scene, shadows + realistic look").c_str(), realistic, realistic / base,

@@ -3,6 +3,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 
@@ -64,25 +65,35 @@ void ApplyAmbientOcclusion(double strength, double fx_px, int w, int h, const st
   std::nth_element(valid_depths.begin(), valid_depths.begin() + valid_depths.size() / 2, valid_depths.end());
   const double median = valid_depths[valid_depths.size() / 2];
   const double sigma_px = std::max(1.0, kRadius_m * fx_px / median);
-  // The neighbourhood's depth over the valid pixels only (normalised convolution), at a quarter
-  // of the resolution: the neighbourhood is 10-20 px wide, and the blur at full size cost more
-  // than the frame's drawing. Only the neighbourhood's depth comes back to full size.
-  cv::Mat z(h, w, CV_32F, const_cast<float*>(depth.data()));
-  cv::Mat valid = cv::Mat(z > 0) / 255;
-  valid.convertTo(valid, CV_32F);
+  // The neighbourhood's depth over the valid pixels only (normalised convolution), on a grid of
+  // 4 x 4 blocks (the neighbourhood is 10-20 px wide): each block's sum of depths and count of
+  // returns, both blurred, then divided; only the neighbourhood's depth comes back to full size.
   constexpr int kDown = 4;
-  cv::Mat weighted = z.mul(valid), small_weighted, small_valid, around;
-  const cv::Size small((w + kDown - 1) / kDown, (h + kDown - 1) / kDown), kernel(0, 0);
-  cv::resize(weighted, small_weighted, small, 0, 0, cv::INTER_AREA);
-  cv::resize(valid, small_valid, small, 0, 0, cv::INTER_AREA);
-  cv::GaussianBlur(small_weighted, small_weighted, kernel, std::max(0.5, sigma_px / kDown));
-  cv::GaussianBlur(small_valid, small_valid, kernel, std::max(0.5, sigma_px / kDown));
-  cv::Mat small_around = small_weighted / cv::max(small_valid, 1e-6f);
-  small_around.setTo(0.0f, small_valid <= 1e-6f);  // no valid pixel near: nothing to compare with
-  cv::resize(small_around, around, z.size(), 0, 0, cv::INTER_LINEAR);
+  const int sw = (w + kDown - 1) / kDown, sh = (h + kDown - 1) / kDown;
+  cv::Mat sums(sh, sw, CV_32F, cv::Scalar(0)), counts(sh, sw, CV_32F, cv::Scalar(0));
+  for (int v = 0; v < h; ++v) {
+    const float* d_row = depth.data() + static_cast<std::size_t>(v) * w;
+    float* s_row = sums.ptr<float>(v / kDown);
+    float* c_row = counts.ptr<float>(v / kDown);
+    for (int x = 0; x < sw; ++x) {
+      float sum = 0.0f, count = 0.0f;
+      for (int u = x * kDown; u < std::min(w, x * kDown + kDown); ++u) {
+        sum += d_row[u] > 0 ? d_row[u] : 0.0f;
+        count += d_row[u] > 0 ? 1.0f : 0.0f;
+      }
+      s_row[x] += sum;
+      c_row[x] += count;
+    }
+  }
+  const double small_sigma = std::max(0.5, sigma_px / kDown);
+  cv::GaussianBlur(sums, sums, cv::Size(0, 0), small_sigma);
+  cv::GaussianBlur(counts, counts, cv::Size(0, 0), small_sigma);
+  cv::Mat small_around = sums / cv::max(counts, 1e-6f), around;
+  small_around.setTo(0.0f, counts <= 1e-6f);  // no valid pixel near: nothing to compare with
+  cv::resize(small_around, around, cv::Size(w, h), 0, 0, cv::INTER_LINEAR);
   const float scale = static_cast<float>(strength / kFull_m);
   for (int v = 0; v < h; ++v) {
-    const float* d_row = z.ptr<float>(v);
+    const float* d_row = depth.data() + static_cast<std::size_t>(v) * w;
     const float* a_row = around.ptr<float>(v);
     std::uint8_t* px = rgb->data() + static_cast<std::size_t>(v) * w * 3;
     for (int u = 0; u < w; ++u, px += 3) {
@@ -94,15 +105,59 @@ void ApplyAmbientOcclusion(double strength, double fx_px, int w, int h, const st
   }
 }
 
+namespace {
+
+// The standard normal's quantiles at (i + 0.5) / 4096 (by bisection on erfc, once): a draw is
+// the entry at a uniform 12-bit index, so a frame's 921,600 draws cost a table lookup each.
+// (std::normal_distribution cost 25 ms a 640 x 480 frame, more than drawing it.)
+const std::array<float, 4096>& NormalQuantiles() {
+  static const std::array<float, 4096> table = [] {
+    std::array<float, 4096> q{};
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      const double p = (i + 0.5) / q.size();
+      double lo = -8.0, hi = 8.0;
+      for (int k = 0; k < 50; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (0.5 * std::erfc(-mid / std::sqrt(2.0)) < p ? lo : hi) = mid;
+      }
+      q[i] = static_cast<float>(0.5 * (lo + hi));
+    }
+    return q;
+  }();
+  return table;
+}
+
+// SplitMix64 (Steele, Lea and Flood 2014): 64 random bits a call, from the seed only.
+std::uint64_t SplitMix64(std::uint64_t* state) {
+  std::uint64_t z = (*state += 0x9e3779b97f4a7c15ULL);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+}  // namespace
+
 void ApplyColourSensor(const LookConfig& look, std::uint64_t seed, std::vector<std::uint8_t>* rgb) {
   const bool gains = look.white_balance != Eigen::Vector3d::Ones();
   if (!gains && look.colour_noise <= 0.0) return;
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> noise(0.0, look.colour_noise);
+  const std::array<float, 4096>& quantiles = NormalQuantiles();
+  const float gain[3] = {static_cast<float>(look.white_balance[0]), static_cast<float>(look.white_balance[1]),
+                         static_cast<float>(look.white_balance[2])};
+  const float sigma = static_cast<float>(look.colour_noise);
+  std::uint64_t state = seed, bits = 0;
+  int bits_left = 0;
   for (std::size_t i = 0; i < rgb->size(); ++i) {
-    double value = (*rgb)[i] * look.white_balance[static_cast<int>(i % 3)];
-    if (look.colour_noise > 0.0) value += noise(rng);
-    (*rgb)[i] = static_cast<std::uint8_t>(std::clamp(std::lround(value), 0L, 255L));
+    float value = (*rgb)[i] * gain[i % 3];
+    if (sigma > 0.0f) {
+      if (bits_left < 12) {
+        bits = SplitMix64(&state);
+        bits_left = 64;
+      }
+      value += sigma * quantiles[bits & 4095u];
+      bits >>= 12;
+      bits_left -= 12;
+    }
+    (*rgb)[i] = static_cast<std::uint8_t>(std::clamp(value + 0.5f, 0.0f, 255.0f));  // rounded
   }
 }
 

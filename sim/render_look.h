@@ -40,8 +40,10 @@ struct Material {
 /// Which renderer drew a look's pixels, bumped whenever they change for the same look and seed,
 /// so that a textured dataset never mixes scenes from two (runner/dataset_generator.h).
 /// 1: session 11; 2: session 12 (4 shadow taps instead of 9, the ambient occlusion's
-/// neighbourhood divided at a quarter of the resolution, sRGB encoded as the pixels are stored).
-constexpr int kLookVersion = 2;
+/// neighbourhood divided at a quarter of the resolution, sRGB encoded as the pixels are stored);
+/// 3: session 13 (one shadow tap, the occlusion's neighbourhood from 4 x 4 block sums, the colour
+/// sensor's noise from a quantile table).
+constexpr int kLookVersion = 3;
 
 /// The look of every frame of an experiment (`camera.look`, fixed per experiment) or of a
 /// `nasgrasp render`.
@@ -93,7 +95,7 @@ void ApplyAmbientOcclusion(double strength, double fx_px, int w, int h, const st
                            std::vector<std::uint8_t>* rgb);
 
 /// The colour sensor: `rgb` scaled by the white-balance gains, plus Gaussian noise drawn from
-/// `seed` only.
+/// `seed` only (a table of 4,096 normal quantiles, indexed by SplitMix64's bits).
 void ApplyColourSensor(const LookConfig& look, std::uint64_t seed, std::vector<std::uint8_t>* rgb);
 
 }  // namespace nasgrasp

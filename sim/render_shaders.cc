@@ -18,14 +18,18 @@ uniform vec3 local_scale;   // the unit mesh to the shape's own frame [m]
 out vec3 eye_normal;
 out vec4 light_position;
 #if LOOK
-out vec3 eye_position;
 out vec3 local_position;
+#endif
+#if HIGHLIGHTS
+out vec3 eye_position;
 #endif
 void main() {
   eye_normal = normal_to_eye * normal;
 #if LOOK
-  eye_position = (model_view * vec4(position, 1.0)).xyz;
   local_position = position * local_scale;
+#endif
+#if HIGHLIGHTS
+  eye_position = (model_view * vec4(position, 1.0)).xyz;
 #endif
   light_position = light_mvp * vec4(position, 1.0);
   gl_Position = mvp * vec4(position, 1.0);
@@ -36,8 +40,10 @@ constexpr const char* kFragmentShader = R"(
 in vec3 eye_normal;
 in vec4 light_position;
 #if LOOK
-in vec3 eye_position;
 in vec3 local_position;
+#endif
+#if HIGHLIGHTS
+in vec3 eye_position;
 #endif
 uniform vec4 colour;
 uniform uint body_id;
@@ -50,19 +56,13 @@ uniform float specular;
 uniform float shininess;
 layout(location = 0) out vec4 out_colour;
 layout(location = 1) out uint out_id;
-// 1 where the key light reaches the surface, 0 in the shadow: percentage-closer filtered over 4
-// bilinear taps (each compares 2 x 2 texels) at the corners of the texel around the point.
+// 1 where the key light reaches the surface, 0 in the shadow: percentage-closer filtered by one
+// bilinear tap (it compares the 2 x 2 texels around the point; 4 taps cost 15-20 % of a frame).
 float Lit() {
 #if SHADOWS
   vec3 p = light_position.xyz / light_position.w * 0.5 + 0.5;
   if (p.x < 0.0 || p.x > 1.0 || p.y < 0.0 || p.y > 1.0 || p.z > 1.0) return 1.0;
-  vec2 texel = 1.0 / vec2(textureSize(shadow_map, 0));
-  float lit = 0.0;
-  for (int i = 0; i < 4; ++i) {
-    vec2 offset = vec2(i < 2 ? -0.5 : 0.5, (i & 1) == 0 ? -0.5 : 0.5) * texel;
-    lit += texture(shadow_map, vec3(p.xy + offset, p.z - 0.002));
-  }
-  return lit / 4.0;
+  return texture(shadow_map, vec3(p.xy, p.z - 0.002));
 #else
   return 1.0;  // a variant of its own: llvmpipe would run the taps even behind a uniform switch
 #endif
@@ -129,12 +129,12 @@ void main() {
   float head = abs(n.z);
   float key = abs(dot(n, normalize(key_direction))) * lit;
   vec3 shaded = albedo * (light_weights.x + light_weights.y * head + light_weights.z * key);
-  if (specular > 0.0) {  // Blinn-Phong, white highlights from both lights
-    vec3 v = normalize(-eye_position);
-    vec3 h = normalize(normalize(key_direction) + v);
-    shaded += specular * (light_weights.y * pow(abs(dot(n, v)), shininess) +
-                          light_weights.z * lit * pow(abs(dot(n, h)), shininess)) * vec3(1.0);
-  }
+#if HIGHLIGHTS  // Blinn-Phong, white highlights from both lights
+  vec3 v = normalize(-eye_position);
+  vec3 h = normalize(normalize(key_direction) + v);
+  shaded += specular * (light_weights.y * pow(abs(dot(n, v)), shininess) +
+                        light_weights.z * lit * pow(abs(dot(n, h)), shininess)) * vec3(1.0);
+#endif
   out_colour = vec4(shaded, colour.a);  // an sRGB pass encodes it as it is stored (renderer.cc)
 #else
   float head = abs(n.z);
@@ -146,10 +146,11 @@ void main() {
 }
 )";
 
-// A variant's source: the version line, LOOK, PATTERN and SHADOWS defined, then `body`.
+// A variant's source: the version line, LOOK, PATTERN, SHADOWS and HIGHLIGHTS defined, then `body`.
 std::string ShaderSource(const char* body, const ShaderVariant& variant) {
   return std::string("#version 330 core\n#define LOOK ") + (variant.look ? "1" : "0") + "\n#define PATTERN " +
-         std::to_string(variant.pattern) + "\n#define SHADOWS " + (variant.shadows ? "1" : "0") + "\n" + body;
+         std::to_string(variant.pattern) + "\n#define SHADOWS " + (variant.shadows ? "1" : "0") +
+         "\n#define HIGHLIGHTS " + (variant.highlights ? "1" : "0") + "\n" + body;
 }
 
 GLuint Compile(GLenum type, const char* source) {

@@ -11,13 +11,15 @@
 namespace nasgrasp::internal {
 
 /// Which variant of the program: the look's shading, Material::Pattern's number, shadows from
-/// the key light's map. Each is compiled in or out, never switched by a uniform: llvmpipe runs
-/// the code a uniform switches off (the shadow taps cost the plain frames 2.7x, measured).
+/// the key light's map, the look's highlights. Each is compiled in or out, never switched by a
+/// uniform: llvmpipe runs the code a uniform switches off (the shadow taps cost the plain frames
+/// 2.7x; the highlights a matte textured frame 11 %, measured).
 struct ShaderVariant {
   bool look = false;
   int pattern = 0;
   bool shadows = false;
-  int Key() const { return (pattern * 2 + (look ? 1 : 0)) * 2 + (shadows ? 1 : 0); }
+  bool highlights = false;  ///< Blinn-Phong terms (a material with specular > 0); look only
+  int Key() const { return ((pattern * 2 + (look ? 1 : 0)) * 2 + (shadows ? 1 : 0)) * 2 + (highlights ? 1 : 0); }
 };
 
 /// One compiled variant of the renderer's program (render_shaders.cc) and its uniforms'

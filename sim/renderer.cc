@@ -1,5 +1,6 @@
 #include "sim/renderer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -333,7 +334,7 @@ void Renderer::Gl::SetMaterial(const Material* m) {
   if (pass.depth_only || !pass.look) return;  // the plain program draws it
   const Material plain_material;
   if (m == nullptr) m = &plain_material;
-  Use(Variant({true, static_cast<int>(m->pattern), pass.shadows}));
+  Use(Variant({true, static_cast<int>(m->pattern), pass.shadows, m->specular > 0.0}));
   const Eigen::Vector3d second = pass.srgb ? Eigen::Vector3d(m->second.unaryExpr(&SrgbToLinear)) : m->second;
   glUniform3f(shader->second_location, static_cast<float>(second.x()), static_cast<float>(second.y()),
               static_cast<float>(second.z()));
@@ -386,15 +387,18 @@ void Renderer::Gl::ReadBack(const CameraIntrinsics& k, RgbdFrame* frame) {
   frame->rgb.resize(n * 3);
   frame->depth.resize(n);
   frame->mask.resize(n);
+  // Row by row, GL's bottom-up rows flipped; one simple loop per buffer, so each vectorises.
   for (int v = 0; v < h; ++v) {
-    const std::size_t gl_row = static_cast<std::size_t>(h - 1 - v) * w;  // GL rows go bottom-up
-    const std::size_t row = static_cast<std::size_t>(v) * w;
+    const std::size_t gl_row = static_cast<std::size_t>(h - 1 - v) * w, row = static_cast<std::size_t>(v) * w;
+    const std::uint8_t* src_rgba = rgba.data() + gl_row * 4;
+    std::uint8_t* dst_rgb = frame->rgb.data() + row * 3;
     for (int u = 0; u < w; ++u) {
-      const std::size_t src = gl_row + u, dst = row + u;
-      for (int c = 0; c < 3; ++c) frame->rgb[dst * 3 + c] = rgba[src * 4 + c];
-      frame->depth[dst] = static_cast<float>(MetricDepth(depth[src], k.near_m, k.far_m));
-      frame->mask[dst] = ids[src];
+      for (int c = 0; c < 3; ++c) dst_rgb[u * 3 + c] = src_rgba[u * 4 + c];
     }
+    const float* src_depth = depth.data() + gl_row;
+    float* dst_depth = frame->depth.data() + row;
+    for (int u = 0; u < w; ++u) dst_depth[u] = static_cast<float>(MetricDepth(src_depth[u], k.near_m, k.far_m));
+    std::copy_n(ids.data() + gl_row, w, frame->mask.data() + row);
   }
 }
 

@@ -153,6 +153,9 @@ TEST(RenderLookTest, TheColourSensorIsSeededAndItsGainsScaleTheChannels) {
   EXPECT_NEAR(mean[0], 120.0, 0.6);
   EXPECT_NEAR(mean[1], 100.0, 0.6);
   EXPECT_NEAR(mean[2], 80.0, 0.6);
+  double variance = 0.0;  // of the green channel, whose gain is 1
+  for (std::size_t i = 1; i < a.size(); i += 3) variance += (a[i] - mean[1]) * (a[i] - mean[1]) / 1000.0;
+  EXPECT_NEAR(std::sqrt(variance), 3.0, 0.25);  // rounding to levels adds 1/12 to the variance
   auto untouched = grey;
   ApplyColourSensor(LookConfig{}, 5, &untouched);
   EXPECT_EQ(untouched, grey);
