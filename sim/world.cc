@@ -58,6 +58,15 @@ World::World(const WorldConfig& config) : config_(config), impl_(std::make_uniqu
     impl_->collision_config->setPlaneConvexMultipointIterations(config.convex_multipoint_iterations, 3);
   }
   impl_->dispatcher = std::make_unique<btCollisionDispatcher>(impl_->collision_config.get());
+  if (!config.object_pairs_separating_axis_test) {  // hull-hull pairs by GJK/EPA, the same multipoints
+    impl_->hull_pair_depth_solver = std::make_unique<btGjkEpaPenetrationDepthSolver>();
+    impl_->hull_pair_algorithm =
+        std::make_unique<internal::HullPairAlgorithm::CreateFunc>(impl_->hull_pair_depth_solver.get());
+    impl_->hull_pair_algorithm->m_numPerturbationIterations = config.convex_multipoint_iterations;
+    impl_->hull_pair_algorithm->m_minimumPointsPerturbationThreshold = 3;
+    impl_->dispatcher->registerCollisionCreateFunc(CONVEX_HULL_SHAPE_PROXYTYPE, CONVEX_HULL_SHAPE_PROXYTYPE,
+                                                   impl_->hull_pair_algorithm.get());
+  }
   impl_->broadphase = std::make_unique<btDbvtBroadphase>();
   impl_->deformable_solver =
       std::make_unique<internal::TolerantDeformableSolver>(config.deformable_tolerance);

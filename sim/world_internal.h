@@ -1,6 +1,8 @@
 #pragma once
 // What World owns, kept out of world.h so that only sim/ sources include Bullet's headers.
 
+#include <BulletCollision/CollisionDispatch/btConvexConvexAlgorithm.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
@@ -28,10 +30,35 @@ class TolerantDeformableSolver : public btDeformableBodySolver {
   }
 };
 
+// Hull-hull pairs (objects touching objects) without the separating-axis test, whatever the
+// dispatch info says (WorldConfig::object_pairs_separating_axis_test).
+class HullPairAlgorithm : public btConvexConvexAlgorithm {
+ public:
+  using btConvexConvexAlgorithm::btConvexConvexAlgorithm;
+  void processCollision(const btCollisionObjectWrapper* a, const btCollisionObjectWrapper* b,
+                        const btDispatcherInfo& info, btManifoldResult* result) override {
+    btDispatcherInfo without_test = info;
+    without_test.m_enableSatConvex = false;
+    btConvexConvexAlgorithm::processCollision(a, b, without_test, result);
+  }
+  struct CreateFunc : public btConvexConvexAlgorithm::CreateFunc {
+    using btConvexConvexAlgorithm::CreateFunc::CreateFunc;
+    btCollisionAlgorithm* CreateCollisionAlgorithm(btCollisionAlgorithmConstructionInfo& ci,
+                                                   const btCollisionObjectWrapper* a,
+                                                   const btCollisionObjectWrapper* b) override {
+      void* memory = ci.m_dispatcher1->allocateCollisionAlgorithm(sizeof(HullPairAlgorithm));
+      return new (memory) HullPairAlgorithm(ci.m_manifold, ci, a, b, m_pdSolver, m_numPerturbationIterations,
+                                            m_minimumPointsPerturbationThreshold);
+    }
+  };
+};
+
 }  // namespace internal
 
 struct World::Impl {
   std::unique_ptr<btSoftBodyRigidBodyCollisionConfiguration> collision_config;
+  std::unique_ptr<btGjkEpaPenetrationDepthSolver> hull_pair_depth_solver;
+  std::unique_ptr<internal::HullPairAlgorithm::CreateFunc> hull_pair_algorithm;
   std::unique_ptr<btCollisionDispatcher> dispatcher;
   std::unique_ptr<btDbvtBroadphase> broadphase;
   std::unique_ptr<internal::TolerantDeformableSolver> deformable_solver;

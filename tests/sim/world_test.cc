@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <memory>
+
 #include "sim/primitive_object.h"
 
 namespace nasgrasp {
@@ -52,6 +55,43 @@ TEST(WorldTest, ContactForceOfARestingBoxEqualsItsWeight) {
   EXPECT_NEAR(world.NormalForceBetween(id, world.table()),
               0.5 * 9.81, 0.05);
   EXPECT_TRUE(world.Touching(id, world.table()));
+}
+
+// A 16-sided prism 6 cm across and 4 cm tall, as a mesh (so it collides as a hull).
+std::vector<ShapeDesc> PrismHull() {
+  auto mesh = std::make_shared<TriangleMesh>();
+  constexpr int kSides = 16;
+  for (int i = 0; i < kSides; ++i) {
+    const float a = 2.0f * static_cast<float>(M_PI) * i / kSides;
+    for (const float z : {-0.02f, 0.02f}) mesh->vertices.emplace_back(0.03f * std::cos(a), 0.03f * std::sin(a), z);
+  }
+  for (std::uint32_t i = 0; i < kSides; ++i) {  // the side walls; a hull needs only the points
+    const std::uint32_t j = (i + 1) % kSides;
+    mesh->indices.insert(mesh->indices.end(), {2 * i, 2 * j, 2 * j + 1, 2 * i, 2 * j + 1, 2 * i + 1});
+  }
+  ShapeDesc shape;
+  shape.kind = ShapeDesc::Kind::kMesh;
+  shape.mesh = mesh;
+  return {shape};
+}
+
+// Objects on objects (piles) collide by GJK/EPA unless object_pairs_separating_axis_test: either
+// way a hull dropped onto another comes to rest on its top face.
+TEST(WorldTest, AHullRestsOnAHullWithAndWithoutTheSeparatingAxisTest) {
+  for (const bool test : {false, true}) {
+    WorldConfig config;
+    config.object_pairs_separating_axis_test = test;
+    World world(config);
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() = Eigen::Vector3d(0.5, 0.0, 0.02);
+    world.AddRigidBody("lower", PrismHull(), 0.2, X, ContactMaterial{});
+    X.translation() = Eigen::Vector3d(0.5, 0.0, 0.07);  // 1 cm above the lower one's top
+    const BodyId upper = world.AddRigidBody("upper", PrismHull(), 0.2, X, ContactMaterial{});
+    for (int k = 0; k < 240; ++k) ASSERT_FALSE(world.Step().has_value());
+    const Eigen::Vector3d p = world.RigidBodyPose(upper).translation();
+    EXPECT_NEAR(p.z(), 0.06, 0.5e-3) << "separating-axis test " << test;
+    EXPECT_NEAR(p.x(), 0.5, 1e-3) << "separating-axis test " << test;
+  }
 }
 
 TEST(WorldTest, RejectsBadTimeStep) {
