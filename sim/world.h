@@ -41,8 +41,8 @@ struct WorldConfig {
   /// the distractors' hand-picked grasps held 15/30, with the test 30/30 (docs/physics.md).
   bool separating_axis_test = true;
   /// The same test between two hulls (objects touching objects: piles). Off: such pairs take
-  /// GJK/EPA. The test's cost grows with the product of the two hulls' edges: with it a pile
-  /// scene of the dataset generator took 2.5x as long (docs/physics.md, setting 10), and the rim
+  /// GJK/EPA. The test's cost grows with the product of the two hulls' edges: with it three pile
+  /// scenes of the dataset generator took 1.7x as long (docs/physics.md, setting 10), and the rim
   /// problem it fixes is a pad's, not an object's.
   bool object_pairs_separating_axis_test = false;
   /// Start each step's solve of the arm's and fingers' constraint rows (motors, contacts) from
