@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <memory>
 
 #include "sim/primitive_object.h"
@@ -59,19 +58,11 @@ TEST(WorldTest, ContactForceOfARestingBoxEqualsItsWeight) {
 
 // A 16-sided prism 6 cm across and 4 cm tall, as a mesh (so it collides as a hull).
 std::vector<ShapeDesc> PrismHull() {
-  auto mesh = std::make_shared<TriangleMesh>();
-  constexpr int kSides = 16;
-  for (int i = 0; i < kSides; ++i) {
-    const float a = 2.0f * static_cast<float>(M_PI) * i / kSides;
-    for (const float z : {-0.02f, 0.02f}) mesh->vertices.emplace_back(0.03f * std::cos(a), 0.03f * std::sin(a), z);
-  }
-  for (std::uint32_t i = 0; i < kSides; ++i) {  // the side walls; a hull needs only the points
-    const std::uint32_t j = (i + 1) % kSides;
-    mesh->indices.insert(mesh->indices.end(), {2 * i, 2 * j, 2 * j + 1, 2 * i, 2 * j + 1, 2 * i + 1});
-  }
+  PrimitiveObjectSpec cylinder = DefaultPrimitive("cylinder");
+  cylinder.size_m = Eigen::Vector3d(0.06, 0.06, 0.04);
   ShapeDesc shape;
   shape.kind = ShapeDesc::Kind::kMesh;
-  shape.mesh = mesh;
+  shape.mesh = std::make_shared<TriangleMesh>(PrimitiveSurfaceMesh(cylinder, 16));
   return {shape};
 }
 
