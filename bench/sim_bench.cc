@@ -56,6 +56,7 @@ struct TrialCase {
   int multipoint_iterations = WorldConfig{}.convex_multipoint_iterations;  ///< 0: before issue #10
   bool separating_axis_test = WorldConfig{}.separating_axis_test;          ///< false: before issue #10
   bool warm_starting = WorldConfig{}.articulated_warm_starting;            ///< false: before issue #10
+  bool robot_rolling = WorldConfig{}.robot_rolling_friction;               ///< true: before session 14
 };
 
 }  // namespace
@@ -84,6 +85,9 @@ int main(int argc, char** argv) {
       {"box, no separating-axis test", "box", {0.5, 0.0, 0.025}, 3, false},
       {"box, no articulated warm starting", "box", {0.5, 0.0, 0.025}, 3, true, false},
       {"cylinder, no articulated warm start", "cylinder", {0.5, 0.0, 0.07}, 3, true, false},
+      // The pads' rolling rows (docs/physics.md, setting 11): the same trials with them.
+      {"box, pads with rolling friction", "box", {0.5, 0.0, 0.025}, 3, true, true, true},
+      {"cylinder, pads with rolling friction", "cylinder", {0.5, 0.0, 0.07}, 3, true, true, true},
   };
   for (const auto& c : cases) {
     int steps = 0;
@@ -95,6 +99,7 @@ int main(int argc, char** argv) {
       config.world.convex_multipoint_iterations = c.multipoint_iterations;
       config.world.separating_axis_test = c.separating_axis_test;
       config.world.articulated_warm_starting = c.warm_starting;
+      config.world.robot_rolling_friction = c.robot_rolling;
       const TrialResult r = RunPrimitiveTrial(config, DefaultPrimitive(c.object), ObjectPlacement{}, command);
       steps = r.grasp.steps + static_cast<int>(TrialConfig{}.settle_time_s * 240);
       reason = ReasonName(r.grasp.reason);

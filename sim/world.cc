@@ -1,5 +1,6 @@
 #include "sim/world.h"
 
+#include <BulletCollision/CollisionDispatch/btManifoldResult.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
@@ -11,6 +12,7 @@
 
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <stdexcept>
 
 #include "sim/bullet_conversions.h"
@@ -36,6 +38,20 @@ const MultiBodyHandle::LinkFrame* MultiBodyHandle::FindLinkFrame(
   return nullptr;
 }
 
+namespace internal {
+
+void InstallRollingFrictionRule() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    gCalculateCombinedRollingFrictionCallback = [](const btCollisionObject* a, const btCollisionObject* b) {
+      if (a->getUserIndex2() == kNoRollingContact || b->getUserIndex2() == kNoRollingContact) return btScalar(0);
+      return btManifoldResult::calculateCombinedRollingFriction(a, b);
+    };
+  });
+}
+
+}  // namespace internal
+
 World::World(const WorldConfig& config) : config_(config), impl_(std::make_unique<Impl>()) {
   if (!(config.time_step_s > 0.0 && config.time_step_s <= 0.01)) {
     throw std::invalid_argument("WorldConfig.time_step_s must be in (0, 0.01] s");
@@ -49,6 +65,7 @@ World::World(const WorldConfig& config) : config_(config), impl_(std::make_uniqu
   if (config.substeps < 1 || config.substeps > 64) {
     throw std::invalid_argument("WorldConfig.substeps must be in 1..64");
   }
+  internal::InstallRollingFrictionRule();
   impl_->collision_config = std::make_unique<btSoftBodyRigidBodyCollisionConfiguration>();
   // A round shape against a flat pad gives one contact point per step; perturbing it (Bullet's
   // multipoint iterations) fills the manifold so a cylinder holds what the friction law says

@@ -50,6 +50,13 @@ struct WorldConfig {
   /// solver_residual_threshold in fewer iterations: a box trial 7.9 -> 12.1 trials/s; in the
   /// known-answer table the sphere at 20 N and the torsion rows moved (docs/physics.md, setting 9).
   bool articulated_warm_starting = true;
+  /// Rolling resistance between the robot's links (the pads) and what they touch. Bullet gives a
+  /// pair object rolling friction x pad friction, so every pad contact carried two rolling rows
+  /// (solved as a friction cone, with atan2 and sincos) that resist tipping a gripped round
+  /// object by 0.5 mm x the grip force: nothing a gripper pad models. Off: those rows are gone and
+  /// rolling resistance acts where it is meant to, on the table; a box trial 1.35x, a cylinder
+  /// trial 1.5x as fast (docs/physics.md, setting 11).
+  bool robot_rolling_friction = false;
   Eigen::Vector3d table_size_m{1.4, 1.2, 0.05};  ///< table slab extents [m]; its top is z = 0
   Eigen::Vector2d table_center_xy_m{0.4, 0.0};   ///< table centre in W [m]
   double table_friction = 0.8;

@@ -30,6 +30,14 @@ class TolerantDeformableSolver : public btDeformableBodySolver {
   }
 };
 
+// The user index 2 of a collision object whose contacts have no rolling resistance (a robot
+// link when WorldConfig::robot_rolling_friction is off).
+constexpr int kNoRollingContact = 1;
+
+// Installs, once per process, Bullet's rule for a pair's rolling friction with one exception: a
+// pair with a kNoRollingContact object has none.
+void InstallRollingFrictionRule();
+
 // Hull-hull pairs (objects touching objects) without the separating-axis test, whatever the
 // dispatch info says (WorldConfig::object_pairs_separating_axis_test).
 class HullPairAlgorithm : public btConvexConvexAlgorithm {

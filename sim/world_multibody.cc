@@ -240,6 +240,7 @@ MultiBodyHandle& World::AddMultiBody(
     collider->setFriction(static_cast<btScalar>(material.friction));
     collider->setSpinningFriction(static_cast<btScalar>(material.spinning_friction));
     collider->setRollingFriction(static_cast<btScalar>(material.rolling_friction));
+    if (!config_.robot_rolling_friction) collider->setUserIndex2(internal::kNoRollingContact);
     collider->setRestitution(static_cast<btScalar>(material.restitution));
     const bool static_base = fixed_base && b == 0;
     const int group = static_base ? btBroadphaseProxy::StaticFilter

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "sim/primitive_object.h"
+#include "sim/urdf_parser.h"
 
 namespace nasgrasp {
 namespace {
@@ -83,6 +84,46 @@ TEST(WorldTest, AHullRestsOnAHullWithAndWithoutTheSeparatingAxisTest) {
     EXPECT_NEAR(p.z(), 0.06, 0.5e-3) << "separating-axis test " << test;
     EXPECT_NEAR(p.x(), 0.5, 1e-3) << "separating-axis test " << test;
   }
+}
+
+// A robot with one link: a 60 x 60 x 2 cm plate whose top is 10 cm above the table.
+const char* const kPlateRobot = R"(<robot name="plate"><link name="plate">
+  <inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>
+  <collision><origin xyz="0 0 0.09"/><geometry><box size="0.6 0.6 0.02"/></geometry></collision>
+</link></robot>)";
+
+// How far a 6 cm sphere released rolling without slip at 0.2 m/s along X goes in 1.5 s on the
+// plate, and its speed then.
+std::pair<double, double> RollOnThePlate(bool robot_rolling_friction) {
+  WorldConfig config;
+  config.robot_rolling_friction = robot_rolling_friction;
+  World world(config);
+  Eigen::Isometry3d X_WR = Eigen::Isometry3d::Identity();
+  X_WR.translation() = Eigen::Vector3d(0.5, 0.0, 0.0);
+  ContactMaterial plate;
+  plate.friction = 0.8;
+  world.AddMultiBody(ParseUrdfString(kPlateRobot, "plate.urdf", "/tmp"), X_WR, true, plate);
+  const PrimitiveObjectSpec sphere = DefaultPrimitive("sphere");
+  const double r = 0.5 * sphere.size_m.x();
+  const BodyId id = SpawnPrimitive(&world, sphere, 0.3, 0.0, 0.0);
+  Eigen::Isometry3d X = world.RigidBodyPose(id);
+  X.translation().z() = 0.1 + r;
+  world.SetRigidBodyPose(id, X);
+  world.SetRigidBodyVelocity(id, Eigen::Vector3d(0.2, 0, 0), Eigen::Vector3d(0, 0.2 / r, 0));
+  for (int k = 0; k < 360; ++k) EXPECT_FALSE(world.Step().has_value());
+  return {world.RigidBodyPose(id).translation().x() - 0.3, world.RigidBodyLinearVelocity(id).x()};
+}
+
+// Rolling resistance acts against the table, not against the robot's links (the pads): the
+// sphere rolls on across a robot's plate unless WorldConfig::robot_rolling_friction is set.
+// With it, b = 0.5 mm x 0.8 decelerates it by (b g / r) / 1.4 = 0.093 m/s^2 (docs/physics.md).
+TEST(WorldTest, RollingResistanceActsOnTheTableNotOnTheRobot) {
+  const auto [free_distance, free_speed] = RollOnThePlate(false);
+  EXPECT_NEAR(free_speed, 0.2, 0.005);
+  EXPECT_NEAR(free_distance, 0.3, 0.01);
+  const auto [resisted_distance, resisted_speed] = RollOnThePlate(true);
+  EXPECT_NEAR(resisted_speed, 0.2 - 1.5 * 0.093, 0.02);
+  EXPECT_LT(resisted_distance, free_distance - 0.05);
 }
 
 TEST(WorldTest, RejectsBadTimeStep) {
