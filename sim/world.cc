@@ -38,6 +38,12 @@ const MultiBodyHandle::LinkFrame* MultiBodyHandle::FindLinkFrame(
   return nullptr;
 }
 
+namespace {
+
+constexpr int kPoolSize = 256;  // contact manifolds and collision algorithms per world
+
+}  // namespace
+
 namespace internal {
 
 void InstallRollingFrictionRule() {
@@ -66,7 +72,14 @@ World::World(const WorldConfig& config) : config_(config), impl_(std::make_uniqu
     throw std::invalid_argument("WorldConfig.substeps must be in 1..64");
   }
   internal::InstallRollingFrictionRule();
-  impl_->collision_config = std::make_unique<btSoftBodyRigidBodyCollisionConfiguration>();
+  // Bullet's default pools hold 4,096 contact manifolds and 4,096 collision algorithms, several MB
+  // written at construction: the labeller builds a world per candidate, and in a profile of the
+  // dataset generator that cost more than the contacts did. A scene here has a few dozen pairs;
+  // past the pools Bullet allocates from the heap.
+  btDefaultCollisionConstructionInfo pools;
+  pools.m_defaultMaxPersistentManifoldPoolSize = kPoolSize;
+  pools.m_defaultMaxCollisionAlgorithmPoolSize = kPoolSize;
+  impl_->collision_config = std::make_unique<btSoftBodyRigidBodyCollisionConfiguration>(pools);
   // A round shape against a flat pad gives one contact point per step; perturbing it (Bullet's
   // multipoint iterations) fills the manifold so a cylinder holds what the friction law says
   // (docs/physics.md, friction law).
