@@ -83,13 +83,14 @@ AgreementTable MeasureAgreement(const DatasetGeneratorConfig& generator, const T
 }
 
 std::string AgreementJson(const AgreementTable& table) {
-  nlohmann::json disagreements = nlohmann::json::array();
+  nlohmann::json rows = nlohmann::json::array(), disagreements = nlohmann::json::array();
   for (const auto& row : table.rows) {
-    if (row.trial_success == row.labeller_success) continue;
-    disagreements.push_back({{"scene", row.scene}, {"object", row.object},
-                             {"grasp", {row.grasp.u, row.grasp.v, row.grasp.angle_rad, row.grasp.opening_px}},
-                             {"trial", row.trial_reason}, {"labeller", row.labeller_reason},
-                             {"trial_detail", row.trial_detail}, {"labeller_detail", row.labeller_detail}});
+    const nlohmann::json j{{"scene", row.scene}, {"object", row.object},
+                           {"grasp", {row.grasp.u, row.grasp.v, row.grasp.angle_rad, row.grasp.opening_px}},
+                           {"trial", row.trial_reason}, {"labeller", row.labeller_reason},
+                           {"trial_detail", row.trial_detail}, {"labeller_detail", row.labeller_detail}};
+    rows.push_back(j);
+    if (row.trial_success != row.labeller_success) disagreements.push_back(j);
   }
   const nlohmann::json j{
       {"second", table.second},
@@ -101,7 +102,8 @@ std::string AgreementJson(const AgreementTable& table) {
       {"trial_success_fraction", table.trial_success_fraction()},
       {"trial_attempts_per_s", table.trial_s > 0 ? table.size() / table.trial_s : 0.0},
       {"labeller_attempts_per_s", table.labeller_s > 0 ? table.size() / table.labeller_s : 0.0},
-      {"disagreements", disagreements}};
+      {"disagreements", disagreements},
+      {"rows", rows}};
   return j.dump(2) + "\n";
 }
 

@@ -44,7 +44,8 @@ struct AgreementTable {
 AgreementTable MeasureAgreement(const DatasetGeneratorConfig& generator, const TrialConfig& trial, int scenes,
                                 int candidates, double trial_shift_m = 0.0);
 
-/// The table as JSON: counts, agreement, class balance, attempts/s of both, disagreements.
+/// The table as JSON: counts, agreement, class balance, attempts/s of both, the disagreements,
+/// and every executed candidate (`rows`) with both outcomes and details.
 std::string AgreementJson(const AgreementTable& table);
 /// The table for people: the 2 x 2 counts, agreement and the disagreements by reason.
 std::string AgreementText(const AgreementTable& table);
