@@ -92,7 +92,7 @@ kill_resume)
   for k in $(seq 10); do
     "$NASGRASP" run "$WORK/exp.yaml" --out "$WORK/run" --jobs 2 --resume > "$WORK/kill_$k.log" 2>&1 &
     pid=$!
-    moment_ms=$(( 50 + RANDOM % (whole_ms / 4 + 1) ))
+    moment_ms=$(( 50 + RANDOM % (whole_ms / 2 + 1) ))  # within the first half of a whole run
     sleep "$(printf '%d.%03d' $((moment_ms / 1000)) $((moment_ms % 1000)))"
     kill -KILL "$pid" 2>/dev/null
     wait "$pid" 2>/dev/null
