@@ -18,6 +18,7 @@
 #include "model/antipodal_detector.h"
 #include "model/grasp_dataset.h"
 #include "sim/render_output.h"
+#include "sim/world.h"
 
 namespace nasgrasp {
 namespace fs = std::filesystem;
@@ -257,6 +258,7 @@ DatasetSettings SettingsOf(const DatasetGeneratorConfig& config) {
   s.table_band_m = config.pixel_grasp.table_band_m;
   s.textures = config.draw.textures;
   s.look_version = config.draw.textures ? kLookVersion : 0;
+  s.physics_version = kPhysicsVersion;
   return s;
 }
 

@@ -104,6 +104,9 @@ struct DatasetSettings {
   /// kLookVersion for a textured folder, 0 for a plain one; a textured folder whose file has no
   /// such line was drawn by session 11's renderer (1) and reads as 0, so a resume is refused.
   int look_version = 0;
+  /// kPhysicsVersion; a folder whose file has no such line was labelled before session 14 and
+  /// reads as 0, so a resume is refused.
+  int physics_version = 0;
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -115,6 +118,7 @@ struct DatasetSettings {
     a->Visit("table_band_m", &table_band_m, InRange{0.0, 0.02});
     a->Visit("textures", &textures);
     a->Visit("look_version", &look_version, AtLeast{0.0});
+    a->Visit("physics_version", &physics_version, AtLeast{0.0});
   }
 };
 DatasetSettings SettingsOf(const DatasetGeneratorConfig& config);

@@ -12,6 +12,11 @@ RUNS=${RUNS:-/var/tmp/nasgrasp/train}
 #    this command makes (about 1 h with 2 jobs); --scenes 5000 continues the same run, and the
 #    first 968 scenes stay the same. Its candidates were planned with the sessions 6-10 footprint
 #    rule (the two last flags; the trials use the session 11 rule, docs/experiments.md).
+#    Labels depend on the physics too: the data the shipped weights saw was made by the code of
+#    sessions 9-10 (the weights are commit 7d9b3d9). Later physics changes relabel some grasps
+#    (session 13: objects touching in piles; session 14: the pads' rolling rows, physics_version
+#    1 in _dataset.yaml), so this command with today's binary makes similar but not identical
+#    data; a checkout of 7d9b3d9 is the closest code to the one that made it.
 $BIN dataset generate --out "$DATA" --scenes 968 --seed 1 --jobs 2 --footprint-filter none --table-band-m 0
 # Same budget for every network: 24 epochs, batch 16, Adam 1e-3 (x0.1 after epochs 12 and 18),
 # object-wise split (fold 0 of 5 validates; the best epoch by its accuracy is kept), depth as

@@ -22,6 +22,12 @@ class btDeformableMultiBodyDynamicsWorld;
 
 namespace nasgrasp {
 
+/// The version of the simulation's defaults as far as they decide what a grasp does. Bumped
+/// when a change moves outcomes: 1 is session 14 (no rolling rows between the pads and an
+/// object, WorldConfig::robot_rolling_friction). A dataset records it (DatasetSettings), so a
+/// resume never mixes labels made under two physics.
+constexpr int kPhysicsVersion = 1;
+
 struct WorldConfig {
   double time_step_s = 1.0 / 240.0;     ///< fixed physics step [s], (0, 0.01]
   /// Most constraint solver iterations per step, >= 1. Not fewer: at 50 the toy block gripped

@@ -11,6 +11,7 @@
 
 #include "model/grasp_dataset.h"
 #include "runner/dataset_generator.h"
+#include "sim/world.h"
 
 namespace nasgrasp {
 namespace {
@@ -210,6 +211,14 @@ TEST(DatasetGeneratorTest, TexturesChangeTheColoursOnly) {
   old.erase(old.find("look_version"), old.find('\n', old.find("look_version")) - old.find("look_version") + 1);
   { std::ofstream(textured_dir / "_dataset.yaml") << old; }
   EXPECT_THROW(RecordOrCheckSettings(textured), std::runtime_error);
+  // So is a plain folder labelled before session 14's physics (no physics_version line).
+  std::string before = ReadAll(plain_dir / "_dataset.yaml");
+  ASSERT_NE(before.find("physics_version: " + std::to_string(kPhysicsVersion)), std::string::npos) << before;
+  EXPECT_NO_THROW(RecordOrCheckSettings(plain));
+  before.erase(before.find("physics_version"),
+               before.find('\n', before.find("physics_version")) - before.find("physics_version") + 1);
+  { std::ofstream(plain_dir / "_dataset.yaml") << before; }
+  EXPECT_THROW(RecordOrCheckSettings(plain), std::runtime_error);
 }
 
 // Last in the file: it renders in this process, and a worker forked after that would inherit
