@@ -60,8 +60,8 @@ struct WorldConfig {
   /// pair object rolling friction x pad friction, so every pad contact carried two rolling rows
   /// (solved as a friction cone, with atan2 and sincos) that resist tipping a gripped round
   /// object by 0.5 mm x the grip force: nothing a gripper pad models. Off: those rows are gone and
-  /// rolling resistance acts where it is meant to, on the table; a box trial 1.35x, a cylinder
-  /// trial 1.5x as fast (docs/physics.md, setting 11).
+  /// rolling resistance acts where it is meant to, on the table; box trials 11.9 -> 16.6,
+  /// cylinder trials 12.8 -> 20.8 a second in one sim_bench run (docs/physics.md, setting 11).
   bool robot_rolling_friction = false;
   Eigen::Vector3d table_size_m{1.4, 1.2, 0.05};  ///< table slab extents [m]; its top is z = 0
   Eigen::Vector2d table_center_xy_m{0.4, 0.0};   ///< table centre in W [m]
