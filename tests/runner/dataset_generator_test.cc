@@ -177,6 +177,12 @@ TEST(DatasetGeneratorTest, ADatasetReachedThroughSymbolicLinksLoads) {
   EXPECT_EQ(IndexDataset("jacquard:" + linked.string()).size(), 2u);
 }
 
+// `text` without its line that starts with `key` (a settings file as an older session wrote it).
+std::string WithoutLine(std::string text, const std::string& key) {
+  const std::size_t start = text.find(key);
+  return start == std::string::npos ? text : text.erase(start, text.find('\n', start) - start + 1);
+}
+
 // `--textures` draws each scene's look from a stream of its own: the same scene, the same depth
 // and the same labels, other colours; the look is saved with the scene.
 TEST(DatasetGeneratorTest, TexturesChangeTheColoursOnly) {
@@ -207,17 +213,14 @@ TEST(DatasetGeneratorTest, TexturesChangeTheColoursOnly) {
   EXPECT_NE(ReadAll(plain_dir / "_dataset.yaml").find("look_version: 0"), std::string::npos);
   // A textured folder from session 11 has no look_version line: its shadows and ambient
   // occlusion came from another renderer, and a resume is refused.
-  std::string old = recorded;
-  old.erase(old.find("look_version"), old.find('\n', old.find("look_version")) - old.find("look_version") + 1);
-  { std::ofstream(textured_dir / "_dataset.yaml") << old; }
+  { std::ofstream(textured_dir / "_dataset.yaml") << WithoutLine(recorded, "look_version"); }
   EXPECT_THROW(RecordOrCheckSettings(textured), std::runtime_error);
   // So is a plain folder labelled before session 14's physics (no physics_version line).
-  std::string before = ReadAll(plain_dir / "_dataset.yaml");
-  ASSERT_NE(before.find("physics_version: " + std::to_string(kPhysicsVersion)), std::string::npos) << before;
+  const std::string plain_recorded = ReadAll(plain_dir / "_dataset.yaml");
+  ASSERT_NE(plain_recorded.find("physics_version: " + std::to_string(kPhysicsVersion)), std::string::npos)
+      << plain_recorded;
   EXPECT_NO_THROW(RecordOrCheckSettings(plain));
-  before.erase(before.find("physics_version"),
-               before.find('\n', before.find("physics_version")) - before.find("physics_version") + 1);
-  { std::ofstream(plain_dir / "_dataset.yaml") << before; }
+  { std::ofstream(plain_dir / "_dataset.yaml") << WithoutLine(plain_recorded, "physics_version"); }
   EXPECT_THROW(RecordOrCheckSettings(plain), std::runtime_error);
 }
 
