@@ -57,6 +57,7 @@ struct TrialCase {
   bool separating_axis_test = WorldConfig{}.separating_axis_test;          ///< false: before issue #10
   bool warm_starting = WorldConfig{}.articulated_warm_starting;            ///< false: before issue #10
   bool robot_rolling = WorldConfig{}.robot_rolling_friction;               ///< true: before session 14
+  double sleep_below_mps = TrialConfig{}.sleep_below_mps;                   ///< 0: before session 15
 };
 
 }  // namespace
@@ -88,6 +89,9 @@ int main(int argc, char** argv) {
       // The pads' rolling rows (docs/physics.md, setting 11): the same trials with them.
       {"box, pads with rolling friction", "box", {0.5, 0.0, 0.025}, 3, true, true, true},
       {"cylinder, pads with rolling friction", "cylinder", {0.5, 0.0, 0.07}, 3, true, true, true},
+      // Objects asleep from the settle until the gripper comes near (setting 12): without it.
+      {"box, never asleep", "box", {0.5, 0.0, 0.025}, 3, true, true, false, 0.0},
+      {"cylinder, never asleep", "cylinder", {0.5, 0.0, 0.07}, 3, true, true, false, 0.0},
   };
   for (const auto& c : cases) {
     int steps = 0;
@@ -100,8 +104,9 @@ int main(int argc, char** argv) {
       config.world.separating_axis_test = c.separating_axis_test;
       config.world.articulated_warm_starting = c.warm_starting;
       config.world.robot_rolling_friction = c.robot_rolling;
+      config.sleep_below_mps = c.sleep_below_mps;
       const TrialResult r = RunPrimitiveTrial(config, DefaultPrimitive(c.object), ObjectPlacement{}, command);
-      steps = r.grasp.steps + static_cast<int>(TrialConfig{}.settle_time_s * 240);
+      steps = r.grasp.steps + r.settle_steps;
       reason = ReasonName(r.grasp.reason);
       return 1.0;
     });

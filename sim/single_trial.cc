@@ -41,17 +41,33 @@ TrialScene SetUpTrialScene(const TrialConfig& config, const ObjectSpec& object,
                            const ObjectPlacement& placement) {
   TrialScene scene;
   scene.world = std::make_unique<World>(WorldConfigFor(object, config.world));
-  scene.robot = std::make_unique<Robot>(scene.world.get(), config.robot, JointVector::Zero());
+  World* world = scene.world.get();
+  scene.robot = std::make_unique<Robot>(world, config.robot, JointVector::Zero());
   const JointVector q_home = MoveToHome(scene.robot.get(), config.sequence);
   const Eigen::Vector3d xy_yaw = DrawPlacement(placement);
-  scene.placed = PlaceObject(scene.world.get(), object, xy_yaw[0], xy_yaw[1], xy_yaw[2]);
-  const int settle_steps = static_cast<int>(std::ceil(config.settle_time_s / scene.world->time_step_s()));
-  for (int k = 0; k < settle_steps; ++k) {
+  scene.placed = PlaceObject(world, object, xy_yaw[0], xy_yaw[1], xy_yaw[2]);
+  std::vector<BodyId> rigid;
+  for (const BodyId id : scene.placed.body_ids) {
+    if (!world->FindBody(id)->soft) rigid.push_back(id);
+  }
+  auto at_rest = [&] {
+    for (const BodyId id : rigid) {
+      if (!(world->RigidBodyLinearVelocity(id).norm() < config.sleep_below_mps)) return false;
+    }
+    return rigid.size() == scene.placed.body_ids.size();
+  };
+  const int settle_steps = static_cast<int>(std::ceil(config.settle_time_s / world->time_step_s()));
+  for (int k = 0, resting = 0; k < settle_steps && resting < config.rest_steps; ++k) {
     scene.robot->CommandArm(q_home, JointVector::Zero());
-    if (auto problem = scene.world->Step()) {
+    if (auto problem = world->Step()) {
       scene.problem = "simulation unstable while the object settled: " + *problem;
       return scene;
     }
+    resting = at_rest() ? resting + 1 : 0;
+    scene.settle_steps = k + 1;
+  }
+  if (at_rest()) {
+    for (const BodyId id : rigid) world->PutToSleep(id);
   }
   scene.X_WO_rest = scene.placed.X_WO();
   return scene;
@@ -61,6 +77,7 @@ TrialResult GraspInScene(const TrialConfig& config, TrialScene* scene, const Gra
   TrialResult result;
   RecordRestPose(scene->X_WO_rest, &result);
   result.command = command;
+  result.settle_steps = scene->settle_steps;
   if (scene->problem) {
     result.grasp.reason = FailureReason::kUnstable;
     result.grasp.detail = *scene->problem;

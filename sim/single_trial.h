@@ -19,7 +19,12 @@ struct TrialConfig {
   WorldConfig world;
   RobotConfig robot;
   GraspSequenceConfig sequence;
-  double settle_time_s = 0.2;  ///< the object rests this long before the robot moves
+  double settle_time_s = 0.2;  ///< the object settles at most this long before the robot moves
+  /// A rigid object whose bodies all move slower than this [m/s] for rest_steps steps in a row
+  /// has settled: it then sleeps until the gripper comes near (World::PutToSleep;
+  /// docs/physics.md, setting 12). 0: it settles for settle_time_s and never sleeps.
+  double sleep_below_mps = 1e-3;
+  int rest_steps = 12;
 };
 
 /// Where the object goes: (x, y) [m] and yaw [rad], plus optional Gaussian placement noise drawn
@@ -39,6 +44,7 @@ struct TrialResult {
   Eigen::Vector3d p_WO_final = Eigen::Vector3d::Zero();  ///< object position at the end
   double object_tilt_final_rad = 0.0;  ///< angle between the object's Z and W's Z at the end
   GraspCommand command;                ///< the grasp that was executed
+  int settle_steps = 0;                ///< steps before the grasp (TrialScene::settle_steps)
 };
 
 /// A trial's world before the grasp: the robot at home and the object settled where the
@@ -49,6 +55,7 @@ struct TrialScene {
   std::unique_ptr<Robot> robot;
   PlacedObject placed;
   Eigen::Isometry3d X_WO_rest = Eigen::Isometry3d::Identity();  ///< object frame after settling
+  int settle_steps = 0;                ///< how many steps the object took to settle
   std::optional<std::string> problem;  ///< the physics went wrong while settling
 };
 

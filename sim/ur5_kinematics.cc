@@ -36,12 +36,22 @@ bool JointLimits::Contains(const JointVector& q, double tolerance) const {
   return true;
 }
 
+Ur5Kinematics::Ur5Kinematics(const Ur5DhParameters& dh) : dh_(dh) {
+  for (int i = 0; i < 6; ++i) {
+    cos_alpha_[i] = std::cos(dh_.alpha[i]);
+    sin_alpha_[i] = std::sin(dh_.alpha[i]);
+  }
+}
+
 Eigen::Isometry3d Ur5Kinematics::DhTransform(int i, double theta) const {
-  // A_i = Rz(theta) Tz(d) Tx(a) Rx(alpha)
-  Eigen::Isometry3d A = Eigen::Isometry3d::Identity();
-  A.rotate(Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()));
-  A.translate(Eigen::Vector3d(dh_.a[i], 0.0, dh_.d[i]));
-  A.rotate(Eigen::AngleAxisd(dh_.alpha[i], Eigen::Vector3d::UnitX()));
+  // A_i = Rz(theta) Tz(d) Tx(a) Rx(alpha), multiplied out.
+  const double ct = std::cos(theta), st = std::sin(theta);
+  const double ca = cos_alpha_[i], sa = sin_alpha_[i];
+  Eigen::Isometry3d A;
+  A.matrix() << ct, -st * ca, st * sa, dh_.a[i] * ct,  //
+      st, ct * ca, -ct * sa, dh_.a[i] * st,            //
+      0.0, sa, ca, dh_.d[i],                           //
+      0.0, 0.0, 0.0, 1.0;
   return A;
 }
 
@@ -136,9 +146,10 @@ std::optional<JointVector> UnwrapTowards(const JointVector& q, const JointVector
 
 bool Ur5Kinematics::IsElbowUp(const JointVector& q) const {
   const Eigen::Isometry3d X_B1 = FramePose(q, 1);
+  const Eigen::Isometry3d X_B2 = X_B1 * DhTransform(1, q[1]);  // FramePose(q, 2), one product less
   const Eigen::Vector3d shoulder = X_B1.translation();
-  const Eigen::Vector3d elbow = FramePose(q, 2).translation();
-  const Eigen::Vector3d wrist = FramePose(q, 3).translation();
+  const Eigen::Vector3d elbow = X_B2.translation();
+  const Eigen::Vector3d wrist = (X_B2 * DhTransform(2, q[2])).translation();
   Eigen::Vector3d up = X_B1.linear().col(2).cross(wrist - shoulder);  // in the arm's plane
   if (up.z() < 0) up = -up;
   return (elbow - shoulder).dot(up) > 0.0;

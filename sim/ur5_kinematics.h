@@ -28,7 +28,7 @@ struct JointLimits {
 
 class Ur5Kinematics {
  public:
-  explicit Ur5Kinematics(const Ur5DhParameters& dh = {}) : dh_(dh) {}
+  explicit Ur5Kinematics(const Ur5DhParameters& dh = {});
 
   /// Pose of the flange in the base frame, X_BF, for joint angles q [rad].
   Eigen::Isometry3d Forward(const JointVector& q) const;
@@ -57,6 +57,7 @@ class Ur5Kinematics {
  private:
   Eigen::Isometry3d DhTransform(int i, double theta) const;
   Ur5DhParameters dh_;
+  double cos_alpha_[6], sin_alpha_[6];  // of dh_.alpha: IK calls DhTransform dozens of times a step
 };
 
 /// Shifts each joint of q by whole turns to be as close as possible to `reference` inside `limits`;

@@ -245,7 +245,7 @@ BodyId World::AddRigidBody(const std::string& name, const std::vector<ShapeDesc>
   info.m_spinningFriction = static_cast<btScalar>(material.spinning_friction);
   info.m_restitution = static_cast<btScalar>(material.restitution);
   auto body = std::make_unique<btRigidBody>(info);
-  body->setActivationState(DISABLE_DEACTIVATION);
+  body->setSleepingThresholds(0, 0);  // never below: asleep only through PutToSleep
   world_->addRigidBody(body.get());
   const BodyId id = Register(BodyInfo{{}, name, shapes}, body.get());
   impl_->rigid_body_ids.push_back(id);
@@ -270,12 +270,23 @@ Eigen::Vector3d World::RigidBodyLinearVelocity(BodyId id) const {
 
 void World::SetRigidBodyVelocity(BodyId id, const Eigen::Vector3d& v_W, const Eigen::Vector3d& w_W) {
   btRigidBody* body = FindRigidBody(id);
+  body->activate(true);
   body->setLinearVelocity(ToBt(v_W));
   body->setAngularVelocity(ToBt(w_W));
 }
 
+void World::PutToSleep(BodyId id) {
+  btRigidBody* body = FindRigidBody(id);
+  body->setLinearVelocity(btVector3(0, 0, 0));
+  body->setAngularVelocity(btVector3(0, 0, 0));
+  body->forceActivationState(ISLAND_SLEEPING);
+}
+
+bool World::Asleep(BodyId id) const { return FindRigidBody(id)->getActivationState() == ISLAND_SLEEPING; }
+
 void World::SetRigidBodyPose(BodyId id, const Eigen::Isometry3d& X_WO) {
   btRigidBody* body = FindRigidBody(id);
+  body->activate(true);
   body->setWorldTransform(ToBt(X_WO));
   body->setLinearVelocity(btVector3(0, 0, 0));
   body->setAngularVelocity(btVector3(0, 0, 0));

@@ -207,6 +207,12 @@ class World {
   void SetRigidBodyPose(BodyId id, const Eigen::Isometry3d& X_WO);
   /// Sets a rigid body's velocity: linear [m/s] of its centre of mass and angular [rad/s], in W.
   void SetRigidBodyVelocity(BodyId id, const Eigen::Vector3d& v_W, const Eigen::Vector3d& w_W);
+  /// Stops a resting rigid body and lets Bullet skip it (its contacts with the table too) until
+  /// a moving body comes near: Bullet's broadphase pads each bounding box by 5 cm, so within
+  /// about 10 cm. Setting its pose or velocity wakes it too. Bodies never fall asleep by
+  /// themselves (docs/physics.md, setting 12).
+  void PutToSleep(BodyId id);
+  bool Asleep(BodyId id) const;
 
   /// Total normal contact force [N] between two bodies during the last step.
   double NormalForceBetween(BodyId a, BodyId b) const;

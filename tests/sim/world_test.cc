@@ -126,6 +126,36 @@ TEST(WorldTest, RollingResistanceActsOnTheTableNotOnTheRobot) {
   EXPECT_LT(resisted_distance, free_distance - 0.05);
 }
 
+// A body put to sleep is not simulated (not even its contact with the table) until a moving body
+// reaches it; a pose set by hand wakes it too.
+TEST(WorldTest, ASleepingBodyStaysPutUntilAMovingBodyReachesIt) {
+  World world;
+  const BodyId box = SpawnPrimitive(&world, DefaultPrimitive("box"), 0.5, 0.0, 0.0);
+  for (int k = 0; k < 120; ++k) ASSERT_FALSE(world.Step().has_value());
+  world.PutToSleep(box);
+  const Eigen::Vector3d p_rest = world.RigidBodyPose(box).translation();
+  const PrimitiveObjectSpec sphere = DefaultPrimitive("sphere");
+  const BodyId ball = SpawnPrimitive(&world, sphere, 0.3, 0.0, 0.0);
+  world.SetRigidBodyVelocity(ball, Eigen::Vector3d(0.3, 0, 0), Eigen::Vector3d(0, 0.3 / (0.5 * sphere.size_m.x()), 0));
+  // 20 steps: the ball's padded bounds (5 cm each) are still 2 cm short of the box's.
+  for (int k = 0; k < 20; ++k) ASSERT_FALSE(world.Step().has_value());
+  EXPECT_GT(world.RigidBodyPose(ball).translation().x(), 0.32);
+  EXPECT_TRUE(world.Asleep(box));
+  EXPECT_EQ(world.RigidBodyPose(box).translation(), p_rest);  // bit for bit: not integrated
+  for (int k = 0; k < 280; ++k) ASSERT_FALSE(world.Step().has_value());
+  EXPECT_FALSE(world.Asleep(box));
+  EXPECT_TRUE(world.Touching(box, ball));
+  EXPECT_GT(world.RigidBodyPose(box).translation().x(), p_rest.x() + 1e-4) << "the ball did not push the box";
+
+  world.PutToSleep(box);
+  Eigen::Isometry3d X = world.RigidBodyPose(box);
+  X.translation().y() += 0.2;
+  X.translation().z() += 0.05;
+  world.SetRigidBodyPose(box, X);
+  for (int k = 0; k < 240; ++k) ASSERT_FALSE(world.Step().has_value());
+  EXPECT_NEAR(world.RigidBodyPose(box).translation().z(), 0.025, 1e-3) << "a box lifted by hand did not fall";
+}
+
 TEST(WorldTest, RejectsBadTimeStep) {
   WorldConfig config;
   config.time_step_s = 0.1;
