@@ -30,6 +30,36 @@ TEST(GraspExecutorTest, CentredGraspOnCubeSucceeds) {
   EXPECT_GT(trial.grasp.sim_time_s, 2.0);
 }
 
+// The trial's object settles until it rests (12 steps under 1 mm/s), then sleeps until the
+// fingers come near; the grasp wakes it and holds it as before. With sleep_below_mps = 0 it
+// settles the whole 0.2 s and stays awake.
+TEST(GraspExecutorTest, ASettledObjectSleepsUntilTheGripperComesNear) {
+  ObjectSpec box;
+  box.name = "object";
+  box.category = "primitive";
+  box.primitive = DefaultPrimitive("box");
+  GraspCommand command;
+  command.p_WT = {0.5, 0.0, 0.025};
+  command.width_m = 0.08;
+  for (const double sleep_below : {1e-3, 0.0}) {
+    TrialConfig config;
+    config.sleep_below_mps = sleep_below;
+    TrialScene scene = SetUpTrialScene(config, box, ObjectPlacement{});
+    ASSERT_FALSE(scene.problem.has_value());
+    const BodyId body = scene.placed.body_ids.front();
+    EXPECT_EQ(scene.world->Asleep(body), sleep_below > 0.0);
+    if (sleep_below > 0.0) {
+      EXPECT_LT(scene.settle_steps, 48);
+    } else {
+      EXPECT_EQ(scene.settle_steps, 48);
+    }
+    const TrialResult trial = GraspInScene(config, &scene, command);
+    EXPECT_TRUE(trial.grasp.success) << trial.grasp.detail;
+    EXPECT_NEAR(trial.grasp.lift_height_m, 0.20, 0.01);
+    EXPECT_FALSE(scene.world->Asleep(body));
+  }
+}
+
 TEST(GraspExecutorTest, GraspBesideTheCubeMisses) {
   const TrialResult trial = Trial("box", {0.5, 0.12, 0.025}, 0.0);
   EXPECT_FALSE(trial.grasp.success);
