@@ -1,5 +1,6 @@
 #include "sim/ur5_kinematics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -64,6 +65,14 @@ Eigen::Isometry3d Ur5Kinematics::FramePose(const JointVector& q, int k) const {
 Eigen::Isometry3d Ur5Kinematics::Forward(const JointVector& q) const { return FramePose(q, 6); }
 
 std::vector<JointVector> Ur5Kinematics::InverseAll(const Eigen::Isometry3d& X_BF) const {
+  return Solve(X_BF, true);
+}
+
+bool Ur5Kinematics::Reproduces(const JointVector& q, const Eigen::Isometry3d& X_BF) const {
+  return PoseError(Forward(q), X_BF) <= kVerifyTolerance;
+}
+
+std::vector<JointVector> Ur5Kinematics::Solve(const Eigen::Isometry3d& X_BF, bool verify) const {
   std::vector<JointVector> solutions;
   const Eigen::Vector3d p06 = X_BF.translation();
   const Eigen::Matrix3d R06 = X_BF.linear();
@@ -110,7 +119,7 @@ std::vector<JointVector> Ur5Kinematics::InverseAll(const Eigen::Isometry3d& X_BF
         const double q4 = q234 - q2 - q3;
         JointVector q;
         q << WrapToPi(q1), WrapToPi(q2), WrapToPi(q3), WrapToPi(q4), WrapToPi(q5), WrapToPi(q6);
-        if (PoseError(Forward(q), X_BF) > kVerifyTolerance) continue;
+        if (verify && !Reproduces(q, X_BF)) continue;
         bool duplicate = false;
         for (const auto& other : solutions) {
           if ((other - q).cwiseAbs().maxCoeff() < 1e-9) duplicate = true;
@@ -158,10 +167,16 @@ bool Ur5Kinematics::IsElbowUp(const JointVector& q) const {
 std::optional<JointVector> Ur5Kinematics::InverseClosest(
     const Eigen::Isometry3d& X_BF, const JointVector& q_current, const JointLimits& limits,
     const std::function<bool(const JointVector&)>& accept) const {
-  std::optional<JointVector> best;
-  double best_distance = std::numeric_limits<double>::infinity();
-  for (JointVector q : InverseAll(X_BF)) {
-    if (accept && !accept(q)) continue;
+  // Rank the unverified solutions and verify from the closest: the same answer as verifying
+  // all of them first (InverseAll), with one forward kinematics a call instead of up to eight.
+  struct Ranked {
+    double distance;
+    JointVector q, solution;  // unwrapped towards q_current; as solved (what is verified)
+  };
+  std::vector<Ranked> ranked;
+  for (const JointVector& solution : Solve(X_BF, false)) {
+    if (accept && !accept(solution)) continue;
+    JointVector q = solution;
     // At the wrist singularity only q4 + q6 (or q4 - q6) matters: keep the current q6.
     if (std::abs(std::sin(q[4])) < kSingularSine) {
       const double shift = WrapToPi(q_current[5]) - q[5];
@@ -169,14 +184,13 @@ std::optional<JointVector> Ur5Kinematics::InverseClosest(
       q[3] += (std::cos(q[4]) > 0 ? -shift : shift);
     }
     const auto unwrapped = UnwrapTowards(q, q_current, limits);
-    if (!unwrapped) continue;
-    const double distance = (*unwrapped - q_current).norm();
-    if (distance < best_distance) {
-      best_distance = distance;
-      best = unwrapped;
-    }
+    if (unwrapped) ranked.push_back({(*unwrapped - q_current).norm(), *unwrapped, solution});
   }
-  return best;
+  std::stable_sort(ranked.begin(), ranked.end(), [](const Ranked& a, const Ranked& b) { return a.distance < b.distance; });
+  for (const Ranked& r : ranked) {
+    if (Reproduces(r.solution, X_BF)) return r.q;
+  }
+  return std::nullopt;
 }
 
 }  // namespace nasgrasp

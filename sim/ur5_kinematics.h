@@ -56,6 +56,9 @@ class Ur5Kinematics {
 
  private:
   Eigen::Isometry3d DhTransform(int i, double theta) const;
+  /// The analytic solutions, each verified by forward kinematics when `verify`.
+  std::vector<JointVector> Solve(const Eigen::Isometry3d& X_BF, bool verify) const;
+  bool Reproduces(const JointVector& q, const Eigen::Isometry3d& X_BF) const;
   Ur5DhParameters dh_;
   double cos_alpha_[6], sin_alpha_[6];  // of dh_.alpha: IK calls DhTransform dozens of times a step
 };
