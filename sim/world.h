@@ -22,10 +22,11 @@ class btDeformableMultiBodyDynamicsWorld;
 
 namespace nasgrasp {
 
-/// The version of the simulation's defaults as far as they decide what a grasp does. Bumped
-/// when a change moves outcomes: 1 is session 14 (no rolling rows between the pads and an
-/// object, WorldConfig::robot_rolling_friction). A dataset records it (DatasetSettings), so a
-/// resume never mixes labels made under two physics.
+/// The version of the simulation's defaults as far as they decide what the dataset labeller's
+/// grasps do. Bumped when a change moves its labels: 1 is session 14 (no rolling rows between
+/// the pads and an object, WorldConfig::robot_rolling_friction). A dataset records it
+/// (DatasetSettings), so a resume never mixes labels made under two physics. Trial-only changes
+/// (session 15's sleeping objects, TrialConfig::sleep_below_mps) leave it alone.
 constexpr int kPhysicsVersion = 1;
 
 struct WorldConfig {
