@@ -58,6 +58,7 @@ struct TrialCase {
   bool warm_starting = WorldConfig{}.articulated_warm_starting;            ///< false: before issue #10
   bool robot_rolling = WorldConfig{}.robot_rolling_friction;               ///< true: before session 14
   double sleep_below_mps = TrialConfig{}.sleep_below_mps;                   ///< 0: before session 15
+  int solver_iterations = WorldConfig{}.solver_iterations;                  ///< 150: before session 16
 };
 
 }  // namespace
@@ -92,6 +93,9 @@ int main(int argc, char** argv) {
       // Objects asleep from the settle until the gripper comes near (setting 12): without it.
       {"box, never asleep", "box", {0.5, 0.0, 0.025}, 3, true, true, false, 0.0},
       {"cylinder, never asleep", "cylinder", {0.5, 0.0, 0.07}, 3, true, true, false, 0.0},
+      // The solver's cap (setting 13): the cap before session 16.
+      {"box, solver cap 150", "box", {0.5, 0.0, 0.025}, 3, true, true, false, TrialConfig{}.sleep_below_mps, 150},
+      {"cylinder, solver cap 150", "cylinder", {0.5, 0.0, 0.07}, 3, true, true, false, TrialConfig{}.sleep_below_mps, 150},
   };
   for (const auto& c : cases) {
     int steps = 0;
@@ -105,6 +109,7 @@ int main(int argc, char** argv) {
       config.world.articulated_warm_starting = c.warm_starting;
       config.world.robot_rolling_friction = c.robot_rolling;
       config.sleep_below_mps = c.sleep_below_mps;
+      config.world.solver_iterations = c.solver_iterations;
       const TrialResult r = RunPrimitiveTrial(config, DefaultPrimitive(c.object), ObjectPlacement{}, command);
       steps = r.grasp.steps + r.settle_steps;
       reason = ReasonName(r.grasp.reason);

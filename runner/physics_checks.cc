@@ -87,12 +87,8 @@ void SetMass(ObjectSpec* spec, double mass_kg) {
 // limit can go either way on a change of 1e-7 kg (measured: the 6 cm sphere at 40 N), so the
 // object is tried at three yaws it looks the same at (0, pi/2, pi for the cube, the upright
 // cylinder and the sphere) and counts as held when at least two hold.
-bool Held(const PhysicsCheckConfig& config, CheckObject object, double mass_kg, double force_n) {
+int HeldCount(const TrialConfig& trial, CheckObject object, double mass_kg) {
   SetMass(&object.spec, mass_kg);
-  TrialConfig trial;
-  trial.robot.gripper.force_limit_n = force_n;
-  trial.sequence.lift_speed_mps = config.lift_speed_mps;
-  trial.sequence.lift_height_m = 0.05;
   const double centre = RestHeight(object.primitive);
   int held = 0;
   for (const double yaw : {0.0, M_PI / 2, M_PI}) {
@@ -104,7 +100,15 @@ bool Held(const PhysicsCheckConfig& config, CheckObject object, double mass_kg, 
     command.yaw = 0.0;
     held += RunTrial(trial, object.spec, placement, command).grasp.success;
   }
-  return held >= 2;
+  return held;
+}
+
+bool Held(const PhysicsCheckConfig& config, const CheckObject& object, double mass_kg, double force_n) {
+  TrialConfig trial;
+  trial.robot.gripper.force_limit_n = force_n;
+  trial.sequence.lift_speed_mps = config.lift_speed_mps;
+  trial.sequence.lift_height_m = 0.05;
+  return HeldCount(trial, object, mass_kg) >= 2;
 }
 
 }  // namespace
@@ -124,6 +128,26 @@ std::vector<PhysicsCheckRow> FrictionLawRows(const PhysicsCheckConfig& config) {
       std::snprintf(scenario, sizeof(scenario), "friction law: %s, %.0f N per pad, mu %.2f", shape.c_str(), force, mu);
       PhysicsCheckRow row = Row(scenario, "held mass [kg]", analytic, simulated, config.tolerance, true);
       row.note = note;
+      rows.push_back(row);
+    }
+  }
+  return rows;
+}
+
+std::vector<PhysicsCheckRow> LightObjectRows(const PhysicsCheckConfig& config) {
+  std::vector<PhysicsCheckRow> rows;
+  for (const char* shape : {"box", "cylinder", "sphere"}) {
+    const CheckObject object = MakeCheckObject(shape);
+    for (const auto& [mass, force] : config.light_grips) {
+      TrialConfig trial;  // the experiments' lift and hold
+      trial.robot.gripper.force_limit_n = force;
+      char scenario[96];
+      std::snprintf(scenario, sizeof(scenario), "light object: %s, %.0f g, %.0f N per pad", shape, 1000 * mass, force);
+      PhysicsCheckRow row = Row(scenario, "grips held (of 3)", 3.0, HeldCount(trial, object, mass), 0.0, false);
+      char law[64];
+      std::snprintf(law, sizeof(law), "m g = %.3f of 2 mu F", mass * kGravity / (2.0 * force * object.primitive.friction *
+                                                                                   GripperConfig{}.pad_friction));
+      row.note = law;
       rows.push_back(row);
     }
   }
@@ -294,6 +318,7 @@ std::vector<PhysicsCheckRow> SqueezeStiffnessRows(const PhysicsCheckConfig& conf
 
 std::vector<PhysicsCheckRow> RunPhysicsChecks(const PhysicsCheckConfig& config) {
   std::vector<PhysicsCheckRow> rows = FrictionLawRows(config);
+  for (auto& row : LightObjectRows(config)) rows.push_back(std::move(row));
   if (config.contact_heights) {
     for (auto& row : ContactHeightRows()) rows.push_back(std::move(row));
   }

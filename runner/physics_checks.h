@@ -5,6 +5,7 @@
 // it is within the row's tolerance. `nasgrasp physics-check` prints them; tests run a subset.
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace nasgrasp {
@@ -25,6 +26,8 @@ struct PhysicsCheckConfig {
   /// What is gripped: the primitives and their mesh twins (MeshTwinOfPrimitive).
   std::vector<std::string> shapes{"box", "cylinder", "sphere", "box mesh", "cylinder mesh", "sphere mesh"};
   std::vector<double> forces_n{10.0, 20.0, 40.0};                 ///< grip force per pad [N]
+  /// (mass [kg], force per pad [N]) of the light-object rows: F / m up to 8,000 m/s^2.
+  std::vector<std::pair<double, double>> light_grips{{0.01, 40.0}, {0.01, 80.0}, {0.005, 40.0}};
   int bisection_steps = 7;       ///< the held-mass threshold to 3 / 2^steps of its analytic value
   double tolerance = 0.15;       ///< the friction law's relative tolerance
   double lift_speed_mps = 0.05;  ///< slow, so the lift adds little inertial load (m a << m g)
@@ -41,6 +44,13 @@ struct PhysicsCheckConfig {
 /// Friction law of a parallel grip: held iff m g < 2 mu F, mu the combined (product) friction of
 /// pad and object. Bisection on the object's mass; one row per shape and force.
 std::vector<PhysicsCheckRow> FrictionLawRows(const PhysicsCheckConfig& config);
+
+/// The friction law's other side: a light object squeezed hard is held, since m g << 2 mu F.
+/// One row per primitive and light_grips pair: of three grips at yaws it looks the same at, with
+/// the experiments' sequence (20 cm lift, 1 s hold), how many hold; analytic 3, tolerance 0.
+/// A solver that stops short of convergence squeezes such an object out (docs/physics.md,
+/// setting 13).
+std::vector<PhysicsCheckRow> LightObjectRows(const PhysicsCheckConfig& config);
 
 /// Every catalogue rigid object and primitive dropped from 5 mm: its lowest point at rest above
 /// the table [mm]; analytic 0, tolerance 0.3 mm.

@@ -18,7 +18,7 @@
 namespace nasgrasp {
 
 struct LabellerConfig {
-  WorldConfig world;              ///< the trials' physics, 80 solver iterations (trials: 150)
+  WorldConfig world;              ///< the trials' physics
   RobotConfig robot;              ///< the trials' gripper: URDF, pads, force limit; closes at 0.15 m/s
   GantryConfig gantry;
   /// From 5 cm above the grasp; lift 6 cm at 0.6 m/s, hold 0.15 s shaking 1 cm at 4 Hz; the

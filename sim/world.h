@@ -24,17 +24,21 @@ namespace nasgrasp {
 
 /// The version of the simulation's defaults as far as they decide what the dataset labeller's
 /// grasps do. Bumped when a change moves its labels: 1 is session 14 (no rolling rows between
-/// the pads and an object, WorldConfig::robot_rolling_friction). A dataset records it
+/// the pads and an object, WorldConfig::robot_rolling_friction); 2 is session 16 (the solver
+/// capped at 400 iterations, the labeller's too, WorldConfig::solver_iterations). A dataset records it
 /// (DatasetSettings), so a resume never mixes labels made under two physics. Trial-only changes
 /// (session 15's sleeping objects, TrialConfig::sleep_below_mps) leave it alone.
-constexpr int kPhysicsVersion = 1;
+constexpr int kPhysicsVersion = 2;
 
 struct WorldConfig {
   double time_step_s = 1.0 / 240.0;     ///< fixed physics step [s], (0, 0.01]
-  /// Most constraint solver iterations per step, >= 1. Not fewer: at 50 the toy block gripped
-  /// 30-45 degrees off its faces drops (12/20 grips; 20/20 at 100, 150 and 300), although a box
-  /// trial runs 16 instead of 12 trials/s (docs/physics.md, setting 9).
-  int solver_iterations = 150;
+  /// Most constraint solver iterations per step, >= 1; a step stops earlier once its residual is
+  /// below solver_residual_threshold. The cap binds where the solve converges slowly: a light
+  /// object squeezed hard between the pads. At 150 a 10 g box gripped at 40 N per pad was dropped
+  /// in 2 of 6 trials and at 80 N in 6 of 6, at 400 in none (F / m up to 8,000 m/s^2;
+  /// docs/physics.md, setting 13). At 50 the toy block gripped 30-45 degrees off its faces drops
+  /// (setting 9).
+  int solver_iterations = 400;
   double solver_residual_threshold = 1e-3;  ///< the solver stops early below this residual
   double gravity_mps2 = 9.81;           ///< [m/s^2], along -Z of W
   double collision_margin_m = 0.001;    ///< margin of every convex shape [m]

@@ -1,7 +1,7 @@
 // Known-answer physics in the trials' own simulation: the friction law of a parallel grip (held
-// iff m g < 2 mu F) for the three primitives at 20 N per pad, found by bisection on the mass; the
-// contact height of every catalogue rigid object and mesh twin; rest and rolling; and the
-// physics-check table's layout. The other forces and the mesh twins' friction law run in the
+// iff m g < 2 mu F) for the three primitives at 20 N per pad, found by bisection on the mass, and
+// light objects squeezed hard; the contact height of every catalogue rigid object and mesh twin;
+// rest and rolling; and the physics-check table's layout. The other forces and the mesh twins' friction law run in the
 // slow-labelled physics_check_all test (`nasgrasp physics-check`).
 
 #include <gmock/gmock.h>
@@ -25,6 +25,19 @@ TEST(PhysicsChecksTest, FrictionLawHoldsForTheThreePrimitivesAt20N) {
     EXPECT_NEAR(row.analytic, 2 * 0.8 * 20.0 / 9.81, 1e-9);  // mu = pad 1.0 x object 0.8
     EXPECT_TRUE(row.pass) << row.simulated << " kg " << row.note;
     EXPECT_NEAR(row.simulated, row.analytic, 0.15 * row.analytic);
+  }
+}
+
+// The law's other side: 5-10 g primitives squeezed at 40-80 N per pad (F / m up to 8,000 m/s^2)
+// stay held through the experiments' 20 cm lift and 1 s hold. With the solver capped at 150
+// iterations the 10 g box at 80 N was squeezed out of every grip (docs/physics.md, setting 13).
+TEST(PhysicsChecksTest, LightObjectsSqueezedHardStayHeld) {
+  const auto rows = LightObjectRows(PhysicsCheckConfig{});
+  ASSERT_EQ(rows.size(), 9u);  // box, cylinder, sphere x 3 (mass, force) pairs
+  for (const auto& row : rows) {
+    SCOPED_TRACE(row.scenario);
+    EXPECT_EQ(row.simulated, 3.0) << row.note;
+    EXPECT_TRUE(row.pass);
   }
 }
 
