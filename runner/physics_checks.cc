@@ -145,8 +145,8 @@ std::vector<PhysicsCheckRow> LightObjectRows(const PhysicsCheckConfig& config) {
       std::snprintf(scenario, sizeof(scenario), "light object: %s, %.0f g, %.0f N per pad", shape, 1000 * mass, force);
       PhysicsCheckRow row = Row(scenario, "grips held (of 3)", 3.0, HeldCount(trial, object, mass), 0.0, false);
       char law[64];
-      std::snprintf(law, sizeof(law), "m g = %.3f of 2 mu F", mass * kGravity / (2.0 * force * object.primitive.friction *
-                                                                                   GripperConfig{}.pad_friction));
+      const double mu = object.primitive.friction * GripperConfig{}.pad_friction;
+      std::snprintf(law, sizeof(law), "m g is %.2f %% of 2 mu F", 100.0 * mass * kGravity / (2.0 * mu * force));
       row.note = law;
       rows.push_back(row);
     }
