@@ -77,6 +77,9 @@ CheckObject MakeCheckObject(const std::string& name) {
   return object;
 }
 
+// The friction between the pads and an object: Bullet combines the two coefficients as their product.
+double GripFriction(double object_friction) { return GripperConfig{}.pad_friction * object_friction; }
+
 void SetMass(ObjectSpec* spec, double mass_kg) {
   if (spec->primitive) spec->primitive->mass_kg = mass_kg;
   if (spec->rigid) spec->rigid->mass_kg = mass_kg;
@@ -115,10 +118,9 @@ bool Held(const PhysicsCheckConfig& config, const CheckObject& object, double ma
 
 std::vector<PhysicsCheckRow> FrictionLawRows(const PhysicsCheckConfig& config) {
   std::vector<PhysicsCheckRow> rows;
-  const double pad_friction = GripperConfig{}.pad_friction;
   for (const auto& shape : config.shapes) {
     const CheckObject object = MakeCheckObject(shape);
-    const double mu = pad_friction * object.primitive.friction;  // Bullet combines frictions as their product
+    const double mu = GripFriction(object.primitive.friction);
     for (const double force : config.forces_n) {
       const double analytic = 2.0 * mu * force / kGravity;
       std::string note;
@@ -145,7 +147,7 @@ std::vector<PhysicsCheckRow> LightObjectRows(const PhysicsCheckConfig& config) {
       std::snprintf(scenario, sizeof(scenario), "light object: %s, %.0f g, %.0f N per pad", shape, 1000 * mass, force);
       PhysicsCheckRow row = Row(scenario, "grips held (of 3)", 3.0, HeldCount(trial, object, mass), 0.0, false);
       char law[64];
-      const double mu = object.primitive.friction * GripperConfig{}.pad_friction;
+      const double mu = GripFriction(object.primitive.friction);
       std::snprintf(law, sizeof(law), "m g is %.2f %% of 2 mu F", 100.0 * mass * kGravity / (2.0 * mu * force));
       row.note = law;
       rows.push_back(row);
@@ -271,7 +273,7 @@ std::vector<PhysicsCheckRow> TorsionRows(const PhysicsCheckConfig& config) {
   // 15 mm below): a 22 x 15 mm patch per pad under uniform pressure resists turning about the
   // closing axis with at most mu F r_mean; the bar's weight turns it with m g d.
   const GripperConfig gripper;
-  const double mu = gripper.pad_friction * DefaultPrimitive("box").friction;
+  const double mu = GripFriction(DefaultPrimitive("box").friction);
   const double r_mean = MeanPatchRadius(gripper.pad_width_m, 0.015);
   std::vector<PhysicsCheckRow> rows;
   for (const double force : config.torsion_forces_n) {

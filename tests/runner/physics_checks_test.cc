@@ -1,8 +1,8 @@
 // Known-answer physics in the trials' own simulation: the friction law of a parallel grip (held
 // iff m g < 2 mu F) for the three primitives at 20 N per pad, found by bisection on the mass, and
 // light objects squeezed hard; the contact height of every catalogue rigid object and mesh twin;
-// rest and rolling; and the physics-check table's layout. The other forces and the mesh twins' friction law run in the
-// slow-labelled physics_check_all test (`nasgrasp physics-check`).
+// rest and rolling; and the physics-check table's layout. The other forces and the mesh twins'
+// friction law run in the slow-labelled physics_check_all test (`nasgrasp physics-check`).
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
