@@ -106,17 +106,53 @@ std::string DatasetStatsJson(const DatasetStats& s) {
   return j.dump(2) + "\n";
 }
 
-std::pair<std::string, std::string> WriteDatasetPictures(const std::string& dir, const std::string& out_dir) {
-  fs::create_directories(out_dir);
-  std::vector<int> counts;
-  std::vector<std::string> stems;
-  for (const fs::path& file : SceneFiles(dir)) {
-    const std::string stem = StemOf(file);
-    if (!fs::exists(stem + "_grasps.txt")) continue;
-    counts.push_back(static_cast<int>(ReadJacquardGrasps(stem + "_grasps.txt").size()));
-    stems.push_back(stem);
+cv::Rect ContactSheetCrop(const std::vector<GraspRectangle>& grasps, const cv::Size& image) {
+  if (grasps.empty()) return {0, 0, image.width, image.height};
+  double u0 = image.width, v0 = image.height, u1 = 0.0, v1 = 0.0;
+  for (const auto& g : grasps) {
+    for (const Point2& c : g.Corners()) {
+      u0 = std::min(u0, c.u), v0 = std::min(v0, c.v), u1 = std::max(u1, c.u), v1 = std::max(v1, c.v);
+    }
   }
-  // Histogram: 20 bins from 0 to the largest count.
+  const double margin = 24.0;
+  const double w = std::max({u1 - u0 + 2 * margin, (v1 - v0 + 2 * margin) * kTileW / kTileH, image.width / 4.0});
+  if (w >= image.width) return {0, 0, image.width, image.height};
+  const int cw = static_cast<int>(w), ch = cw * kTileH / kTileW;
+  const int x = std::clamp(static_cast<int>(0.5 * (u0 + u1) - cw / 2), 0, image.width - cw);
+  const int y = std::clamp(static_cast<int>(0.5 * (v0 + v1) - ch / 2), 0, std::max(0, image.height - ch));
+  return {x, y, cw, std::min(ch, image.height)};
+}
+
+namespace {
+
+constexpr int kTileGrasps = 8;  // rectangles drawn per tile: more would hide the object
+
+// One tile: the scene's image around its grasps, up to kTileGrasps of them spread over the file,
+// and a caption with the scene's name and its number of positives.
+cv::Mat ContactSheetTile(const std::string& stem) {
+  const cv::Mat image = cv::imread(stem + "_RGB.png");
+  if (image.empty()) throw std::runtime_error(stem + "_RGB.png: cannot read the image");
+  const std::vector<GraspRectangle> grasps = ReadJacquardGrasps(stem + "_grasps.txt");
+  const cv::Rect crop = ContactSheetCrop(grasps, image.size());
+  cv::Mat tile;
+  const bool shrink = crop.width > kTileW;
+  cv::resize(image(crop), tile, cv::Size(kTileW, kTileH), 0, 0, shrink ? cv::INTER_AREA : cv::INTER_LINEAR);
+  const double scale = double(kTileW) / crop.width;
+  const int n = static_cast<int>(grasps.size()), drawn = std::min(n, kTileGrasps);
+  for (int i = 0; i < drawn; ++i) {
+    GraspRectangle g = grasps[static_cast<std::size_t>(i) * n / drawn];
+    g.u = (g.u - crop.x) * scale, g.v = (g.v - crop.y) * scale;
+    g.opening_px *= scale, g.jaw_px *= scale;
+    DrawGraspRectangle(&tile, g, cv::Scalar(0, 200, 0));
+  }
+  cv::rectangle(tile, {0, 0}, {kTileW, 18}, cv::Scalar(30, 30, 30), cv::FILLED);
+  const std::string caption = fs::path(stem).filename().string() + "  " + std::to_string(n) + " positives";
+  cv::putText(tile, caption, {4, 13}, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(255, 255, 255));
+  return tile;
+}
+
+std::string WriteHistogram(const std::vector<int>& counts, const std::string& out_dir) {
+  // 20 bins from 0 to the largest count.
   const int bins = 20, W = 640, H = 360, margin = 40;
   const int top = counts.empty() ? 1 : std::max(1, *std::max_element(counts.begin(), counts.end()));
   std::vector<int> hist(bins, 0);
@@ -136,18 +172,28 @@ std::pair<std::string, std::string> WriteDatasetPictures(const std::string& dir,
               cv::Scalar(0, 0, 0));
   const std::string histogram = (fs::path(out_dir) / "positives_histogram.png").string();
   WriteAtomically(histogram, [&](const std::string& tmp) { return cv::imwrite(tmp, plot); });
-  // Contact sheet: up to 25 images spread over the dataset, 5 x 5 at 256 x 192.
+  return histogram;
+}
+
+}  // namespace
+
+std::pair<std::string, std::string> WriteDatasetPictures(const std::string& dir, const std::string& out_dir) {
+  fs::create_directories(out_dir);
+  std::vector<int> counts;
+  std::vector<std::string> stems;
+  for (const fs::path& file : SceneFiles(dir)) {
+    const std::string stem = StemOf(file);
+    if (!fs::exists(stem + "_grasps.txt")) continue;
+    counts.push_back(static_cast<int>(ReadJacquardGrasps(stem + "_grasps.txt").size()));
+    stems.push_back(stem);
+  }
+  const std::string histogram = WriteHistogram(counts, out_dir);
+  // Contact sheet: up to 25 images spread over the dataset, 5 x 5.
   const int n = std::min<int>(25, static_cast<int>(stems.size()));
-  cv::Mat sheet(5 * 192, 5 * 256, CV_8UC3, cv::Scalar(40, 40, 40));
+  cv::Mat sheet(5 * kTileH, 5 * kTileW, CV_8UC3, cv::Scalar(40, 40, 40));
   for (int i = 0; i < n; ++i) {
-    const std::string& stem = stems[static_cast<std::size_t>(i) * stems.size() / n];
-    cv::Mat image = cv::imread(stem + "_RGB.png");
-    if (image.empty()) throw std::runtime_error(stem + "_RGB.png: cannot read the image");
-    for (const auto& g : ReadJacquardGrasps(stem + "_grasps.txt")) DrawGraspRectangle(&image, g, cv::Scalar(0, 200, 0));
-    cv::Mat tile;
-    cv::resize(image, tile, cv::Size(256, 192), 0, 0, cv::INTER_AREA);
-    cv::putText(tile, fs::path(stem).filename().string(), {4, 14}, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(255, 255, 255));
-    tile.copyTo(sheet(cv::Rect((i % 5) * 256, (i / 5) * 192, 256, 192)));
+    const cv::Mat tile = ContactSheetTile(stems[static_cast<std::size_t>(i) * stems.size() / n]);
+    tile.copyTo(sheet(cv::Rect((i % 5) * kTileW, (i / 5) * kTileH, kTileW, kTileH)));
   }
   const std::string contact = (fs::path(out_dir) / "contact_sheet.png").string();
   WriteAtomically(contact, [&](const std::string& tmp) { return cv::imwrite(tmp, sheet); });

@@ -3,8 +3,13 @@
 // families, experiment objects among them, attempts and positives, positives per image, and two
 // pictures: a histogram of positives per image and a contact sheet of labelled images.
 
+#include <opencv2/core.hpp>
+
 #include <map>
 #include <string>
+#include <vector>
+
+#include "model/grasp_rectangle.h"
 
 namespace nasgrasp {
 
@@ -24,8 +29,15 @@ struct DatasetStats {
 /// Reads every scene of `dir`. @throws std::runtime_error naming a file that cannot be read.
 DatasetStats ComputeDatasetStats(const std::string& dir);
 std::string DatasetStatsJson(const DatasetStats& stats);
-/// Writes <out_dir>/positives_histogram.png and <out_dir>/contact_sheet.png (25 images with their
-/// positive rectangles). Returns the two paths.
+/// Writes <out_dir>/positives_histogram.png and <out_dir>/contact_sheet.png: 25 images spread over
+/// the dataset, each cropped around its grasps (ContactSheetCrop) with up to 8 of them drawn and
+/// its number of positives. Returns the two paths.
 std::pair<std::string, std::string> WriteDatasetPictures(const std::string& dir, const std::string& out_dir);
+
+/// A contact sheet's tiles are kTileW x kTileH, the images' 4:3.
+constexpr int kTileW = 256, kTileH = 192;
+/// The part of an image a tile shows: the grasps' corners with a 24 px margin, at the tiles'
+/// aspect, at least a quarter of the image wide, inside the image; the whole image without grasps.
+cv::Rect ContactSheetCrop(const std::vector<GraspRectangle>& grasps, const cv::Size& image);
 
 }  // namespace nasgrasp
