@@ -55,6 +55,7 @@ std::string StemOf(const fs::path& scene_json) {
 }  // namespace
 
 DatasetStats ComputeDatasetStats(const std::string& dir) {
+  if (!fs::is_directory(dir)) throw std::runtime_error(dir + ": no such folder");
   DatasetStats stats;
   std::set<std::string> objects;
   std::vector<int> per_image;
@@ -79,6 +80,10 @@ DatasetStats ComputeDatasetStats(const std::string& dir) {
     for (const auto& entry : fs::directory_iterator(fs::path(dir) / "_done")) {
       stats.failed_scenes += ReadWholeFile(entry.path().string()).rfind("failed: ", 0) == 0;
     }
+  }
+  if (stats.scenes == 0 && !fs::exists(fs::path(dir) / "_dataset.yaml")) {
+    throw std::runtime_error(dir + ": not a dataset (no scenes and no _dataset.yaml; `nasgrasp dataset generate --out " +
+                             dir + "` makes one)");
   }
   stats.objects = static_cast<int>(objects.size());
   if (!per_image.empty()) {

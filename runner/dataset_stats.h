@@ -26,7 +26,8 @@ struct DatasetStats {
   std::map<std::string, int> presets;   ///< scenes per camera preset
 };
 
-/// Reads every scene of `dir`. @throws std::runtime_error naming a file that cannot be read.
+/// Reads every scene of `dir`. @throws std::runtime_error naming a file that cannot be read, or
+/// `dir` when it is missing or holds neither a scene nor a `_dataset.yaml`.
 DatasetStats ComputeDatasetStats(const std::string& dir);
 std::string DatasetStatsJson(const DatasetStats& stats);
 /// Writes <out_dir>/positives_histogram.png and <out_dir>/contact_sheet.png: 25 images spread over

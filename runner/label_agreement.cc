@@ -5,6 +5,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <stdexcept>
 
 #include "common/text_format.h"
 #include "common/worker_processes.h"
@@ -30,6 +31,8 @@ void Tally(const AgreementRow& row, AgreementTable* table) {
 
 AgreementTable MeasureAgreement(const DatasetGeneratorConfig& generator, const TrialConfig& trial, int scenes,
                                 int candidates, double trial_shift_m) {
+  if (scenes < 1) throw std::invalid_argument("--scenes must be >= 1");
+  if (candidates < 1) throw std::invalid_argument("--candidates must be >= 1");
   DatasetGeneratorConfig config = generator;
   config.candidates.planned = candidates;
   config.draw.pile_fraction = 0.0;  // the UR5 trial has one object

@@ -41,6 +41,7 @@ struct AgreementTable {
 /// are written to generator.out_dir/_objects.
 /// With trial_shift_m > 0 the second label is not the labeller's but a second UR5 trial with the
 /// object placed trial_shift_m further along X: how repeatable the trial itself is.
+/// @throws std::invalid_argument when scenes or candidates is below 1.
 AgreementTable MeasureAgreement(const DatasetGeneratorConfig& generator, const TrialConfig& trial, int scenes,
                                 int candidates, double trial_shift_m = 0.0);
 

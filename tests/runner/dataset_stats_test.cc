@@ -165,5 +165,27 @@ TEST(DatasetStatsTest, AMissingImageIsNamed) {
   }
 }
 
+TEST(DatasetStatsTest, AFolderThatIsNoDatasetIsRefusedByName) {
+  const fs::path missing = fs::temp_directory_path() / "nasgrasp_stats_missing";
+  fs::remove_all(missing);
+  EXPECT_THROW(
+      {
+        try {
+          ComputeDatasetStats(missing.string());
+        } catch (const std::runtime_error& e) {
+          EXPECT_NE(std::string(e.what()).find(missing.string() + ": no such folder"), std::string::npos) << e.what();
+          throw;
+        }
+      },
+      std::runtime_error);
+  const fs::path empty = fs::temp_directory_path() / "nasgrasp_stats_empty";
+  fs::remove_all(empty);
+  fs::create_directories(empty);
+  EXPECT_THROW(ComputeDatasetStats(empty.string()), std::runtime_error);
+  // A dataset started but with no scene finished yet has its _dataset.yaml: zero scenes.
+  { std::ofstream(empty / "_dataset.yaml") << "seed: 1\n"; }
+  EXPECT_EQ(ComputeDatasetStats(empty.string()).scenes, 0);
+}
+
 }  // namespace
 }  // namespace nasgrasp
