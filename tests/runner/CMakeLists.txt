@@ -1,5 +1,6 @@
 nasgrasp_add_test(dataset_generator_test SOURCES dataset_generator_test.cc LIBS nasgrasp_runner TIMEOUT 300)
 nasgrasp_add_test(dataset_stats_test SOURCES dataset_stats_test.cc LIBS nasgrasp_runner TIMEOUT 300)
+nasgrasp_add_test(label_agreement_test SOURCES label_agreement_test.cc LIBS nasgrasp_runner TIMEOUT 300)
 nasgrasp_add_test(experiment_run_test SOURCES experiment_run_test.cc LIBS nasgrasp_runner TIMEOUT 300)
 nasgrasp_add_test(pixel_grasp_command_test SOURCES pixel_grasp_command_test.cc LIBS nasgrasp_runner)
 nasgrasp_add_test(physics_checks_test SOURCES physics_checks_test.cc LIBS nasgrasp_runner TIMEOUT 300)
