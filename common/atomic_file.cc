@@ -23,6 +23,14 @@ bool SyncFile(const std::string& path) {
   return ok;
 }
 
+// A failed write's message, with the space left where it wrote (a full disk is the usual cause).
+std::string WriteFailure(const fs::path& dir) {
+  std::error_code ec;
+  const fs::space_info space = fs::space(dir.empty() ? fs::path(".") : dir, ec);
+  if (ec) return "write failed";
+  return "write failed (" + std::to_string(space.available / 1024) + " KiB free on its filesystem)";
+}
+
 }  // namespace
 
 void WriteAtomically(const std::string& path, const std::function<bool(const std::string& tmp)>& write) {
@@ -32,12 +40,12 @@ void WriteAtomically(const std::string& path, const std::function<bool(const std
   const fs::path tmp = target.parent_path() / (".tmp_" + std::to_string(::getpid()) + "_" + target.filename().string());
   std::string error;
   try {
-    if (!write(tmp.string())) error = "write failed";
+    if (!write(tmp.string())) error = WriteFailure(target.parent_path());
   } catch (const std::exception& e) {
     error = e.what();
   }
   std::error_code ec;
-  if (error.empty() && (!fs::exists(tmp, ec) || !SyncFile(tmp.string()))) error = "write failed (disk full?)";
+  if (error.empty() && (!fs::exists(tmp, ec) || !SyncFile(tmp.string()))) error = WriteFailure(target.parent_path());
   if (error.empty()) {
     fs::rename(tmp, target, ec);
     if (ec) error = "cannot rename into place: " + ec.message();

@@ -7,6 +7,9 @@
 #                   every trial exactly once, trials.csv identical to an uninterrupted run
 #   rerun_resolved  a run folder's experiment.yaml re-run reproduces its trials.csv, and a resume
 #                   after changing a field is refused, naming the field
+#   dataset_full_disk  `dataset generate` on a full filesystem (a 3 MiB tmpfs, about one scene):
+#                   a clear error naming the file, a non-zero exit, no half-written scene, and
+#                   the rerun after freeing space gives the labels of an uninterrupted run
 # Usage: run_faults.sh NASGRASP_BINARY CASE. Exit 77 = skipped (no permission to mount a tmpfs).
 set -uo pipefail
 NASGRASP=$1
@@ -119,6 +122,27 @@ rerun_resolved)
   "$NASGRASP" run "$WORK/exp.yaml" --out "$WORK/first" --resume > "$WORK/changed.log" 2>&1 \
     && fail "a resume with a changed field was accepted"
   grep -q "camera.noise.edge_jump_m: 0.02 -> 0.03" "$WORK/changed.log" || fail "the refusal does not name the field: $(cat "$WORK/changed.log")"
+  ;;
+dataset_full_disk)
+  mkdir -p "$WORK/disk"
+  mount -t tmpfs -o size=3m tmpfs "$WORK/disk" 2>/dev/null || { echo "cannot mount a tmpfs here: skipped"; exit 77; }
+  generate() { "$NASGRASP" dataset generate --out "$1" --scenes 4 --seed 1 --candidates 6 --jobs "$2"; }
+  generate "$WORK/reference" 2 > /dev/null 2>&1 || fail "reference dataset failed"
+  generate "$WORK/disk/ds" 1 > "$WORK/full.log" 2>&1 && fail "the dataset on a full disk exited 0"
+  grep -q "$WORK/disk/ds/" "$WORK/full.log" || fail "the error does not name the file: $(cat "$WORK/full.log")"
+  grep -q "write failed (.* KiB free" "$WORK/full.log" || fail "no write error with the free space in: $(cat "$WORK/full.log")"
+  # A scene is finished when its grasps are written; none may be without its attempts.
+  for g in $(find "$WORK/disk/ds" -name '*_grasps.txt'); do
+    [ -s "${g%_grasps.txt}_attempts.csv" ] || fail "$g is there without its attempts"
+  done
+  mount -o remount,size=64m "$WORK/disk" || fail "cannot grow the tmpfs"
+  generate "$WORK/disk/ds" 1 > "$WORK/resume.log" 2>&1 || fail "the rerun after freeing space failed: $(cat "$WORK/resume.log")"
+  [ "$(find "$WORK/disk/ds" -name '.tmp_*' | wc -l)" -eq 0 ] || fail "temporary files left behind"
+  (cd "$WORK/reference" && find . -name '*_grasps.txt' -o -name '*_attempts.csv') | sort > "$WORK/files"
+  [ "$(wc -l < "$WORK/files")" -eq 8 ] || fail "the reference has $(wc -l < "$WORK/files") label files, expected 8"
+  while IFS= read -r f; do
+    cmp -s "$WORK/reference/$f" "$WORK/disk/ds/$f" || fail "$f differs from the uninterrupted dataset"
+  done < "$WORK/files"
   ;;
 *)
   fail "unknown case"
