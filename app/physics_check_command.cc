@@ -17,7 +17,7 @@ struct PhysicsCheckFlags {
 
 void Run(const PhysicsCheckFlags& flags) {
   PhysicsCheckConfig config;
-  if (flags.quick) {  // what the default test suite runs: one force, the light objects, no contact heights
+  if (flags.quick) {  // one force and the light objects: no contact heights, rolling, torsion or squeeze
     config.shapes = {"box", "cylinder", "sphere"};
     config.forces_n = {20.0};
     config.contact_heights = false;
@@ -47,7 +47,7 @@ void RegisterPhysicsCheckCommand(CLI::App* app) {
   auto* cmd = app->add_subcommand("physics-check", "Known-answer physics checks: analytic against simulated");
   cmd->add_flag("--json", flags->json, "Print the rows as JSON");
   cmd->add_flag("--quick", flags->quick,
-                "Only the friction law of the three primitives at 20 N and the light-object rows (what `make test` runs)");
+                "Only the friction law of the three primitives at 20 N and the light-object rows");
   cmd->callback([flags] { Run(*flags); });
 }
 

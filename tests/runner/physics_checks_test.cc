@@ -1,8 +1,9 @@
 // Known-answer physics in the trials' own simulation: the friction law of a parallel grip (held
 // iff m g < 2 mu F) for the three primitives at 20 N per pad, found by bisection on the mass, and
 // light objects squeezed hard; the contact height of every catalogue rigid object and mesh twin;
-// rest and rolling; and the physics-check table's layout. The other forces and the mesh twins'
-// friction law run in the slow-labelled physics_check_all test (`nasgrasp physics-check`).
+// rest and rolling; and the physics-check table's layout. The other forces, the mesh twins'
+// friction law, torsion and squeeze run in PhysicsCheck.all_rows (`nasgrasp physics-check
+// --json`, tests/runner/CMakeLists.txt), in the default suite too.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
