@@ -66,11 +66,12 @@ struct OneOfText {
 };
 
 /// A list of exactly `n` values.
-struct Count {
-  std::size_t n;
-  template <typename T>
-  std::string operator()(const std::vector<T>& v) const {
-    return v.size() == n ? "" : "expected " + std::to_string(n) + " values (got " + std::to_string(v.size()) + ")";
+/// A range [low, high] with low <= high.
+struct Interval {
+  std::string operator()(const std::vector<double>& v) const {
+    if (v.size() != 2) return "expected [low, high] (got " + std::to_string(v.size()) + " values)";
+    if (v[0] <= v[1]) return "";
+    return "expected [low, high] with low <= high (got [" + internal::Number(v[0]) + ", " + internal::Number(v[1]) + "])";
   }
 };
 

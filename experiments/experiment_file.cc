@@ -132,9 +132,9 @@ void ExperimentObject::Serialize(Archive* a) {
     a->Visit("poses", &word);
     if (!poses.draw) poses.draw.emplace();
     a->Visit("count", &poses.draw->count, AtLeast{1});
-    a->Visit("x", &poses.draw->x, Count{2});
-    a->Visit("y", &poses.draw->y, Count{2});
-    a->Visit("yaw", &poses.draw->yaw, Count{2});
+    a->Visit("x", &poses.draw->x, Interval{});
+    a->Visit("y", &poses.draw->y, Interval{});
+    a->Visit("yaw", &poses.draw->yaw, Interval{});
     return;
   }
   std::vector<Eigen::Vector3d> triples;  // [x, y, yaw] in m, m, rad

@@ -2,11 +2,13 @@
 // Line and scatter plots written as PNG with OpenCV (loss curves, accuracy against parameters).
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace nasgrasp {
 
 struct PlotSeries {
+  explicit PlotSeries(std::string name = "") : label(std::move(name)) {}
   std::string label;
   std::vector<double> x, y;
   unsigned char rgb[3] = {31, 119, 180};

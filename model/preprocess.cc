@@ -28,7 +28,7 @@ cv::Mat CleanDepth(const cv::Mat& depth, bool inpaint) {
   cv::Mat d = depth.clone();
   cv::Mat holes = (d != d) | (d <= 0);  // NaN compares unequal to itself
   d.setTo(0.0f, holes);
-  if (inpaint && cv::countNonZero(holes) > 0 && cv::countNonZero(holes) < d.total()) d = InpaintDepth(d, holes);
+  if (inpaint && cv::countNonZero(holes) > 0 && cv::countNonZero(holes) < static_cast<int>(d.total())) d = InpaintDepth(d, holes);
   return d;
 }
 

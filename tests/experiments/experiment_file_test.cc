@@ -183,6 +183,16 @@ outputs: {strips: some}
   EXPECT_THAT(message, HasSubstr("outputs.strips: must be one of all, failures, none (got 'some')"));
 }
 
+TEST(ExperimentFileTest, RandomPoseRangesMustBeLowToHigh) {
+  const std::string path = Write("exp_bad_ranges.yaml", R"(detector: {baseline: antipodal}
+objects:
+  - {name: box, poses: random, count: 2, x: [0.55, 0.45], y: [0.0]}
+)");
+  const std::string message = ErrorOf([&] { LoadExperiment(path); });
+  EXPECT_THAT(message, HasSubstr("objects[0].x: expected [low, high] with low <= high (got [0.55, 0.45])"));
+  EXPECT_THAT(message, HasSubstr("objects[0].y: expected [low, high] (got 1 values)"));
+}
+
 
 // Other people's detectors: a TorchScript file with a preset and an override, an ONNX file with
 // its own output order, a command; the preset's fields are kept where the file does not override
