@@ -293,9 +293,9 @@ double TrainEpoch(const TrainConfig& config, int epoch, const std::vector<GraspS
 
 TrainResult Train(const TrainConfig& config) {
   config.arch.Validate();
-  if (config.epochs < 1 || config.batch < 1 || !(config.lr > 0)) {
-    throw std::invalid_argument("epochs, batch and lr must be positive");
-  }
+  if (config.epochs < 1) throw std::invalid_argument("epochs must be >= 1 (got " + std::to_string(config.epochs) + ")");
+  if (config.batch < 1) throw std::invalid_argument("batch must be >= 1 (got " + std::to_string(config.batch) + ")");
+  if (!(config.lr > 0)) throw std::invalid_argument("lr must be > 0 (got " + std::to_string(config.lr) + ")");
   if (!(config.train_fraction > 0 && config.train_fraction <= 1)) {
     throw std::invalid_argument("train fraction must be in (0, 1]");
   }
