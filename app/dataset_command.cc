@@ -4,6 +4,7 @@
 // `nasgrasp dataset agreement`: the labeller against the full UR5 trial (runner/label_agreement.h).
 
 #include <iostream>
+#include <map>
 #include <set>
 #include <nlohmann/json.hpp>
 
@@ -131,6 +132,13 @@ void Agreement(const AgreementFlags& f) {
   if (!f.out.empty()) WriteFileAtomically(f.out, AgreementJson(table));
 }
 
+// " a 3, b 5": a map's entries for a line of text.
+std::string Counts(const std::map<std::string, int>& counts) {
+  std::string text;
+  for (const auto& [name, n] : counts) text += " " + name + " " + std::to_string(n);
+  return text;
+}
+
 void Stats(const std::string& dir, bool json, std::string out) {
   const DatasetStats stats = ComputeDatasetStats(dir);
   if (out.empty()) out = (std::filesystem::path(dir) / "_stats").string();
@@ -142,7 +150,8 @@ void Stats(const std::string& dir, bool json, std::string out) {
   }
   std::cout << stats.scenes << " scenes (" << stats.piles << " piles, " << stats.failed_scenes << " failed), "
             << stats.objects << " distinct objects (" << stats.experiment_objects << " used by the experiments), "
-            << stats.families.size() << " families\n"
+            << stats.families.size() << " families:" << Counts(stats.families) << "\n"
+            << "camera presets:" << Counts(stats.presets) << "\n"
             << stats.attempts << " attempts, " << stats.executed << " executed, " << stats.successes << " succeeded; "
             << stats.positives << " positive rectangles, per image mean " << stats.positives_mean << ", median "
             << stats.positives_median << "\n"
