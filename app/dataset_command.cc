@@ -3,18 +3,17 @@
 // `nasgrasp dataset stats`: what a generated dataset holds (runner/dataset_stats.h).
 // `nasgrasp dataset agreement`: the labeller against the full UR5 trial (runner/label_agreement.h).
 
-#include <iostream>
-#include <map>
-#include <set>
-#include <nlohmann/json.hpp>
-
-#include "app/commands.h"
-#include "common/atomic_file.h"
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <filesystem>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
 
+#include "app/commands.h"
+#include "common/atomic_file.h"
 #include "model/grasp_dataset.h"
 #include "model/grasp_drawing.h"
 #include "runner/dataset_generator.h"
