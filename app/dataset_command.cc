@@ -131,7 +131,7 @@ void Agreement(const AgreementFlags& f) {
   if (!f.out.empty()) WriteFileAtomically(f.out, AgreementJson(table));
 }
 
-// " a 3, b 5": a map's entries for a line of text.
+// " a 3 b 5": a map's entries for a line of text.
 std::string Counts(const std::map<std::string, int>& counts) {
   std::string text;
   for (const auto& [name, n] : counts) text += " " + name + " " + std::to_string(n);

@@ -65,7 +65,6 @@ struct OneOfText {
   }
 };
 
-/// A list of exactly `n` values.
 /// A range [low, high] with low <= high.
 struct Interval {
   std::string operator()(const std::vector<double>& v) const {
