@@ -31,8 +31,9 @@ std::vector<ObjectPose> DrawPoses(const PoseDraw& draw, std::uint64_t seed, std:
   return poses;
 }
 
+// An absolute path: what a run writes into its folder (experiment.yaml) must load from there too.
 std::string Resolve(const fs::path& dir, const std::string& p) {
-  return fs::path(p).is_absolute() ? p : (dir / p).lexically_normal().string();
+  return fs::path(p).is_absolute() ? p : fs::absolute(dir / p).lexically_normal().string();
 }
 
 // The default name of a `command:` detector: the stem of the first argument that names a file
@@ -188,7 +189,7 @@ Experiment LoadExperiment(const std::string& path) {
   ReadFields(root, &ex, &problems);
   ex.path = path;
   if (ex.name.empty()) ex.name = fs::path(path).stem().string();
-  const fs::path dir = fs::path(path).parent_path();
+  const fs::path dir = fs::absolute(path).parent_path();
   CheckDetectors(dir, &ex, &problems);
   CheckObjects(dir, &ex, &problems);
   if ((ex.camera.target - ex.camera.position).norm() >= 0.05) {

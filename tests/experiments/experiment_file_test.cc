@@ -158,6 +158,32 @@ TEST(ExperimentFileTest, DifferencesNameEveryChangedField) {
   EXPECT_THAT(d, ::testing::Contains(HasSubstr("objects[1].poses[0][0]: 0.5 -> 0.51")));
 }
 
+// `make run` loads experiments/targets.yaml by a relative path and writes the resolved file into
+// runs/targets/; a second `make run` reads that file back from there. Its model path used to be
+// written relative to the working folder, so the second run failed ("no such model file").
+TEST(ExperimentFileTest, AFileLoadedByARelativePathReadsBackFromTheRunFolder) {
+  const fs::path cwd = fs::current_path();
+  fs::current_path(NASGRASP_SOURCE_ROOT);
+  const Experiment a = LoadExperiment("experiments/targets.yaml");
+  const fs::path run = fs::temp_directory_path() / "nasgrasp_relative_run";
+  fs::create_directories(run);
+  const std::string written = (run / "experiment.yaml").string();
+  std::ofstream(written) << ResolvedYaml(a);
+  fs::current_path(fs::temp_directory_path());
+  std::string error;
+  Experiment b;
+  try {
+    b = LoadExperiment(written);
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  fs::current_path(cwd);
+  ASSERT_EQ(error, "");
+  EXPECT_THAT(ExperimentDifferences(a, b), ::testing::IsEmpty());
+  EXPECT_TRUE(fs::path(b.detectors[0].model).is_absolute()) << b.detectors[0].model;
+  EXPECT_TRUE(fs::exists(b.detectors[0].model));
+}
+
 TEST(ExperimentFileTest, ShippedExperimentsRoundTrip) {
   for (const char* name : {"targets", "targets_hint", "distractors", "deformables", "unseen", "compare", "ggcnn_released",
                            "ggcnn_released_cornell_kinect", "ggcnn_released_oblique_d435"}) {
