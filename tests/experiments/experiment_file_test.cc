@@ -170,13 +170,8 @@ TEST(ExperimentFileTest, AFileLoadedByARelativePathReadsBackFromTheRunFolder) {
   const std::string written = (run / "experiment.yaml").string();
   std::ofstream(written) << ResolvedYaml(a);
   fs::current_path(fs::temp_directory_path());
-  std::string error;
   Experiment b;
-  try {
-    b = LoadExperiment(written);
-  } catch (const std::exception& e) {
-    error = e.what();
-  }
+  const std::string error = ErrorOf([&] { b = LoadExperiment(written); });
   fs::current_path(cwd);
   ASSERT_EQ(error, "");
   EXPECT_THAT(ExperimentDifferences(a, b), ::testing::IsEmpty());

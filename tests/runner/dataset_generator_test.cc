@@ -12,6 +12,7 @@
 #include "model/grasp_dataset.h"
 #include "runner/dataset_generator.h"
 #include "sim/world.h"
+#include "tests/support/small_dataset.h"
 
 namespace nasgrasp {
 namespace {
@@ -25,16 +26,7 @@ std::string ReadAll(const fs::path& path) {
   return text.str();
 }
 
-DatasetGeneratorConfig Small(const fs::path& out) {
-  DatasetGeneratorConfig config;
-  config.out_dir = out.string();
-  config.scenes = 2;
-  config.seed = 11;
-  config.candidates.planned = 6;
-  config.candidates.max_draws = 30;
-  config.max_retests = 2;
-  return config;
-}
+DatasetGeneratorConfig Small(const fs::path& out) { return testing::SmallDatasetConfig(out.string()); }
 
 TEST(DatasetGeneratorTest, ScenesReadBackWithGraspsOnTheObject) {
   const fs::path a = fs::temp_directory_path() / "nasgrasp_gen_a", b = fs::temp_directory_path() / "nasgrasp_gen_b";

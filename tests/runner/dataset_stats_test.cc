@@ -2,6 +2,7 @@
 // the JSON carries every field, and the two pictures are written, the contact sheet showing the
 // objects under their grasps rather than a mass of rectangles; a missing image is named.
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <opencv2/imgcodecs.hpp>
@@ -15,6 +16,8 @@
 #include "model/grasp_dataset.h"
 #include "runner/dataset_generator.h"
 #include "runner/dataset_stats.h"
+#include "tests/support/small_dataset.h"
+#include "tests/support/test_support.h"
 
 namespace nasgrasp {
 namespace {
@@ -33,14 +36,7 @@ const fs::path& SmallDataset() {
   static const fs::path dir = [] {
     const fs::path out = fs::temp_directory_path() / "nasgrasp_stats_data";
     fs::remove_all(out);
-    DatasetGeneratorConfig config;
-    config.out_dir = out.string();
-    config.scenes = 2;
-    config.seed = 11;
-    config.candidates.planned = 6;
-    config.candidates.max_draws = 30;
-    config.max_retests = 2;
-    GenerateDataset(config, 2);
+    GenerateDataset(testing::SmallDatasetConfig(out.string()), 2);
     return out;
   }();
   return dir;
@@ -157,27 +153,17 @@ TEST(DatasetStatsTest, AMissingImageIsNamed) {
   const std::string rgb = grasps.substr(0, grasps.size() - 11) + "_RGB.png";
   ASSERT_TRUE(fs::exists(rgb));
   { std::ofstream(rgb, std::ios::trunc) << "not a png"; }
-  try {
-    WriteDatasetPictures(copy.string(), (copy / "_stats").string());
-    FAIL() << "a broken image was drawn";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find(rgb), std::string::npos) << e.what();
-  }
+  const auto draw = [&] { WriteDatasetPictures(copy.string(), (copy / "_stats").string()); };
+  EXPECT_THROW(draw(), std::runtime_error);
+  EXPECT_THAT(testing::ErrorOf(draw), ::testing::HasSubstr(rgb));
 }
 
 TEST(DatasetStatsTest, AFolderThatIsNoDatasetIsRefusedByName) {
   const fs::path missing = fs::temp_directory_path() / "nasgrasp_stats_missing";
   fs::remove_all(missing);
-  EXPECT_THROW(
-      {
-        try {
-          ComputeDatasetStats(missing.string());
-        } catch (const std::runtime_error& e) {
-          EXPECT_NE(std::string(e.what()).find(missing.string() + ": no such folder"), std::string::npos) << e.what();
-          throw;
-        }
-      },
-      std::runtime_error);
+  const auto stats = [&] { ComputeDatasetStats(missing.string()); };
+  EXPECT_THROW(stats(), std::runtime_error);
+  EXPECT_THAT(testing::ErrorOf(stats), ::testing::HasSubstr(missing.string() + ": no such folder"));
   const fs::path empty = fs::temp_directory_path() / "nasgrasp_stats_empty";
   fs::remove_all(empty);
   fs::create_directories(empty);
