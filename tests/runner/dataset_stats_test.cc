@@ -7,6 +7,8 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -31,10 +33,11 @@ int CountLines(const fs::path& path) {
   return n;
 }
 
-// Two scenes (seed 11: a single object and a pile), written once for every test here.
+// Two scenes (seed 11: a single object and a pile), written once per test process: ctest runs
+// each test in a process of its own, in parallel, so the folder carries the process id.
 const fs::path& SmallDataset() {
   static const fs::path dir = [] {
-    const fs::path out = fs::temp_directory_path() / "nasgrasp_stats_data";
+    const fs::path out = fs::temp_directory_path() / ("nasgrasp_stats_data_" + std::to_string(::getpid()));
     fs::remove_all(out);
     GenerateDataset(testing::SmallDatasetConfig(out.string()), 2);
     return out;
