@@ -141,7 +141,7 @@ std::string Counts(const std::map<std::string, int>& counts) {
 void Stats(const std::string& dir, bool json, std::string out) {
   const DatasetStats stats = ComputeDatasetStats(dir);
   if (out.empty()) out = (std::filesystem::path(dir) / "_stats").string();
-  const auto [histogram, sheet] = WriteDatasetPictures(dir, out);
+  const auto [histogram, sheet] = WriteDatasetPictures(stats, out);
   WriteFileAtomically((std::filesystem::path(out) / "stats.json").string(), DatasetStatsJson(stats));
   if (json) {
     std::cout << DatasetStatsJson(stats);

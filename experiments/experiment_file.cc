@@ -36,8 +36,16 @@ std::string Resolve(const fs::path& dir, const std::string& p) {
   return fs::path(p).is_absolute() ? p : fs::absolute(dir / p).lexically_normal().string();
 }
 
+// The absolute folder a `command:` detector runs in: `workdir` relative to the file's folder `dir`
+// (the working folder when there is no file), or that folder itself.
+std::string CommandFolder(const fs::path& dir, const std::string& workdir) {
+  fs::path folder = fs::absolute((dir.empty() ? fs::current_path() : dir) / workdir).lexically_normal();
+  if (!folder.has_filename()) folder = folder.parent_path();  // "a/b/" from an empty workdir
+  return folder.string();
+}
+
 // The default name of a `command:` detector: the stem of the first argument that names a file
-// (the script), else the first word.
+// in its folder `dir` (the script), else the first word.
 std::string CommandName(const fs::path& dir, const std::string& command) {
   std::istringstream words(command);
   std::string first, word;
@@ -70,9 +78,12 @@ void CheckDetectors(const fs::path& dir, Experiment* ex, std::vector<std::string
       *path = Resolve(dir, *path);
       if (!fs::exists(*path)) problems->push_back(where + field + ": no such model file: " + *path);
     }
-    if (!spec.command.empty()) spec.command_dir = dir.empty() ? "." : dir.string();
+    if (!spec.command.empty()) {
+      spec.workdir = CommandFolder(dir, spec.workdir);
+      if (!fs::is_directory(spec.workdir)) problems->push_back(where + "workdir: no such folder: " + spec.workdir);
+    }
     if (spec.name.empty()) {
-      if (!spec.command.empty()) spec.name = CommandName(dir, spec.command);
+      if (!spec.command.empty()) spec.name = CommandName(spec.workdir, spec.command);
       else if (!spec.baseline.empty()) spec.name = spec.baseline;
       else spec.name = fs::path(spec.model + spec.torchscript + spec.onnx).stem().string();
     }

@@ -31,16 +31,18 @@ struct DetectorSpec {
   std::string model;        ///< a model file of this project (resolved path)
   std::string torchscript;  ///< a TorchScript file (torch.jit.trace / script), resolved path
   std::string onnx;         ///< an ONNX file, run with OpenCV's DNN module, resolved path
-  /// A shell command started once per worker in the experiment file's folder, speaking the
-  /// line-delimited JSON protocol of docs/detectors.md on its stdin/stdout.
+  /// A shell command started once per worker in `workdir`, speaking the line-delimited JSON
+  /// protocol of docs/detectors.md on its stdin/stdout.
   std::string command;
   double timeout_s = 30.0;  ///< `command`: longest wait for one reply [s]
+  /// `command`: the folder it runs in, relative to the experiment file (default: the file's
+  /// folder); an absolute path once loaded, so a written experiment.yaml runs from anywhere.
+  std::string workdir;
   std::string baseline;     ///< antipodal | hint (the catalogue's hand-picked grasp; an upper bound)
   /// `torchscript` / `onnx`: ggcnn | grconvnet (model/map_conventions.h); `input:` and
   /// `output:` override single fields of it.
   std::string preset;
   MapConventions conventions;
-  std::string command_dir;  ///< where `command` runs: the experiment file's folder (not a field)
 
   bool is_map_file() const { return !torchscript.empty() || !onnx.empty(); }
 
@@ -53,7 +55,10 @@ struct DetectorSpec {
     if (Archive::kReading || !onnx.empty()) a->Visit("onnx", &onnx);
     if (Archive::kReading || !command.empty()) a->Visit("command", &command);
     if (Archive::kReading || !command.empty()) a->Visit("timeout_s", &timeout_s, Positive{});
-    a->Require(!a->Has("timeout_s") || !command.empty(), "timeout_s", "only for `command` detectors");
+    if (Archive::kReading || !command.empty()) a->Visit("workdir", &workdir);
+    for (const char* field : {"timeout_s", "workdir"}) {
+      a->Require(!a->Has(field) || !command.empty(), field, "only for `command` detectors");
+    }
     a->Visit("baseline", &baseline);
     for (const char* field : {"preset", "input", "output"}) {
       a->Require(!a->Has(field) || is_map_file(), field, "only for `torchscript` and `onnx` detectors");

@@ -58,7 +58,7 @@ DatasetStats ComputeDatasetStats(const std::string& dir) {
   if (!fs::is_directory(dir)) throw std::runtime_error(dir + ": no such folder");
   DatasetStats stats;
   std::set<std::string> objects;
-  std::vector<int> per_image;
+  std::vector<int>& per_image = stats.positives_per_image;
   for (const fs::path& file : SceneFiles(dir)) {
     const std::string stem = StemOf(file);
     if (!fs::exists(stem + "_grasps.txt")) continue;  // not finished
@@ -74,6 +74,7 @@ DatasetStats ComputeDatasetStats(const std::string& dir) {
     CountAttempts(stem + "_attempts.csv", &stats);
     const int n = static_cast<int>(ReadJacquardGrasps(stem + "_grasps.txt").size());
     per_image.push_back(n);
+    stats.scene_stems.push_back(stem);
     stats.positives += n;
   }
   if (fs::exists(fs::path(dir) / "_done")) {
@@ -88,9 +89,10 @@ DatasetStats ComputeDatasetStats(const std::string& dir) {
   stats.objects = static_cast<int>(objects.size());
   if (!per_image.empty()) {
     stats.positives_mean = double(stats.positives) / per_image.size();
-    std::sort(per_image.begin(), per_image.end());
-    const std::size_t m = per_image.size() / 2;
-    stats.positives_median = per_image.size() % 2 ? per_image[m] : 0.5 * (per_image[m - 1] + per_image[m]);
+    std::vector<int> sorted = per_image;
+    std::sort(sorted.begin(), sorted.end());
+    const std::size_t m = sorted.size() / 2;
+    stats.positives_median = sorted.size() % 2 ? sorted[m] : 0.5 * (sorted[m - 1] + sorted[m]);
   }
   return stats;
 }
@@ -182,17 +184,10 @@ std::string WriteHistogram(const std::vector<int>& counts, const std::string& ou
 
 }  // namespace
 
-std::pair<std::string, std::string> WriteDatasetPictures(const std::string& dir, const std::string& out_dir) {
+std::pair<std::string, std::string> WriteDatasetPictures(const DatasetStats& stats, const std::string& out_dir) {
   fs::create_directories(out_dir);
-  std::vector<int> counts;
-  std::vector<std::string> stems;
-  for (const fs::path& file : SceneFiles(dir)) {
-    const std::string stem = StemOf(file);
-    if (!fs::exists(stem + "_grasps.txt")) continue;
-    counts.push_back(static_cast<int>(ReadJacquardGrasps(stem + "_grasps.txt").size()));
-    stems.push_back(stem);
-  }
-  const std::string histogram = WriteHistogram(counts, out_dir);
+  const std::vector<std::string>& stems = stats.scene_stems;
+  const std::string histogram = WriteHistogram(stats.positives_per_image, out_dir);
   // Contact sheet: up to 25 images spread over the dataset, 5 x 5.
   const int n = std::min<int>(25, static_cast<int>(stems.size()));
   cv::Mat sheet(5 * kTileH, 5 * kTileW, CV_8UC3, cv::Scalar(40, 40, 40));

@@ -24,16 +24,19 @@ struct DatasetStats {
   long positives = 0;         ///< rectangles in the grasps files
   double positives_mean = 0.0, positives_median = 0.0;  ///< per image
   std::map<std::string, int> presets;   ///< scenes per camera preset
+  /// Per scene, in path order: its files' common stem (DIR/NAME) and its number of positives.
+  std::vector<std::string> scene_stems;
+  std::vector<int> positives_per_image;
 };
 
 /// Reads every scene of `dir`. @throws std::runtime_error naming a file that cannot be read, or
 /// `dir` when it is missing or holds neither a scene nor a `_dataset.yaml`.
 DatasetStats ComputeDatasetStats(const std::string& dir);
 std::string DatasetStatsJson(const DatasetStats& stats);
-/// Writes <out_dir>/positives_histogram.png and <out_dir>/contact_sheet.png: 25 images spread over
-/// the dataset, each cropped around its grasps (ContactSheetCrop) with up to 8 of them drawn and
-/// its number of positives. Returns the two paths.
-std::pair<std::string, std::string> WriteDatasetPictures(const std::string& dir, const std::string& out_dir);
+/// Writes <out_dir>/positives_histogram.png and <out_dir>/contact_sheet.png: 25 of the scenes of
+/// `stats` spread over the dataset, each cropped around its grasps (ContactSheetCrop) with up to 8
+/// of them drawn and its number of positives. Returns the two paths.
+std::pair<std::string, std::string> WriteDatasetPictures(const DatasetStats& stats, const std::string& out_dir);
 
 /// A contact sheet's tiles are kTileW x kTileH, the images' 4:3.
 constexpr int kTileW = 256, kTileH = 192;

@@ -127,7 +127,7 @@ int ExportedCropSize(const DetectorSpec& spec, int crop_size) {
 CommandDetectorConfig CommandConfig(const DetectorSpec& spec, int crop_size) {
   CommandDetectorConfig config;
   config.command = spec.command;
-  config.working_dir = spec.command_dir;
+  config.working_dir = spec.workdir;
   config.timeout_s = spec.timeout_s;
   config.crop_size = crop_size;
   return config;

@@ -81,14 +81,8 @@ TEST(ExperimentFileTest, ShippedExperimentsLoad) {
   // The example that needs no generated files (grconvnet_style.yaml names exported ones).
   const Experiment example =
       LoadExperiment((fs::path(NASGRASP_SOURCE_ROOT) / "examples" / "antipodal_python.yaml").string());
-  EXPECT_EQ(example.detectors[1].command_dir, (fs::path(NASGRASP_SOURCE_ROOT) / "examples").lexically_normal().string());
+  EXPECT_EQ(example.detectors[1].workdir, (fs::path(NASGRASP_SOURCE_ROOT) / "examples").lexically_normal().string());
 }
-
-}  // namespace
-}  // namespace nasgrasp
-
-namespace nasgrasp {
-namespace {
 
 // Every field away from its default, the ones the old writer dropped among them.
 Experiment Unusual() {
@@ -242,7 +236,7 @@ objects:
   EXPECT_EQ(a.detectors[1].conventions.input.rgb_mean_mode, "image");
   EXPECT_EQ(a.detectors[2].name, "mine");
   EXPECT_EQ(a.detectors[2].timeout_s, 5.0);
-  EXPECT_EQ(a.detectors[2].command_dir, dir.string());
+  EXPECT_EQ(a.detectors[2].workdir, dir.string());
   const Experiment b = LoadExperiment(Write("exp_external_rt.yaml", ResolvedYaml(a)));
   EXPECT_THAT(ExperimentDifferences(a, b), ::testing::IsEmpty());
   EXPECT_EQ(b.detectors[0].conventions.input.size, 320);
@@ -269,6 +263,43 @@ objects:
   EXPECT_THAT(e, HasSubstr("detectors[3].timeout_s: only for `command` detectors"));
   EXPECT_THAT(e, HasSubstr("detectors[3].input.channels: must list depth, r, g, b"));
   EXPECT_THAT(e, HasSubstr("detectors[3].output.order: must be a permutation"));
+}
+
+// A run writes its experiment.yaml into the run folder: a `command:` detector read back from there
+// still runs in the folder of the file it came from, or in its own `workdir`.
+TEST(ExperimentFileTest, ACommandsFolderReadsBackFromTheRunFolder) {
+  const fs::path dir = fs::temp_directory_path() / "nasgrasp_exp_workdir";
+  fs::create_directories(dir / "scripts");
+  fs::create_directories(dir / "run");
+  std::ofstream(dir / "a.py") << "x";
+  std::ofstream(dir / "scripts" / "b.py") << "x";
+  std::ofstream(dir / "exp.yaml") << R"(detectors:
+  - {command: "python3 a.py"}
+  - {command: "python3 b.py", workdir: scripts}
+objects:
+  - {name: box, poses: [[0.5, 0.0, 0.0]]}
+)";
+  const Experiment a = LoadExperiment((dir / "exp.yaml").string());
+  ASSERT_EQ(a.detectors.size(), 2u);
+  EXPECT_EQ(a.detectors[0].workdir, dir.string());
+  EXPECT_EQ(a.detectors[1].workdir, (dir / "scripts").string());
+  EXPECT_EQ(a.detectors[1].name, "b");  // the script found in its folder
+  const std::string written = (dir / "run" / "experiment.yaml").string();
+  std::ofstream(written) << ResolvedYaml(a);
+  const Experiment b = LoadExperiment(written);
+  EXPECT_EQ(b.detectors[0].workdir, dir.string());
+  EXPECT_EQ(b.detectors[1].workdir, (dir / "scripts").string());
+  EXPECT_THAT(ExperimentDifferences(a, b), ::testing::IsEmpty());
+  const std::string bad = Write("exp_bad_workdir.yaml", R"(detectors:
+  - {command: "python3 a.py", workdir: nasgrasp_no_such_folder}
+  - {baseline: antipodal, workdir: scripts}
+objects:
+  - {name: box, poses: [[0.5, 0.0, 0.0]]}
+)");
+  const std::string e = ErrorOf([&] { LoadExperiment(bad); });
+  EXPECT_THAT(e, HasSubstr("detectors[0].workdir: no such folder: " +
+                           (fs::temp_directory_path() / "nasgrasp_no_such_folder").string()));
+  EXPECT_THAT(e, HasSubstr("detectors[1].workdir: only for `command` detectors"));
 }
 
 TEST(ExperimentFileTest, OneDetectorEntryParsesInline) {

@@ -63,6 +63,11 @@ TEST(DatasetStatsTest, CountsAgreeWithTheFiles) {
   EXPECT_LE(stats.successes, stats.executed);
   EXPECT_LE(stats.executed, stats.attempts);
   EXPECT_DOUBLE_EQ(stats.positives_mean, positives / 2.0);
+  ASSERT_EQ(stats.scene_stems.size(), 2u);
+  ASSERT_EQ(stats.positives_per_image.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {  // what the pictures draw, scene by scene
+    EXPECT_EQ(stats.positives_per_image[i], CountLines(stats.scene_stems[i] + "_grasps.txt")) << stats.scene_stems[i];
+  }
   EXPECT_EQ(stats.experiment_objects, 0);
   int in_families = 0;
   for (const auto& [family, n] : stats.families) in_families += n;
@@ -82,7 +87,7 @@ TEST(DatasetStatsTest, TheContactSheetShowsTheObjectsUnderTheirGrasps) {
   const fs::path& dir = SmallDataset();
   const fs::path out = fs::temp_directory_path() / "nasgrasp_stats_pictures";
   fs::remove_all(out);
-  const auto [histogram, sheet_path] = WriteDatasetPictures(dir.string(), out.string());
+  const auto [histogram, sheet_path] = WriteDatasetPictures(ComputeDatasetStats(dir.string()), out.string());
   EXPECT_EQ(cv::imread(histogram).size(), cv::Size(640, 360));
   const cv::Mat sheet = cv::imread(sheet_path);
   ASSERT_EQ(sheet.size(), cv::Size(5 * 256, 5 * 192));
@@ -138,7 +143,7 @@ TEST(DatasetStatsTest, AHundredAndFiftyPositivesStillLeaveTheObjectVisible) {
     }
     WriteJacquardGrasps(ref.grasps_path, grasps);
   }
-  const auto pictures = WriteDatasetPictures(copy.string(), (copy / "_stats").string());
+  const auto pictures = WriteDatasetPictures(ComputeDatasetStats(copy.string()), (copy / "_stats").string());
   const cv::Mat tile = cv::imread(pictures.second)(cv::Rect(0, 18, 256, 192 - 18));
   cv::Mat green;
   cv::inRange(tile, cv::Scalar(0, 150, 0), cv::Scalar(90, 255, 90), green);
@@ -156,7 +161,7 @@ TEST(DatasetStatsTest, AMissingImageIsNamed) {
   const std::string rgb = grasps.substr(0, grasps.size() - 11) + "_RGB.png";
   ASSERT_TRUE(fs::exists(rgb));
   { std::ofstream(rgb, std::ios::trunc) << "not a png"; }
-  const auto draw = [&] { WriteDatasetPictures(copy.string(), (copy / "_stats").string()); };
+  const auto draw = [&] { WriteDatasetPictures(ComputeDatasetStats(copy.string()), (copy / "_stats").string()); };
   EXPECT_THROW(draw(), std::runtime_error);
   EXPECT_THAT(testing::ErrorOf(draw), ::testing::HasSubstr(rgb));
 }
