@@ -39,9 +39,8 @@ std::string Resolve(const fs::path& dir, const std::string& p) {
 // The absolute folder a `command:` detector runs in: `workdir` relative to the file's folder `dir`
 // (the working folder when there is no file), or that folder itself.
 std::string CommandFolder(const fs::path& dir, const std::string& workdir) {
-  fs::path folder = fs::absolute((dir.empty() ? fs::current_path() : dir) / workdir).lexically_normal();
-  if (!folder.has_filename()) folder = folder.parent_path();  // "a/b/" from an empty workdir
-  return folder.string();
+  const fs::path folder = Resolve(dir, workdir.empty() ? "." : workdir);
+  return (folder.has_filename() ? folder : folder.parent_path()).string();  // "a/b/" from "."
 }
 
 // The default name of a `command:` detector: the stem of the first argument that names a file

@@ -53,9 +53,11 @@ struct DetectorSpec {
     // The newer kinds are written only when used, so older run folders compare equal.
     if (Archive::kReading || !torchscript.empty()) a->Visit("torchscript", &torchscript);
     if (Archive::kReading || !onnx.empty()) a->Visit("onnx", &onnx);
-    if (Archive::kReading || !command.empty()) a->Visit("command", &command);
-    if (Archive::kReading || !command.empty()) a->Visit("timeout_s", &timeout_s, Positive{});
-    if (Archive::kReading || !command.empty()) a->Visit("workdir", &workdir);
+    if (Archive::kReading || !command.empty()) {
+      a->Visit("command", &command);
+      a->Visit("timeout_s", &timeout_s, Positive{});
+      a->Visit("workdir", &workdir);
+    }
     for (const char* field : {"timeout_s", "workdir"}) {
       a->Require(!a->Has(field) || !command.empty(), field, "only for `command` detectors");
     }
