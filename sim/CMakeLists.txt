@@ -33,6 +33,7 @@ add_library(nasgrasp_sim
   world.cc
   world_multibody.cc
   world_soft.cc
+  world_solver.cc
 )
 target_include_directories(nasgrasp_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nasgrasp_sim

@@ -20,6 +20,7 @@ LabellerConfig::LabellerConfig() {
   sequence.shake_amplitude_m = 0.01;
   sequence.shake_frequency_hz = 4.0;
   robot.gripper.close_speed_mps = 0.15;  // the trials' 0.08 doubles the closing time
+  world.angular_residual_lever_m = 0.01;  // WorldConfig: a light object's spin rows no longer hold the solve
 }
 
 bool GripperLabeller::soft() const {

@@ -65,6 +65,9 @@ World::World(const WorldConfig& config) : config_(config), impl_(std::make_uniqu
   if (config.solver_iterations < 1) {
     throw std::invalid_argument("WorldConfig.solver_iterations must be >= 1");
   }
+  if (!(config.angular_residual_lever_m >= 0.0 && config.angular_residual_lever_m <= 1.0)) {
+    throw std::invalid_argument("WorldConfig.angular_residual_lever_m must be in [0, 1] m");
+  }
   if (config.convex_multipoint_iterations < 0 || config.convex_multipoint_iterations > 16) {
     throw std::invalid_argument("WorldConfig.convex_multipoint_iterations must be in 0..16");
   }
@@ -100,7 +103,7 @@ World::World(const WorldConfig& config) : config_(config), impl_(std::make_uniqu
   impl_->broadphase = std::make_unique<btDbvtBroadphase>();
   impl_->deformable_solver =
       std::make_unique<internal::TolerantDeformableSolver>(config.deformable_tolerance);
-  impl_->solver = std::make_unique<btDeformableMultiBodyConstraintSolver>();
+  impl_->solver = std::make_unique<internal::ContactSpeedSolver>(config.angular_residual_lever_m);
   impl_->solver->setDeformableSolver(impl_->deformable_solver.get());
   world_ = std::make_unique<btDeformableMultiBodyDynamicsWorld>(
       impl_->dispatcher.get(), impl_->broadphase.get(), impl_->solver.get(),

@@ -25,10 +25,11 @@ namespace nasgrasp {
 /// The version of the simulation's defaults as far as they decide what the dataset labeller's
 /// grasps do. Bumped when a change moves its labels: 1 is session 14 (no rolling rows between
 /// the pads and an object, WorldConfig::robot_rolling_friction); 2 is session 16 (the solver
-/// capped at 400 iterations, the labeller's too, WorldConfig::solver_iterations). A dataset records it
-/// (DatasetSettings), so a resume never mixes labels made under two physics. Trial-only changes
-/// (session 15's sleeping objects, TrialConfig::sleep_below_mps) leave it alone.
-constexpr int kPhysicsVersion = 2;
+/// capped at 400 iterations, the labeller's too, WorldConfig::solver_iterations); 3 is session 19
+/// (the labeller's angular rows judged as contact speeds, WorldConfig::angular_residual_lever_m).
+/// A dataset records it (DatasetSettings), so a resume never mixes labels made under two physics.
+/// Trial-only changes (session 15's sleeping objects, TrialConfig::sleep_below_mps) leave it alone.
+constexpr int kPhysicsVersion = 3;
 
 struct WorldConfig {
   double time_step_s = 1.0 / 240.0;     ///< fixed physics step [s], (0, 0.01]
@@ -39,7 +40,17 @@ struct WorldConfig {
   /// docs/physics.md, setting 13). At 50 the toy block gripped 30-45 degrees off its faces drops
   /// (setting 9).
   int solver_iterations = 400;
-  double solver_residual_threshold = 1e-3;  ///< the solver stops early below this residual
+  /// The solver stops a step early once every constraint row's last change of velocity, squared,
+  /// is below this [(m/s)^2] (pybullet's default).
+  double solver_residual_threshold = 1e-3;
+  /// How a rolling or spinning friction row's change of angular velocity counts in that test:
+  /// 0 = as it is [rad/s] (Bullet's rule); > 0 = as the speed of a point this far from the
+  /// contact [m]. Bullet's rule kept a light object gripped between the pads iterating to the
+  /// cap: its tiny inertia made the pads' spinning rows' rad/s residual the largest of the step,
+  /// 100 times the normal rows', at impulses too small to matter. The labeller uses 0.01 (about
+  /// the pads' 22 x 15 mm patch): 43 -> 55 labels/s, the same agreement with the trial
+  /// (docs/physics.md, setting 14). The trials keep 0 (their baselines were measured with it).
+  double angular_residual_lever_m = 0.0;
   double gravity_mps2 = 9.81;           ///< [m/s^2], along -Z of W
   double collision_margin_m = 0.001;    ///< margin of every convex shape [m]
   /// Bullet's multipoint iterations for convex pairs without a polyhedral clipping path (round

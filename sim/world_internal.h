@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "sim/world.h"
+#include "sim/world_solver.h"
 
 namespace nasgrasp {
 namespace internal {
@@ -70,7 +71,7 @@ struct World::Impl {
   std::unique_ptr<btCollisionDispatcher> dispatcher;
   std::unique_ptr<btDbvtBroadphase> broadphase;
   std::unique_ptr<internal::TolerantDeformableSolver> deformable_solver;
-  std::unique_ptr<btDeformableMultiBodyConstraintSolver> solver;
+  std::unique_ptr<internal::ContactSpeedSolver> solver;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btRigidBody>> rigid_bodies;
   std::vector<const btCollisionObject*> body_objects;  // by BodyId::value - 1

@@ -73,6 +73,29 @@ TEST(GripperLabellerTest, ALabelDoesNotDependOnTheCandidatesBeforeIt) {
   EXPECT_EQ(first.p_WO_final, again.p_WO_final);
 }
 
+// The labeller's solver judges the pads' spinning rows as contact speeds
+// (WorldConfig::angular_residual_lever_m), so it stops earlier on a light object. The 5 cm cube
+// at 10 g squeezed at 80 N per pad (8,000 m/s^2), and at 5 g at 40 N, must still be lifted and
+// held with the cube turned 0, 90 and 180 degrees (the physics-check's light-object rows,
+// docs/physics.md setting 13, with the labeller's sequence).
+TEST(GripperLabellerTest, ALightObjectSqueezedHardIsHeld) {
+  ASSERT_GT(LabellerConfig{}.world.angular_residual_lever_m, 0.0);
+  ObjectSpec box = Primitive("box");
+  for (const auto& [mass, force] : {std::pair{0.01, 80.0}, std::pair{0.005, 40.0}}) {
+    box.primitive->mass_kg = mass;
+    LabellerConfig config;
+    config.robot.gripper.force_limit_n = force;
+    for (const double yaw : {0.0, M_PI / 2, M_PI}) {
+      ObjectPlacement placement;
+      placement.yaw = yaw;
+      const GripperLabeller labeller(config, box, placement);
+      ASSERT_FALSE(labeller.problem());
+      const TrialResult result = labeller.Label(Command({placement.x, placement.y, 0.025}, 0.0));
+      EXPECT_TRUE(result.grasp.success) << mass << " kg, " << force << " N, yaw " << yaw << ": " << result.grasp.detail;
+    }
+  }
+}
+
 TEST(GripperLabellerTest, TheLabellerAndTheUr5TrialAgreeOnPrimitives) {
   // A few known cases both ways: centred grasps hold, a grasp across a long box's long side does
   // not fit the stroke, a finger on the object collides.
