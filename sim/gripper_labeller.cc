@@ -12,7 +12,9 @@ LabellerConfig::LabellerConfig() {
   // from 5 cm above the grasp (not 25 cm), lift 6 cm at 0.6 m/s, hold 0.15 s shaking, close at
   // 0.15 m/s. The trials' 0.1 s pause before closing stays: without it the agreement fell from
   // 0.905 to 0.891 on the same 560 candidates. The physics is the trials' (until session 16 the
-  // solver stopped at 80 iterations: light objects squeezed hard slipped out, docs/physics.md).
+  // solver stopped at 80 iterations: light objects squeezed hard slipped out, docs/physics.md),
+  // except when the solver stops: a gripped light object's spinning and rolling rows count as
+  // contact speeds (setting 14; 1.2x faster, agreement 0.9175 -> 0.925).
   sequence.approach_height_m = 0.05;
   sequence.lift_height_m = 0.06;
   sequence.lift_speed_mps = 0.6;
@@ -20,7 +22,7 @@ LabellerConfig::LabellerConfig() {
   sequence.shake_amplitude_m = 0.01;
   sequence.shake_frequency_hz = 4.0;
   robot.gripper.close_speed_mps = 0.15;  // the trials' 0.08 doubles the closing time
-  world.angular_residual_lever_m = 0.01;  // WorldConfig: a light object's spin rows no longer hold the solve
+  world.angular_residual_lever_m = 0.01;
 }
 
 bool GripperLabeller::soft() const {

@@ -18,7 +18,7 @@
 namespace nasgrasp {
 
 struct LabellerConfig {
-  WorldConfig world;              ///< the trials' physics
+  WorldConfig world;              ///< the trials' physics; angular_residual_lever_m 0.01
   RobotConfig robot;              ///< the trials' gripper: URDF, pads, force limit; closes at 0.15 m/s
   GantryConfig gantry;
   /// From 5 cm above the grasp; lift 6 cm at 0.6 m/s, hold 0.15 s shaking 1 cm at 4 Hz; the

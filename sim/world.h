@@ -43,13 +43,14 @@ struct WorldConfig {
   /// The solver stops a step early once every constraint row's last change of velocity, squared,
   /// is below this [(m/s)^2] (pybullet's default).
   double solver_residual_threshold = 1e-3;
-  /// How a rolling or spinning friction row's change of angular velocity counts in that test:
-  /// 0 = as it is [rad/s] (Bullet's rule); > 0 = as the speed of a point this far from the
-  /// contact [m]. Bullet's rule kept a light object gripped between the pads iterating to the
-  /// cap: its tiny inertia made the pads' spinning rows' rad/s residual the largest of the step,
-  /// 100 times the normal rows', at impulses too small to matter. The labeller uses 0.01 (about
-  /// the pads' 22 x 15 mm patch): 43 -> 55 labels/s, the same agreement with the trial
-  /// (docs/physics.md, setting 14). The trials keep 0 (their baselines were measured with it).
+  /// How the rolling and spinning friction rows of a robot link's contacts, and of a body a
+  /// robot link touches, count in that test: 0 = their change of angular velocity as it is
+  /// [rad/s] (Bullet's rule); > 0 = as the speed of a point this far from the contact [m]
+  /// (sim/world_solver.h). Bullet's rule kept a light object gripped between the pads iterating
+  /// to the cap: its tiny inertia made the pads' spinning rows' residual 100 times the normal
+  /// rows', at impulses too small to matter. The labeller uses 0.01 (about the pads' 22 x 15 mm
+  /// patch): 43 -> 53 labels/s, agreement with the trial 0.9175 -> 0.925 (docs/physics.md,
+  /// setting 14). The trials keep 0 (their baselines were measured with it).
   double angular_residual_lever_m = 0.0;
   double gravity_mps2 = 9.81;           ///< [m/s^2], along -Z of W
   double collision_margin_m = 0.001;    ///< margin of every convex shape [m]

@@ -161,9 +161,12 @@ TEST(DatasetStatsTest, AMissingImageIsNamed) {
   const std::string rgb = grasps.substr(0, grasps.size() - 11) + "_RGB.png";
   ASSERT_TRUE(fs::exists(rgb));
   { std::ofstream(rgb, std::ios::trunc) << "not a png"; }
-  const auto draw = [&] { WriteDatasetPictures(ComputeDatasetStats(copy.string()), (copy / "_stats").string()); };
-  EXPECT_THROW(draw(), std::runtime_error);
-  EXPECT_THAT(testing::ErrorOf(draw), ::testing::HasSubstr(rgb));
+  try {  // one draw (each costs about a second): the error's type and its message
+    WriteDatasetPictures(ComputeDatasetStats(copy.string()), (copy / "_stats").string());
+    ADD_FAILURE() << "a broken image was drawn without an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr(rgb));
+  }
 }
 
 TEST(DatasetStatsTest, AFolderThatIsNoDatasetIsRefusedByName) {
