@@ -42,6 +42,25 @@ namespace {
 
 constexpr int kPoolSize = 256;  // contact manifolds and collision algorithms per world
 
+// The settings a world can be built with. @throws std::invalid_argument naming the field.
+void CheckConfig(const WorldConfig& config) {
+  if (!(config.time_step_s > 0.0 && config.time_step_s <= 0.01)) {
+    throw std::invalid_argument("WorldConfig.time_step_s must be in (0, 0.01] s");
+  }
+  if (config.solver_iterations < 1) {
+    throw std::invalid_argument("WorldConfig.solver_iterations must be >= 1");
+  }
+  if (!(config.angular_residual_lever_m >= 0.0 && config.angular_residual_lever_m <= 1.0)) {
+    throw std::invalid_argument("WorldConfig.angular_residual_lever_m must be in [0, 1] m");
+  }
+  if (config.convex_multipoint_iterations < 0 || config.convex_multipoint_iterations > 16) {
+    throw std::invalid_argument("WorldConfig.convex_multipoint_iterations must be in 0..16");
+  }
+  if (config.substeps < 1 || config.substeps > 64) {
+    throw std::invalid_argument("WorldConfig.substeps must be in 1..64");
+  }
+}
+
 }  // namespace
 
 namespace internal {
@@ -59,21 +78,7 @@ void InstallRollingFrictionRule() {
 }  // namespace internal
 
 World::World(const WorldConfig& config) : config_(config), impl_(std::make_unique<Impl>()) {
-  if (!(config.time_step_s > 0.0 && config.time_step_s <= 0.01)) {
-    throw std::invalid_argument("WorldConfig.time_step_s must be in (0, 0.01] s");
-  }
-  if (config.solver_iterations < 1) {
-    throw std::invalid_argument("WorldConfig.solver_iterations must be >= 1");
-  }
-  if (!(config.angular_residual_lever_m >= 0.0 && config.angular_residual_lever_m <= 1.0)) {
-    throw std::invalid_argument("WorldConfig.angular_residual_lever_m must be in [0, 1] m");
-  }
-  if (config.convex_multipoint_iterations < 0 || config.convex_multipoint_iterations > 16) {
-    throw std::invalid_argument("WorldConfig.convex_multipoint_iterations must be in 0..16");
-  }
-  if (config.substeps < 1 || config.substeps > 64) {
-    throw std::invalid_argument("WorldConfig.substeps must be in 1..64");
-  }
+  CheckConfig(config);
   internal::InstallRollingFrictionRule();
   // Bullet's default pools hold 4,096 contact manifolds and 4,096 collision algorithms, several MB
   // written at construction: the labeller builds a world per candidate, and in a profile of the

@@ -7,12 +7,15 @@
 namespace nasgrasp {
 namespace internal {
 
+template <class Row>
+void ContactSpeedSolver::Add(const Row& row, double scale) {
+  impulses_.push_back(&row.m_appliedImpulse);
+  scales_.push_back(scale / row.m_jacDiagABInv);  // Bullet's rows return impulse / that
+}
+
 template <class Rows>
 void ContactSpeedSolver::List(const Rows& rows, double scale) {
-  for (int i = 0; i < rows.size(); ++i) {
-    impulses_.push_back(&rows[i].m_appliedImpulse);
-    scales_.push_back(scale / rows[i].m_jacDiagABInv);  // Bullet's rows return impulse / that
-  }
+  for (int i = 0; i < rows.size(); ++i) Add(rows[i], scale);
 }
 
 void ContactSpeedSolver::ListRows() {
@@ -44,8 +47,7 @@ void ContactSpeedSolver::ListRows() {
   for (int i = 0; i < m_tmpSolverContactRollingFrictionConstraintPool.size(); ++i) {
     const btSolverConstraint& row = m_tmpSolverContactRollingFrictionConstraintPool[i];
     const bool gripped = touched(row.m_solverBodyIdA) || touched(row.m_solverBodyIdB);
-    impulses_.push_back(&row.m_appliedImpulse);
-    scales_.push_back((gripped ? lever_m_ : 1.0) / row.m_jacDiagABInv);
+    Add(row, gripped ? lever_m_ : 1.0);
   }
   before_.resize(impulses_.size());
 }

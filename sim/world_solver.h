@@ -29,6 +29,8 @@ class ContactSpeedSolver : public btDeformableMultiBodyConstraintSolver {
  private:
   // Lists every row of this step's solve: where its impulse is and what turns a change of it
   // into the change of velocity the test reads.
+  template <class Row>
+  void Add(const Row& row, double scale);
   template <class Rows>
   void List(const Rows& rows, double scale);
   void ListRows();
