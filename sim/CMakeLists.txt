@@ -34,6 +34,7 @@ add_library(nasgrasp_sim
   world_multibody.cc
   world_soft.cc
   world_solver.cc
+  world_table_contact.cc
 )
 target_include_directories(nasgrasp_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nasgrasp_sim

@@ -8,6 +8,7 @@
 #include <BulletSoftBody/btDeformableMultiBodyConstraintSolver.h>
 #include <BulletSoftBody/btDeformableMultiBodyDynamicsWorld.h>
 #include <BulletSoftBody/btSoftBodyRigidBodyCollisionConfiguration.h>
+#include <LinearMath/btPoolAllocator.h>
 #include <btBulletDynamicsCommon.h>
 
 #include <cmath>
@@ -105,6 +106,7 @@ World::World(const WorldConfig& config) : config_(config), impl_(std::make_uniqu
     impl_->dispatcher->registerCollisionCreateFunc(CONVEX_HULL_SHAPE_PROXYTYPE, CONVEX_HULL_SHAPE_PROXYTYPE,
                                                    impl_->hull_pair_algorithm.get());
   }
+  if (config.separating_axis_test && config.table_contact_known_normal) InstallTableContacts();
   impl_->broadphase = std::make_unique<btDbvtBroadphase>();
   impl_->deformable_solver =
       std::make_unique<internal::TolerantDeformableSolver>(config.deformable_tolerance);
@@ -142,7 +144,23 @@ World::World(const WorldConfig& config) : config_(config), impl_(std::make_uniqu
                                        -0.5 * config.table_size_m.z());
   ContactMaterial table_material;
   table_material.friction = config.table_friction;
-  AddRigidBody("table", {slab}, 0.0, X_WT, table_material);
+  const BodyId table = AddRigidBody("table", {slab}, 0.0, X_WT, table_material);
+  FindRigidBody(table)->setUserIndex3(internal::kTableTop);
+}
+
+void World::InstallTableContacts() {
+  auto* bullet = static_cast<btConvexConvexAlgorithm::CreateFunc*>(
+      impl_->collision_config->getCollisionAlgorithmCreateFunc(BOX_SHAPE_PROXYTYPE, CONVEX_HULL_SHAPE_PROXYTYPE));
+  // The dispatcher places algorithms in pool slots of a fixed size without checking it.
+  if (static_cast<int>(sizeof(internal::TableContactAlgorithm)) >
+      impl_->collision_config->getCollisionAlgorithmPool()->getElementSize()) {
+    throw std::logic_error("TableContactAlgorithm does not fit Bullet's collision algorithm pool");
+  }
+  impl_->table_contact_algorithm = std::make_unique<internal::TableContactAlgorithm::CreateFunc>(bullet);
+  impl_->dispatcher->registerCollisionCreateFunc(BOX_SHAPE_PROXYTYPE, CONVEX_HULL_SHAPE_PROXYTYPE,
+                                                 impl_->table_contact_algorithm.get());
+  impl_->dispatcher->registerCollisionCreateFunc(CONVEX_HULL_SHAPE_PROXYTYPE, BOX_SHAPE_PROXYTYPE,
+                                                 impl_->table_contact_algorithm.get());
 }
 
 World::~World() {

@@ -26,10 +26,13 @@ namespace nasgrasp {
 /// grasps do. Bumped when a change moves its labels: 1 is session 14 (no rolling rows between
 /// the pads and an object, WorldConfig::robot_rolling_friction); 2 is session 16 (the solver
 /// capped at 400 iterations, the labeller's too, WorldConfig::solver_iterations); 3 is session 19
-/// (the labeller's angular rows judged as contact speeds, WorldConfig::angular_residual_lever_m).
+/// (the labeller's angular rows judged as contact speeds, WorldConfig::angular_residual_lever_m);
+/// 4 is session 20 (a hull on the table takes the top face's normal,
+/// WorldConfig::table_contact_known_normal: 19 of 20 scenes' labels identical, one pile settled
+/// differently).
 /// A dataset records it (DatasetSettings), so a resume never mixes labels made under two physics.
 /// Trial-only changes (session 15's sleeping objects, TrialConfig::sleep_below_mps) leave it alone.
-constexpr int kPhysicsVersion = 3;
+constexpr int kPhysicsVersion = 4;
 
 struct WorldConfig {
   double time_step_s = 1.0 / 240.0;     ///< fixed physics step [s], (0, 0.01]
@@ -68,6 +71,10 @@ struct WorldConfig {
   /// scenes of the dataset generator took 1.7x as long (docs/physics.md, setting 10), and the rim
   /// problem it fixes is a pad's, not an object's.
   bool object_pairs_separating_axis_test = false;
+  /// With the test on: a hull over the table's top face takes that face's normal, which is what
+  /// the test finds for it, without searching every face and edge pair of both shapes
+  /// (sim/world_table_contact.h; docs/physics.md, setting 15). Off: the test as for any pair.
+  bool table_contact_known_normal = true;
   /// Start each step's solve of the arm's and fingers' constraint rows (motors, contacts) from
   /// the last step's impulses (SOLVER_USE_ARTICULATED_WARMSTARTING). The solver then reaches
   /// solver_residual_threshold in fewer iterations: a box trial 7.9 -> 12.1 trials/s; in the
@@ -253,6 +260,8 @@ class World {
 
  private:
   struct Impl;
+  /// Box-hull pairs with the table take TableContactAlgorithm (WorldConfig::table_contact_known_normal).
+  void InstallTableContacts();
   btCollisionShape* MakeShape(const std::vector<ShapeDesc>& shapes,
                               const Eigen::Isometry3d& X_FrameCompound);
   const btCollisionObject* CollisionObject(BodyId id) const;

@@ -18,6 +18,7 @@
 
 #include "sim/world.h"
 #include "sim/world_solver.h"
+#include "sim/world_table_contact.h"
 
 namespace nasgrasp {
 namespace internal {
@@ -68,6 +69,7 @@ struct World::Impl {
   std::unique_ptr<btSoftBodyRigidBodyCollisionConfiguration> collision_config;
   std::unique_ptr<btGjkEpaPenetrationDepthSolver> hull_pair_depth_solver;
   std::unique_ptr<internal::HullPairAlgorithm::CreateFunc> hull_pair_algorithm;
+  std::unique_ptr<internal::TableContactAlgorithm::CreateFunc> table_contact_algorithm;
   std::unique_ptr<btCollisionDispatcher> dispatcher;
   std::unique_ptr<btDbvtBroadphase> broadphase;
   std::unique_ptr<internal::TolerantDeformableSolver> deformable_solver;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 
 #include "sim/primitive_object.h"
@@ -83,6 +84,32 @@ TEST(WorldTest, AHullRestsOnAHullWithAndWithoutTheSeparatingAxisTest) {
     const Eigen::Vector3d p = world.RigidBodyPose(upper).translation();
     EXPECT_NEAR(p.z(), 0.06, 0.5e-3) << "separating-axis test " << test;
     EXPECT_NEAR(p.x(), 0.5, 1e-3) << "separating-axis test " << test;
+  }
+}
+
+// Where the prism comes to rest after a 1 cm drop tilted 20 degrees about X, at (x, 0).
+Eigen::Vector3d PrismDrop(bool table_contact_known_normal, double x) {
+  WorldConfig config;
+  config.table_contact_known_normal = table_contact_known_normal;
+  World world(config);
+  Eigen::Isometry3d X(Eigen::AngleAxisd(20.0 * M_PI / 180.0, Eigen::Vector3d::UnitX()));
+  X.translation() = Eigen::Vector3d(x, 0.0, 0.04);
+  const BodyId id = world.AddRigidBody("prism", PrismHull(), 0.2, X, ContactMaterial{});
+  for (int k = 0; k < 360; ++k) EXPECT_FALSE(world.Step().has_value());
+  return world.RigidBodyPose(id).translation();
+}
+
+// A hull over the table's top face takes the face's normal instead of Bullet's separating-axis
+// search (WorldConfig::table_contact_known_normal): it rocks down onto its face and rests where
+// the search puts it, on the table's surface. Over the table's edge (x = 1.09, the top ends at
+// 1.1) it takes the search, and rests too.
+TEST(WorldTest, AHullOnTheTableRestsAsWithTheSeparatingAxisSearch) {
+  for (const double x : {0.5, 1.09}) {
+    const Eigen::Vector3d known = PrismDrop(true, x);
+    const Eigen::Vector3d searched = PrismDrop(false, x);
+    EXPECT_NEAR(known.z(), 0.02, 0.3e-3) << "at x = " << x;
+    EXPECT_NEAR(searched.z(), 0.02, 0.3e-3) << "at x = " << x;
+    EXPECT_LT((known - searched).norm(), 1e-4) << "at x = " << x;
   }
 }
 
