@@ -22,6 +22,12 @@ LabellerConfig::LabellerConfig() {
   sequence.shake_amplitude_m = 0.01;
   sequence.shake_frequency_hz = 4.0;
   robot.gripper.close_speed_mps = 0.15;  // the trials' 0.08 doubles the closing time
+  // The close ends once the fingers have been slower than 2 mm/s for 8 steps (33 ms; the trials:
+  // 12). On a light object the fingers' speed flickers around that while the squeeze builds, so
+  // each flicker restarted the count at the most expensive steps of the attempt: labeller_bench
+  // 56.9 -> 76.5 attempts/s, 20 textured scenes 60.8 / 50.8 -> 45.8 / 45.0 s, agreement 0.92625
+  // -> 0.925 (6 steps: 80.3 attempts/s, agreement 0.9175; docs/dataset.md).
+  robot.gripper.stall_steps = 8;
   world.angular_residual_lever_m = 0.01;
 }
 

@@ -29,10 +29,11 @@ namespace nasgrasp {
 /// (the labeller's angular rows judged as contact speeds, WorldConfig::angular_residual_lever_m);
 /// 4 is session 20 (a hull on the table takes the top face's normal,
 /// WorldConfig::table_contact_known_normal: 19 of 20 scenes' labels identical, one pile settled
-/// differently).
+/// differently); 5 is session 20 too (the labeller's close ends after 8 slow steps, not 12,
+/// LabellerConfig).
 /// A dataset records it (DatasetSettings), so a resume never mixes labels made under two physics.
 /// Trial-only changes (session 15's sleeping objects, TrialConfig::sleep_below_mps) leave it alone.
-constexpr int kPhysicsVersion = 4;
+constexpr int kPhysicsVersion = 5;
 
 struct WorldConfig {
   double time_step_s = 1.0 / 240.0;     ///< fixed physics step [s], (0, 0.01]
