@@ -23,8 +23,9 @@ LabellerConfig::LabellerConfig() {
   sequence.shake_frequency_hz = 4.0;
   robot.gripper.close_speed_mps = 0.15;  // the trials' 0.08 doubles the closing time
   // The close ends once the fingers have been slower than 2 mm/s for 8 steps (33 ms; the trials:
-  // 12). On a light object the fingers' speed flickers around that while the squeeze builds, so
-  // each flicker restarted the count at the most expensive steps of the attempt: labeller_bench
+  // 12). While the squeeze builds the fingers' speed can flicker around that threshold, so
+  // each flicker restarted the count at the most expensive steps of the attempt (labeller_bench's
+  // closes: 462 restarts and 5,003 steps with 12, 197 and 3,574 with 8): labeller_bench
   // 56.9 -> 76.5 attempts/s, 20 textured scenes 60.8 / 50.8 -> 45.8 / 45.0 s, agreement 0.92625
   // -> 0.925 (6 steps: 80.3 attempts/s, agreement 0.9175; docs/dataset.md).
   robot.gripper.stall_steps = 8;
