@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "common/text_format.h"
 #include "sim/trajectory.h"
@@ -187,12 +188,21 @@ class Sequence {
     const double dt = world_->time_step_s();
     const int n = static_cast<int>(std::ceil(config_.close_timeout_s / dt));
     int slow = 0;
+    // The openings of the last stall_steps + 1 steps, step k's at k % size (the mean-speed rule).
+    std::vector<double> openings(g.stall_steps + 1, hand_->Opening());
     for (int k = 1; k <= n; ++k) {
       hand_->HoldTcp();
       StepOnce(Phase::kClose);
       if (hand_->Opening() < 0.0005) break;  // fully closed
-      slow = (k * dt > 0.05 && hand_->OpeningRate() > -g.stall_speed_mps) ? slow + 1 : 0;
-      if (slow >= g.stall_steps) break;
+      openings[k % openings.size()] = hand_->Opening();
+      if (g.stall_on_mean_speed) {
+        const double closed_by = openings[(k + 1) % openings.size()] - hand_->Opening();
+        const bool stalled = k >= g.stall_steps && closed_by < g.stall_speed_mps * g.stall_steps * dt;
+        if (k * dt > 0.05 && stalled) break;
+      } else {
+        slow = (k * dt > 0.05 && hand_->OpeningRate() > -g.stall_speed_mps) ? slow + 1 : 0;
+        if (slow >= g.stall_steps) break;
+      }
     }
     if (hand_->Opening() < config_.missed_opening_m || !fingers_on_object_) {
       throw Abort{FailureReason::kMissed, "the fingers closed to " + FormatFixed(hand_->Opening()) +

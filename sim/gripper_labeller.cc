@@ -9,8 +9,8 @@ namespace nasgrasp {
 
 LabellerConfig::LabellerConfig() {
   // Shorter than a trial where the agreement with the full trial allows it (docs/dataset.md):
-  // from 5 cm above the grasp (not 25 cm), lift 6 cm at 0.6 m/s, hold 0.15 s shaking, close at
-  // 0.15 m/s. The trials' 0.1 s pause before closing stays: without it the agreement fell from
+  // from 5 cm above the grasp (not 25 cm), lift 6 cm at 0.6 m/s, hold 0.1 s shaking, close at
+  // 0.25 m/s. The trials' 0.1 s pause before closing stays: without it the agreement fell from
   // 0.905 to 0.891 on the same 560 candidates. The physics is the trials' (until session 16 the
   // solver stopped at 80 iterations: light objects squeezed hard slipped out, docs/physics.md),
   // except when the solver stops: a gripped light object's spinning and rolling rows count as
@@ -18,17 +18,19 @@ LabellerConfig::LabellerConfig() {
   sequence.approach_height_m = 0.05;
   sequence.lift_height_m = 0.06;
   sequence.lift_speed_mps = 0.6;
-  sequence.hold_time_s = 0.15;
+  sequence.hold_time_s = 0.1;
   sequence.shake_amplitude_m = 0.01;
   sequence.shake_frequency_hz = 4.0;
-  robot.gripper.close_speed_mps = 0.15;  // the trials' 0.08 doubles the closing time
-  // The close ends once the fingers have been slower than 2 mm/s for 8 steps (33 ms; the trials:
-  // 12). While the squeeze builds the fingers' speed can flicker around that threshold, so
-  // each flicker restarted the count at the most expensive steps of the attempt (labeller_bench's
-  // closes: 462 restarts and 5,003 steps with 12, 197 and 3,574 with 8): labeller_bench
-  // 56.9 -> 76.5 attempts/s, 20 textured scenes 60.8 / 50.8 -> 45.8 / 45.0 s, agreement 0.92625
-  // -> 0.925 (6 steps: 80.3 attempts/s, agreement 0.9175; docs/dataset.md).
-  robot.gripper.stall_steps = 8;
+  // Faster than a Robotiq 2F-85 closes (0.15 m/s; the trials: 0.08), at the same force limit;
+  // the pads overshoot it as they strike a rigid object (50 N on a 5 cm cube, per pad).
+  robot.gripper.close_speed_mps = 0.25;
+  // The close ends once the fingers' mean speed over the trials' 12 steps is below 2 mm/s; the
+  // trials want every one of the 12 below it. While the squeeze builds, the fingers' speed
+  // flickers around that threshold and each flicker restarted the trials' count at the most
+  // expensive steps of the attempt (labeller_bench's closes: 462 restarts, 5,003 steps).
+  // Session 21, with the hold and closing speed above: labeller_bench 77.4 / 78.0 -> 104.4
+  // attempts/s (8.3x -> 11.2x the trial), agreement 0.925 -> 0.92625 (docs/dataset.md).
+  robot.gripper.stall_on_mean_speed = true;
   world.angular_residual_lever_m = 0.01;
 }
 

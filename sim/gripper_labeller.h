@@ -19,10 +19,10 @@ namespace nasgrasp {
 
 struct LabellerConfig {
   WorldConfig world;              ///< the trials' physics; angular_residual_lever_m 0.01
-  RobotConfig robot;              ///< the trials' gripper: URDF, pads, force limit; closes at 0.15 m/s,
-                                  ///< stalled after 8 slow steps
+  RobotConfig robot;              ///< the trials' gripper: URDF, pads, force limit; closes at 0.25 m/s,
+                                  ///< stalled on its mean speed over 12 steps
   GantryConfig gantry;
-  /// From 5 cm above the grasp; lift 6 cm at 0.6 m/s, hold 0.15 s shaking 1 cm at 4 Hz; the
+  /// From 5 cm above the grasp; lift 6 cm at 0.6 m/s, hold 0.1 s shaking 1 cm at 4 Hz; the
   /// trials' 0.1 s pause before closing.
   GraspSequenceConfig sequence;
   double settle_time_s = TrialConfig{}.settle_time_s;

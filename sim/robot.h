@@ -27,12 +27,15 @@ struct GripperConfig {
   /// must give the same (checked when the robot is built).
   double stroke_m = 0.085;
   double force_limit_n = 40.0;       ///< grip force per pad [N], (0, 250]
-  double close_speed_mps = 0.08;     ///< finger speed while closing [m/s], (0, 0.15]
+  double close_speed_mps = 0.08;     ///< finger speed while closing [m/s] (a 2F-85: <= 0.15)
   double open_speed_mps = 0.1;       ///< finger speed while opening [m/s], (0, 0.15]
   double pad_friction = 1.0;         ///< Coulomb friction of the finger pads
   double pad_spinning_friction = 0.01;  ///< keeps round objects from twisting out [m]
   double stall_speed_mps = 0.002;    ///< a finger slower than this has stalled [m/s]
   int stall_steps = 12;              ///< consecutive slow steps that count as a stall
+  /// Stalled when the mean speed over the last stall_steps steps is below stall_speed_mps
+  /// (their displacement), instead of every one of those steps' speed.
+  bool stall_on_mean_speed = false;
   /// Finger and palm geometry as the grasp planner sees it (robots/gripper/parallel_gripper.urdf):
   /// each pad's thickness along the closing line and width across it, how far the fingertips
   /// reach below the TCP and the palm stands above it, and the palm's size (across, along the

@@ -30,10 +30,11 @@ namespace nasgrasp {
 /// 4 is session 20 (a hull on the table takes the top face's normal,
 /// WorldConfig::table_contact_known_normal: 19 of 20 scenes' labels identical, one pile settled
 /// differently); 5 is session 20 too (the labeller's close ends after 8 slow steps, not 12,
-/// LabellerConfig).
+/// LabellerConfig); 6 is session 21 (the labeller closes at 0.25 m/s, ends the close on the
+/// fingers' mean speed over 12 steps and holds 0.1 s, LabellerConfig).
 /// A dataset records it (DatasetSettings), so a resume never mixes labels made under two physics.
 /// Trial-only changes (session 15's sleeping objects, TrialConfig::sleep_below_mps) leave it alone.
-constexpr int kPhysicsVersion = 5;
+constexpr int kPhysicsVersion = 6;
 
 struct WorldConfig {
   double time_step_s = 1.0 / 240.0;     ///< fixed physics step [s], (0, 0.01]

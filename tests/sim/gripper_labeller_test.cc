@@ -51,7 +51,10 @@ TEST(GripperLabellerTest, CentredGraspOnACubeSucceedsAndOneBesideItMisses) {
   ASSERT_FALSE(labeller.problem());
   const TrialResult good = labeller.Label(Command({0.5, 0.0, 0.025}, 0.0));
   EXPECT_TRUE(good.grasp.success) << good.grasp.detail;
-  EXPECT_NEAR(good.grasp.max_grip_force_n, 40.0, 8.0);
+  // At the force limit (40 N per pad); closing at 0.25 m/s the pads overshoot it when they
+  // strike the cube (50 N on this one; 0.15 m/s stayed within 8 N).
+  EXPECT_GT(good.grasp.max_grip_force_n, 32.0);
+  EXPECT_LT(good.grasp.max_grip_force_n, 1.3 * 40.0);
   EXPECT_NEAR(good.grasp.final_opening_m, 0.05, 0.003);
   const TrialResult beside = labeller.Label(Command({0.5, 0.12, 0.025}, 0.0));
   EXPECT_EQ(beside.grasp.reason, FailureReason::kMissed) << beside.grasp.detail;
