@@ -76,6 +76,27 @@ TEST(GripperLabellerTest, ALabelDoesNotDependOnTheCandidatesBeforeIt) {
   EXPECT_EQ(first.p_WO_final, again.p_WO_final);
 }
 
+// The labeller ends its close on the fingers' mean speed over 12 steps
+// (GripperConfig::stall_on_mean_speed), so a speed flickering around the threshold no longer
+// restarts the count: it stops no later than the trials' every-step rule, and the grip it leaves
+// holds about as well. A rule that never fired would run every close to the 1.5 s timeout.
+TEST(GripperLabellerTest, TheMeanSpeedStallEndsTheCloseNoLaterAndHolds) {
+  ASSERT_TRUE(LabellerConfig{}.robot.gripper.stall_on_mean_speed);
+  LabellerConfig every_step;
+  every_step.robot.gripper.stall_on_mean_speed = false;
+  const std::vector<std::pair<std::string, Eigen::Vector3d>> cases{
+      {"box", {0.5, 0.0, 0.025}}, {"cylinder", {0.5, 0.0, 0.07}}, {"sphere", {0.5, 0.0, 0.03}}};
+  for (const auto& [shape, p_WT] : cases) {
+    const TrialResult mean = GripperLabeller(LabellerConfig{}, Primitive(shape), ObjectPlacement{}).Label(Command(p_WT, 0.3));
+    const TrialResult every = GripperLabeller(every_step, Primitive(shape), ObjectPlacement{}).Label(Command(p_WT, 0.3));
+    EXPECT_TRUE(mean.grasp.success) << shape << ": " << mean.grasp.detail;
+    EXPECT_TRUE(every.grasp.success) << shape << ": " << every.grasp.detail;
+    EXPECT_LE(mean.grasp.steps, every.grasp.steps) << shape;
+    // The box, gripped 17 degrees off its faces, turns in the pads: 1.2 mm apart at the end.
+    EXPECT_NEAR(mean.grasp.final_opening_m, every.grasp.final_opening_m, 2e-3) << shape;
+  }
+}
+
 // The labeller's solver judges the pads' spinning rows as contact speeds
 // (WorldConfig::angular_residual_lever_m), so it stops earlier on a light object. The 5 cm cube
 // at 10 g squeezed at 80 N per pad (8,000 m/s^2), and at 5 g at 40 N, must still be lifted and
