@@ -28,7 +28,7 @@ LabellerConfig::LabellerConfig() {
   // trials want every one of the 12 below it. While the squeeze builds, the fingers' speed
   // flickers around that threshold and each flicker restarted the trials' count at the most
   // expensive steps of the attempt (labeller_bench's closes: 462 restarts, 5,003 steps).
-  // Session 21, with the hold and closing speed above: labeller_bench 77.4 / 78.0 -> 104.4
+  // Session 21, with the hold and closing speed above: labeller_bench 77.4 / 78.0 -> 103
   // attempts/s (8.3x -> 11.2x the trial), agreement 0.925 -> 0.92625 (docs/dataset_speed.md).
   robot.gripper.stall_on_mean_speed = true;
   world.angular_residual_lever_m = 0.01;
