@@ -188,14 +188,14 @@ class Sequence {
     const double dt = world_->time_step_s();
     const int n = static_cast<int>(std::ceil(config_.close_timeout_s / dt));
     int slow = 0;
-    // The openings of the last stall_steps + 1 steps, step k's at k % size (the mean-speed rule).
-    std::vector<double> openings(g.stall_steps + 1, hand_->Opening());
+    // The mean-speed rule's openings of the last stall_steps + 1 steps, step k's at k % size.
+    std::vector<double> openings(g.stall_on_mean_speed ? g.stall_steps + 1 : 0, hand_->Opening());
     for (int k = 1; k <= n; ++k) {
       hand_->HoldTcp();
       StepOnce(Phase::kClose);
       if (hand_->Opening() < 0.0005) break;  // fully closed
-      openings[k % openings.size()] = hand_->Opening();
       if (g.stall_on_mean_speed) {
+        openings[k % openings.size()] = hand_->Opening();
         const double closed_by = openings[(k + 1) % openings.size()] - hand_->Opening();
         const bool stalled = k >= g.stall_steps && closed_by < g.stall_speed_mps * g.stall_steps * dt;
         if (k * dt > 0.05 && stalled) break;

@@ -32,7 +32,7 @@ struct GripperConfig {
   double pad_friction = 1.0;         ///< Coulomb friction of the finger pads
   double pad_spinning_friction = 0.01;  ///< keeps round objects from twisting out [m]
   double stall_speed_mps = 0.002;    ///< a finger slower than this has stalled [m/s]
-  int stall_steps = 12;              ///< consecutive slow steps that count as a stall
+  int stall_steps = 12;              ///< the steps a stall is judged over (each, or their mean)
   /// Stalled when the mean speed over the last stall_steps steps is below stall_speed_mps
   /// (their displacement), instead of every one of those steps' speed.
   bool stall_on_mean_speed = false;
