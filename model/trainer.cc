@@ -26,6 +26,9 @@ namespace {
 
 // Salts of the trainer's random streams (common/seeding.h).
 constexpr std::uint64_t kSubsetSalt = 1, kShuffleSalt = 2, kAugmentSalt = 3;
+// Steps between hand-backs of the allocator's freed pages (model/memory_release.h): a model II
+// step at 224 px keeps ~0.24 GB, so 16 steps bound the growth to ~4 GB.
+constexpr int kReleaseEverySteps = 16;
 
 // Keeps only a square around the ground-truth centre, large enough for every augmented view.
 GraspSample PreCrop(const GraspSample& s, int side) {
@@ -275,6 +278,7 @@ double TrainEpoch(const TrainConfig& config, int epoch, const std::vector<GraspS
     if (!std::isfinite(value)) throw std::runtime_error("training diverged: loss is " + std::to_string(value));
     loss_sum += value;
     ++batches;
+    if (batches % kReleaseEverySteps == 0) ReleaseFreedMemory();
     ++steps->total;
     ++steps->this_run;
     if (config.progress) {
@@ -323,7 +327,7 @@ TrainResult Train(const TrainConfig& config) {
     const auto t_epoch = std::chrono::steady_clock::now();
     record.loss = TrainEpoch(config, epoch, data.train, *network, optimizer, &steps);
     const EvalResult val = Evaluate(*network, data.val, eval);
-    ReleaseFreedMemory();  // bounds the allocator's growth to one epoch (model/memory_release.h)
+    ReleaseFreedMemory();  // what validation kept (model/memory_release.h)
     record.val_accuracy = val.accuracy;
     record.val_iou = val.mean_iou;
     record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_epoch).count();
