@@ -11,6 +11,14 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(NASGRASP_BUILD_TESTS "Build the unit and end-to-end tests" ON)
 option(NASGRASP_BUILD_BENCH "Build the benchmarks" ON)
+# Sanitizers for every target, e.g. -DNASGRASP_SANITIZE=address,undefined (`make sanitize`).
+# Errors abort (no recovery), so a test that trips one fails. -g1 gives file:line in the reports;
+# -O1 comes after the build type's -O3: quicker to compile, and the reports stay exact.
+set(NASGRASP_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list (empty: none)")
+if(NASGRASP_SANITIZE)
+  add_compile_options(-fsanitize=${NASGRASP_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -g1 -O1)
+  add_link_options(-fsanitize=${NASGRASP_SANITIZE})
+endif()
 
 # Where the data folders live, so the binaries find robots/ and objects/ from any working directory.
 set(NASGRASP_SOURCE_ROOT "${CMAKE_CURRENT_SOURCE_DIR}")

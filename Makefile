@@ -1,8 +1,10 @@
 # nasgrasp: the newcomer's entry points. Each target installs missing packages, builds, then acts.
 BUILD ?= build
 JOBS ?= 2
+# Leaks are not checked: LibTorch, OpenMPI and Mesa keep allocations until exit by design.
+ASAN_OPTIONS ?= detect_leaks=0:abort_on_error=1:detect_stack_use_after_return=0
 
-.PHONY: all deps build run test test-all bench examples clean
+.PHONY: all deps build run test test-all sanitize bench examples clean
 
 all: build
 
@@ -23,6 +25,19 @@ test: build
 
 test-all: build
 	@cd $(BUILD) && ctest -j $(JOBS) --output-on-failure --timeout 1200
+
+# AddressSanitizer + UBSan (docs/testing.md): its own build folder, without jemalloc, then the tests
+# that exercise memory the most. Any report fails the test it came from.
+SANITIZE_BUILD ?= build-sanitize
+SANITIZE_TESTS ?= SearchCommandTest|ArchitectureSearchTest|TrainerTest|DatasetGenerator|ExperimentRun|RunCommandTest|CommandDetector|RunExternalDetectors|CodeChecks
+SANITIZE_TARGETS ?= search_command_test architecture_search_test trainer_test dataset_generator_test \
+  experiment_run_test run_command_test command_detector_test run_external_detectors_test main_test
+sanitize: deps
+	@cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=Release -DNASGRASP_SANITIZE=address,undefined \
+	  -DNASGRASP_BUILD_BENCH=OFF > /dev/null
+	@cmake --build $(SANITIZE_BUILD) -j $(JOBS) --target nasgrasp $(SANITIZE_TARGETS)
+	@cd $(SANITIZE_BUILD) && ASAN_OPTIONS=$(ASAN_OPTIONS) UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest -R '$(SANITIZE_TESTS)' -j $(JOBS) --output-on-failure --timeout 1800
 
 bench: build
 	@$(BUILD)/bench/sim_bench

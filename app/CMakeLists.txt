@@ -20,8 +20,12 @@ target_link_libraries(nasgrasp PRIVATE nasgrasp_runner CLI11::CLI11 nlohmann_jso
   assimp::assimp)
 # jemalloc keeps freed memory (see malloc_conf in main.cc): training steps were 6x slower with
 # glibc's allocator returning the large activation buffers to the OS (page faults).
-find_library(JEMALLOC_LIBRARY NAMES jemalloc libjemalloc.so.2 REQUIRED)
-target_link_libraries(nasgrasp PRIVATE ${JEMALLOC_LIBRARY})
+# Not with a sanitizer: AddressSanitizer must own malloc to see heap errors, and a jemalloc linked
+# in would take the allocations from it. model/memory_release.cc is then a no-op.
+if(NOT NASGRASP_SANITIZE)
+  find_library(JEMALLOC_LIBRARY NAMES jemalloc libjemalloc.so.2 REQUIRED)
+  target_link_libraries(nasgrasp PRIVATE ${JEMALLOC_LIBRARY})
+endif()
 # MPI is optional: with it, `mpirun -np K nasgrasp run ...` shares the trials over the ranks.
 find_package(MPI COMPONENTS CXX QUIET)
 if(MPI_CXX_FOUND)

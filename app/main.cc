@@ -6,7 +6,11 @@
 
 #include "app/commands.h"
 #include "app/mpi_ranks.h"
+#include "common/progress_line.h"
+#include "common/version.h"
 #include "sim/memory_tuning.h"
+#include "sim/render_look.h"
+#include "sim/world.h"
 
 // Read by jemalloc (linked into the binary) at start-up: never return freed pages to the OS.
 // Measured: a GG-CNN training step 12 s with glibc's allocator, 2 s with this.
@@ -18,6 +22,12 @@ int main(int argc, char** argv) {
   nasgrasp::app::StartMpi(&argc, &argv);
   CLI::App app{"nasgrasp: NAS grasp detection and simulated UR5 grasp trials"};
   app.require_subcommand(1);
+  app.fallthrough();  // --quiet after the subcommand too
+  app.add_flag_function("--quiet,-q", [](std::int64_t) { nasgrasp::SetProgressQuiet(true); },
+                        "No progress lines (results and errors are still printed)");
+  app.set_version_flag("--version", std::string("nasgrasp ") + nasgrasp::kNasgraspVersion + " (physics_version " +
+                                        std::to_string(nasgrasp::kPhysicsVersion) + ", look_version " +
+                                        std::to_string(nasgrasp::kLookVersion) + ")");
   nasgrasp::app::RegisterInfoCommand(&app);
   nasgrasp::app::RegisterGraspCommand(&app);
   nasgrasp::app::RegisterRenderCommand(&app);
@@ -35,7 +45,9 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
     code = nasgrasp::app::ExitCode();
   } catch (const CLI::ParseError& e) {
-    code = app.exit(e);
+    // --help and --version exit 0; every other parse error is bad input, exit 2 as documented
+    // (CLI11's own codes, 105-115, would otherwise leak out).
+    code = app.exit(e) == 0 ? 0 : 2;
   } catch (const std::exception& e) {
     std::cerr << "nasgrasp: error: " << e.what() << "\n";
     code = 2;

@@ -6,9 +6,13 @@ add_library(nasgrasp_common
   child_process.cc
   config_fields.cc
   file_lock.cc
+  progress_line.cc
+  sha256.cc
   statistics.cc
   worker_processes.cc
 )
-target_include_directories(nasgrasp_common PUBLIC ${PROJECT_SOURCE_DIR})
+# common/version.h, generated from version.h.in with the project's version.
+configure_file(version.h.in ${PROJECT_BINARY_DIR}/generated/common/version.h @ONLY)
+target_include_directories(nasgrasp_common PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(nasgrasp_common PUBLIC yaml-cpp Eigen3::Eigen)
 target_compile_options(nasgrasp_common PRIVATE -Wall -Wextra)

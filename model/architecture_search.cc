@@ -17,7 +17,9 @@
 #include "model/line_plot.h"
 #include "model/trainer.h"
 #include "common/atomic_file.h"
+#include "common/progress_line.h"
 #include "common/seeding.h"
+#include "common/text_format.h"
 #include "common/worker_processes.h"
 
 namespace nasgrasp {
@@ -158,11 +160,14 @@ void RunStage(const SearchConfig& config, int stage, int count, const CellPools&
     const fs::path part = dir / "parts" / ("stage" + std::to_string(stage) + "_r" + std::to_string(config.rank) + ".jsonl");
     FILE* file = std::fopen(part.c_str(), "a");
     if (file == nullptr) throw std::runtime_error(part.string() + ": cannot open");
+    ProgressLine line(count, config.progress && config.rank == 0);
     for (int i : todo) {
       if (i % config.ranks != config.rank) continue;
       EvaluateInChild(config, stage, i, pools, file);
-      if (config.progress && config.rank == 0) std::fprintf(stderr, "\rstage %d: rank 0 finished candidate %d   ", stage, i);
+      line.Update(i + 1, "stage " + std::to_string(stage) + ": rank 0 finished candidate " + std::to_string(i + 1) +
+                             " of " + std::to_string(count));
     }
+    line.Finish();
     std::fclose(file);
     if (config.barrier) config.barrier();
     return;
@@ -181,6 +186,7 @@ void RunStage(const SearchConfig& config, int stage, int count, const CellPools&
   };
   const auto t0 = std::chrono::steady_clock::now();
   const int before = count - static_cast<int>(todo.size());
+  ProgressLine line(count, config.progress);
   auto poll = [&] {
     if (!config.progress) return;
     int now = 0;
@@ -196,11 +202,12 @@ void RunStage(const SearchConfig& config, int stage, int count, const CellPools&
     }
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double rate = (now - before) / std::max(1e-9, elapsed);
-    std::fprintf(stderr, "\rstage %d: candidates %d/%d  best %.3f (%s)  left %s   ", stage, now, count, best,
-                 best_genome.c_str(), rate > 0 ? FormatDuration((count - now) / rate).c_str() : "?");
+    line.Update(now, "stage " + std::to_string(stage) + ": candidates " + std::to_string(now) + "/" +
+                         std::to_string(count) + "  best " + FormatFixed(best) + " (" + best_genome + ")  left " +
+                         (rate > 0 ? FormatDuration((count - now) / rate) : "?"));
   };
   const bool failed = !RunInWorkerProcesses(workers, work, poll);
-  if (config.progress) std::fprintf(stderr, "\n");
+  line.Finish();
   if (failed) throw std::runtime_error("a search worker failed (see above); rerun with --resume");
 }
 

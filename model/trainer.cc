@@ -17,7 +17,9 @@
 #include "model/memory_release.h"
 #include "model/model_file.h"
 #include "common/atomic_file.h"
+#include "common/progress_line.h"
 #include "common/seeding.h"
+#include "common/text_format.h"
 #include "common/worker_processes.h"
 
 namespace nasgrasp {
@@ -257,6 +259,7 @@ double TrainEpoch(const TrainConfig& config, int epoch, const std::vector<GraspS
   std::shuffle(order.begin(), order.end(), shuffle_rng);
   double loss_sum = 0.0;
   int batches = 0;
+  ProgressLine line(steps_per_epoch, config.progress);
   for (int b = 0; b < steps_per_epoch; ++b) {
     std::vector<torch::Tensor> inputs, targets;
     for (int k = b * config.batch; k < std::min<int>((b + 1) * config.batch, order.size()); ++k) {
@@ -285,11 +288,14 @@ double TrainEpoch(const TrainConfig& config, int epoch, const std::vector<GraspS
       const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - steps->start).count();
       const double rate = steps->this_run / std::max(1e-9, elapsed);
       const int left = (config.epochs - epoch) * steps_per_epoch + (steps_per_epoch - b - 1);
-      std::fprintf(stderr, "\repoch %d/%d  step %d/%d  loss %.4f  %.2f steps/s  left %s   ", epoch, config.epochs,
-                   b + 1, steps_per_epoch, loss_sum / batches, rate, FormatDuration(left / std::max(rate, 1e-9)).c_str());
+      line.Update(b + 1, "epoch " + std::to_string(epoch) + "/" + std::to_string(config.epochs) + "  step " +
+                             std::to_string(b + 1) + "/" + std::to_string(steps_per_epoch) + "  loss " +
+                             FormatFixed(loss_sum / batches, 4) + "  " + FormatFixed(rate, 2) + " steps/s  left " +
+                             FormatDuration(left / std::max(rate, 1e-9)));
     }
     if (config.max_steps > 0 && steps->total >= config.max_steps) break;
   }
+  line.Finish();
   return loss_sum / std::max(1, batches);
 }
 
@@ -341,7 +347,7 @@ TrainResult Train(const TrainConfig& config) {
       result.best_val = val;
     }
     if (config.progress) {
-      std::fprintf(stderr, "\repoch %d/%d  loss %.4f  val accuracy %.3f (%d/%d)  %.0f s%s\n", epoch, config.epochs,
+      std::fprintf(stderr, "epoch %d/%d  loss %.4f  val accuracy %.3f (%d/%d)  %.0f s%s\n", epoch, config.epochs,
                    record.loss, val.accuracy, val.correct, val.n, record.seconds, best ? "  best" : "");
     }
     if (!dir.empty()) SaveCheckpoint(config, dir, epoch, progress, best, *network, optimizer, result);

@@ -13,6 +13,8 @@ add_library(nasgrasp_runner
   grasp_depth_figure.cc
   label_agreement.cc
   report.cc
+  run_merge.cc
+  run_provenance.cc
   trial_record.cc
   trial_runner.cc
 )

@@ -30,7 +30,7 @@ int TargetAt(const RgbdFrame& frame, const std::vector<BodyId>& ids, double u, d
 
 }  // namespace
 
-std::vector<Candidate> DrawDenseCandidates(const CandidateConfig& config, const PixelGraspConfig& pixel_grasp,
+std::vector<DenseCandidate> DrawDenseCandidates(const CandidateConfig& config, const PixelGraspConfig& pixel_grasp,
                                            const GripperPlanning& planning, const CameraConfig& camera,
                                            const RgbdFrame& frame, const std::vector<BodyId>& object_ids,
                                            std::uint64_t seed) {
@@ -53,7 +53,7 @@ std::vector<Candidate> DrawDenseCandidates(const CandidateConfig& config, const 
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   auto pick = [&](std::size_t n) { return std::min(n - 1, static_cast<std::size_t>(unit(rng) * n)); };
-  std::vector<Candidate> out;
+  std::vector<DenseCandidate> out;
   int planned = 0;
   for (std::size_t k = 0; planned < config.planned && static_cast<int>(out.size()) < config.max_draws; ++k) {
     PixelGrasp g;
@@ -68,7 +68,7 @@ std::vector<Candidate> DrawDenseCandidates(const CandidateConfig& config, const 
     } else {
       break;  // nothing to aim at
     }
-    Candidate c;
+    DenseCandidate c;
     c.grasp = g;
     c.target = TargetAt(frame, object_ids, g.u, g.v, config.target_search_px);
     if (c.target >= 0) {

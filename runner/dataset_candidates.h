@@ -22,7 +22,7 @@ struct CandidateConfig {
   int target_search_px = 8;
 };
 
-struct Candidate {
+struct DenseCandidate {
   PixelGrasp grasp;
   int target = -1;       ///< index of the object it is aimed at (-1: none near its centre)
   PixelGraspPlan plan;   ///< plan.command empty: not executed (plan.problem says why)
@@ -30,7 +30,7 @@ struct Candidate {
 
 /// The candidates of one scene (deterministic in `seed`): every one drawn, in order.
 /// `object_ids`: the mask value of each of the scene's objects.
-std::vector<Candidate> DrawDenseCandidates(const CandidateConfig& config, const PixelGraspConfig& pixel_grasp,
+std::vector<DenseCandidate> DrawDenseCandidates(const CandidateConfig& config, const PixelGraspConfig& pixel_grasp,
                                            const GripperPlanning& planning, const CameraConfig& camera,
                                            const RgbdFrame& frame, const std::vector<BodyId>& object_ids,
                                            std::uint64_t seed);

@@ -13,7 +13,9 @@
 #include <stdexcept>
 
 #include "common/atomic_file.h"
+#include "common/progress_line.h"
 #include "common/seeding.h"
+#include "common/text_format.h"
 #include "common/worker_processes.h"
 #include "model/antipodal_detector.h"
 #include "model/grasp_dataset.h"
@@ -141,7 +143,7 @@ std::string LabelCandidates(const DatasetGeneratorConfig& config, const Prepared
   retest.preshape_margin_m = 0.0;
   std::string attempts = "u,v,angle_rad,opening_px,jaw_px,target,retest,outcome,reason,lift_m,detail\n";
   int retests = 0;
-  for (const Candidate& c : p.candidates) {
+  for (const DenseCandidate& c : p.candidates) {
     PixelGrasp g = c.grasp;
     g.jaw_px = WidthPx(p, g, gripper.pad_width_m);
     ++summary->attempts;
@@ -304,15 +306,17 @@ int GenerateDataset(const DatasetGeneratorConfig& config, int jobs) {
     for (int i = worker; i < config.scenes; i += jobs) GenerateScene(config, i, &renderers);
   };
   const auto t0 = std::chrono::steady_clock::now();
+  ProgressLine progress(config.scenes);
   auto poll = [&] {
     const int done = done_count();
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double rate = (done - already) / std::max(1e-9, elapsed);
-    std::fprintf(stderr, "\rscenes %d/%d  %.2f scenes/s  left %s   ", done, config.scenes, rate,
-                 rate > 0 ? FormatDuration((config.scenes - done) / rate).c_str() : "?");
+    progress.Update(done, "scenes " + std::to_string(done) + "/" + std::to_string(config.scenes) + "  " +
+                              FormatFixed(rate, 2) + " scenes/s  left " +
+                              (rate > 0 ? FormatDuration((config.scenes - done) / rate) : "?"));
   };
   const bool failed = !RunInWorkerProcesses(jobs, work, poll);
-  std::fprintf(stderr, "\n");
+  progress.Finish();
   if (failed) throw std::runtime_error("a dataset worker failed (see above); rerun to resume");
   for (const auto& [index, reason] : FailedScenes(config)) {
     std::fprintf(stderr, "scene %d failed (recorded, not retried): %s\n", index, reason.c_str());

@@ -71,7 +71,7 @@ struct PreparedScene {
   std::optional<std::string> problem;    ///< the physics went wrong while settling
   RgbdFrame frame;                       ///< noise-free
   RgbdFrame noisy;                       ///< through the depth-sensor model
-  std::vector<Candidate> candidates;
+  std::vector<DenseCandidate> candidates;
 };
 
 /// Draws scene `index` (deterministic in config.seed and index) and prepares it.

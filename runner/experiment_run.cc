@@ -11,17 +11,14 @@
 #include "common/atomic_file.h"
 #include "common/worker_processes.h"
 #include "common/file_lock.h"
+#include "common/progress_line.h"
+#include "common/text_format.h"
 #include "runner/report.h"
+#include "runner/run_provenance.h"
 
 namespace nasgrasp {
 namespace fs = std::filesystem;
 namespace {
-
-void WriteTrialsCsv(const fs::path& dir, const std::vector<TrialRecord>& records) {
-  std::string text = TrialCsvHeader() + "\n";
-  for (const auto& r : records) text += TrialCsvRow(r) + "\n";
-  WriteFileAtomically((dir / "trials.csv").string(), text);
-}
 
 void AppendLog(const fs::path& dir, const std::string& line) {
   const std::string path = (dir / "log.txt").string();
@@ -55,6 +52,29 @@ void CheckAndRecordExperiment(const Experiment& experiment, const fs::path& dir,
     }
   }
   WriteFileAtomically(resolved_path.string(), ResolvedYaml(experiment));
+}
+
+// Refuses to resume trials made by another build, other detector files or another shard;
+// records this run's provenance otherwise.
+void CheckAndRecordProvenance(const Experiment& experiment, const RunOptions& options, int shard_trials,
+                              const fs::path& dir, bool have_trials) {
+  RunProvenance now = CurrentProvenance(experiment, options.shard, options.shards);
+  now.shard_trials = shard_trials;
+  const fs::path path = dir / "provenance.json";
+  if (have_trials) {
+    if (!fs::exists(path)) {
+      throw std::runtime_error(dir.string() + " holds trials without " + path.filename().string() +
+                               " (from a build that did not record one): its build is unknown; use another --out");
+    }
+    const auto differences = ProvenanceDifferences(ReadProvenance(path.string()), now);
+    if (!differences.empty()) {
+      std::string message = dir.string() + " holds trials made by another build, detector file or shard (" +
+                            path.string() + " -> now):";
+      for (const auto& d : differences) message += "\n  " + d;
+      throw std::runtime_error(message + "\nuse another --out (or delete the folder) to run them again");
+    }
+  }
+  WriteFileAtomically(path.string(), ProvenanceJson(now));
 }
 
 std::vector<TrialSpec> TrialsToDo(const Experiment& experiment, const RunOptions& options,
@@ -100,6 +120,7 @@ bool RunTrialsInWorkers(const Experiment& experiment, const RunOptions& options,
   };
   const auto t0 = std::chrono::steady_clock::now();
   const int already = shard_total - static_cast<int>(todo.size());
+  ProgressLine progress(shard_total, options.progress);
   auto poll = [&] {
     if (!options.progress) return;
     const auto rows = ReadRunTrials(dir.string());
@@ -108,12 +129,13 @@ bool RunTrialsInWorkers(const Experiment& experiment, const RunOptions& options,
     const int now_done = static_cast<int>(rows.size());
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double rate = (now_done - already) / std::max(1e-9, elapsed);
-    std::fprintf(stderr, "\rtrials %d/%d  success %.1f%%  %.2f trials/s  left %s   ", now_done, shard_total,
-                 now_done > 0 ? 100.0 * successes / now_done : 0.0, rate,
-                 rate > 0 ? FormatDuration((shard_total - now_done) / rate).c_str() : "?");
+    progress.Update(now_done, "trials " + std::to_string(now_done) + "/" + std::to_string(shard_total) + "  success " +
+                                  FormatFixed(now_done > 0 ? 100.0 * successes / now_done : 0.0, 1) + "%  " +
+                                  FormatFixed(rate, 2) + " trials/s  left " +
+                                  (rate > 0 ? FormatDuration((shard_total - now_done) / rate) : "?"));
   };
   const bool ok = todo.empty() || RunInWorkerProcesses(jobs, work, poll, 500);
-  if (options.progress) std::fprintf(stderr, "\n");
+  progress.Finish();
   return ok;
 }
 
@@ -146,13 +168,14 @@ std::vector<TrialRecord> RunExperiment(const Experiment& experiment, const RunOp
   CheckAndRecordExperiment(experiment, dir, !existing.empty());
   int shard_total = 0;
   const std::vector<TrialSpec> todo = TrialsToDo(experiment, options, existing, &shard_total);
+  CheckAndRecordProvenance(experiment, options, shard_total, dir, !existing.empty());
   AppendLog(dir, "run " + experiment.name + ": " + std::to_string(shard_total) + " trials in this shard, " +
                      std::to_string(shard_total - todo.size()) + " already done, jobs " + std::to_string(options.jobs));
   const int jobs = std::max(1, std::min<int>(options.jobs, static_cast<int>(todo.size())));
   const bool ok = RunTrialsInWorkers(experiment, options, dir, todo, jobs, shard_total);
   const std::vector<TrialRecord> records = ReadRunTrials(dir.string());
   // The parts go only once trials.csv holds every row they hold (a full disk keeps them).
-  WriteTrialsCsv(dir, records);
+  WriteTrialsCsv((dir / "trials.csv").string(), records);
   fs::remove_all(dir / "parts");
   if (!ok) {
     throw std::runtime_error("a worker failed (see above); the " + std::to_string(records.size()) +
@@ -160,35 +183,6 @@ std::vector<TrialRecord> RunExperiment(const Experiment& experiment, const RunOp
   }
   WriteRunOutputs(dir.string(), records, experiment.name, experiment.outputs.max_strips);
   AppendLog(dir, "done: " + std::to_string(records.size()) + " trials");
-  return records;
-}
-
-std::vector<TrialRecord> MergeRuns(const std::vector<std::string>& dirs, const std::string& out_dir) {
-  std::map<int, TrialRecord> merged;
-  std::string name;
-  for (const auto& d : dirs) {
-    if (!fs::exists(fs::path(d) / "trials.csv")) throw std::runtime_error(d + ": no trials.csv");
-    for (auto& r : ReadRunTrials(d)) {
-      auto found = merged.find(r.index);
-      if (found != merged.end()) {
-        const bool same = found->second.success == r.success && found->second.reason == r.reason &&
-                          found->second.object == r.object && found->second.detector == r.detector;
-        if (!same) throw std::runtime_error(d + ": trial " + std::to_string(r.index) + " disagrees with another shard");
-        continue;
-      }
-      merged.emplace(r.index, std::move(r));
-    }
-    if (name.empty() && fs::exists(fs::path(d) / "experiment.yaml")) {
-      name = LoadExperiment((fs::path(d) / "experiment.yaml").string()).name;
-      fs::create_directories(out_dir);
-      if (fs::path(d) != fs::path(out_dir)) fs::copy_file(fs::path(d) / "experiment.yaml", fs::path(out_dir) / "experiment.yaml", fs::copy_options::overwrite_existing);
-    }
-  }
-  fs::create_directories(out_dir);
-  std::vector<TrialRecord> records;
-  for (auto& [index, r] : merged) records.push_back(std::move(r));
-  WriteTrialsCsv(out_dir, records);
-  WriteRunOutputs(out_dir, records, name.empty() ? "merged" : name);
   return records;
 }
 

@@ -28,8 +28,9 @@ std::vector<TrialRecord> RunExperiment(const Experiment& experiment, const RunOp
 /// trials.csv of a run folder (and any unmerged worker parts), one record per index.
 std::vector<TrialRecord> ReadRunTrials(const std::string& dir);
 
-/// Combines run folders (shards) into `out_dir`. @throws std::runtime_error when two folders
-///   disagree about a trial.
+/// Combines run folders (shards, from any checkout or machine) into `out_dir` (runner/run_merge.cc).
+/// @throws std::runtime_error naming every missing, duplicated, unfinished or mismatched shard
+///   (another experiment, build version or detector file).
 std::vector<TrialRecord> MergeRuns(const std::vector<std::string>& dirs, const std::string& out_dir);
 
 }  // namespace nasgrasp

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/progress_line.h"
 #include "common/text_format.h"
 #include "common/worker_processes.h"
 
@@ -40,13 +41,14 @@ AgreementTable MeasureAgreement(const DatasetGeneratorConfig& generator, const T
   AgreementTable table;
   if (trial_shift_m > 0.0) table.second = "trial moved " + FormatFixed(1000.0 * trial_shift_m, 2) + " mm";
   const auto t0 = std::chrono::steady_clock::now();
+  ProgressLine line(scenes);
   for (int index = 0; index < scenes; ++index) {
     const PreparedScene scene = PrepareScene(config, index, &renderers);
     if (scene.problem) continue;
     const LabelledObject object = ResolveSceneObjects(scene.scene, config.out_dir).front();
     ObjectPlacement shifted = object.placement;
     shifted.x += trial_shift_m;
-    for (const Candidate& c : scene.candidates) {
+    for (const DenseCandidate& c : scene.candidates) {
       if (!c.plan.command) {
         ++table.unplanned;
         continue;
@@ -78,10 +80,11 @@ AgreementTable MeasureAgreement(const DatasetGeneratorConfig& generator, const T
     }
     const double elapsed = SecondsSince(t0);
     const double rate = (index + 1) / elapsed;
-    std::fprintf(stderr, "\rscenes %d/%d  candidates %d  agreement %.3f  %.2f scenes/s  left %s   ", index + 1,
-                 scenes, table.size(), table.agreement(), rate, FormatDuration((scenes - index - 1) / rate).c_str());
+    line.Update(index + 1, "scenes " + std::to_string(index + 1) + "/" + std::to_string(scenes) + "  candidates " +
+                               std::to_string(table.size()) + "  agreement " + FormatFixed(table.agreement()) + "  " +
+                               FormatFixed(rate, 2) + " scenes/s  left " + FormatDuration((scenes - index - 1) / rate));
   }
-  std::fprintf(stderr, "\n");
+  line.Finish();
   return table;
 }
 

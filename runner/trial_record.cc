@@ -97,6 +97,12 @@ std::string TrialCsvHeader() {
   return header;
 }
 
+void WriteTrialsCsv(const std::string& path, const std::vector<TrialRecord>& records) {
+  std::string text = TrialCsvHeader() + "\n";
+  for (const auto& r : records) text += TrialCsvRow(r) + "\n";
+  WriteFileAtomically(path, text);
+}
+
 std::string TrialCsvRow(const TrialRecord& record) {
   std::string row;
   for (const auto& c : Columns()) row += (row.empty() ? "" : ",") + c.write(record);

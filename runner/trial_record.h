@@ -31,6 +31,9 @@ struct TrialRecord {
 
 /// The CSV header and one row (the detail is last; commas and newlines in it become semicolons).
 std::string TrialCsvHeader();
+
+/// Writes the header and `records` to `path` atomically (a reader sees the old file or the new).
+void WriteTrialsCsv(const std::string& path, const std::vector<TrialRecord>& records);
 std::string TrialCsvRow(const TrialRecord& record);
 /// @throws std::runtime_error naming `where` and the column for a malformed row.
 TrialRecord ParseTrialCsvRow(const std::string& line, const std::string& where);

@@ -1,3 +1,4 @@
+add_subdirectory(common)
 add_subdirectory(sim)
 add_subdirectory(objects)
 add_subdirectory(app)
@@ -5,3 +6,6 @@ add_subdirectory(model)
 add_subdirectory(experiments)
 add_subdirectory(runner)
 add_subdirectory(faults)
+# One definition per type name across the libraries (scripts/check_unique_types.py says why).
+add_test(NAME CodeChecks.UniqueTypeNames
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_unique_types.py ${PROJECT_SOURCE_DIR})

@@ -16,3 +16,9 @@ nasgrasp_add_test(user_sphere_mesh_test SOURCES user_sphere_mesh_test.cc
 add_dependencies(user_sphere_mesh_test nasgrasp)
 nasgrasp_add_test(run_external_detectors_test SOURCES run_external_detectors_test.cc LIBS nasgrasp_runner TIMEOUT 300)
 add_dependencies(run_external_detectors_test nasgrasp)
+nasgrasp_add_test(search_command_test SOURCES search_command_test.cc
+  LIBS nlohmann_json::nlohmann_json ${OpenCV_LIBS} TIMEOUT 600)
+target_include_directories(search_command_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+add_dependencies(search_command_test nasgrasp)
+nasgrasp_add_test(main_test SOURCES main_test.cc TIMEOUT 300)
+add_dependencies(main_test nasgrasp)

@@ -9,3 +9,4 @@ nasgrasp_add_test(physics_checks_test SOURCES physics_checks_test.cc LIBS nasgra
 add_test(NAME PhysicsCheck.all_rows COMMAND $<TARGET_FILE:nasgrasp> physics-check --json)
 set_tests_properties(PhysicsCheck.all_rows PROPERTIES TIMEOUT 600)
 nasgrasp_add_test(command_detector_test SOURCES command_detector_test.cc LIBS nasgrasp_runner)
+nasgrasp_add_test(run_merge_test SOURCES run_merge_test.cc LIBS nasgrasp_runner TIMEOUT 300)

@@ -234,7 +234,7 @@ TEST(DatasetGeneratorTest, ASceneRebuiltFromItsSavedDescriptionGivesTheSameLabel
   std::string line;
   std::getline(lines, line);
   int compared = 0;
-  for (const Candidate& c : scene.candidates) {
+  for (const DenseCandidate& c : scene.candidates) {
     do {
       ASSERT_TRUE(std::getline(lines, line));
     } while (line.find(",1,success,") != std::string::npos || line.find(",1,failure,") != std::string::npos);

@@ -28,7 +28,8 @@ using ::testing::HasSubstr;
 using nasgrasp::testing::ErrorOf;
 
 Experiment Small() {
-  const fs::path path = fs::temp_directory_path() / "nasgrasp_small_experiment.yaml";
+  // One file per test process: ctest runs this file's tests in parallel.
+  const fs::path path = fs::temp_directory_path() / ("nasgrasp_small_experiment_" + std::to_string(getpid()) + ".yaml");
   std::ofstream(path) << R"(name: small
 seed: 5
 detectors:

@@ -1,0 +1,1 @@
+nasgrasp_add_test(sha256_test SOURCES sha256_test.cc LIBS nasgrasp_common)
