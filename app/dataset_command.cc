@@ -111,10 +111,10 @@ struct AgreementFlags {
 // The footprint rule's two options, the same for `generate` and `agreement`.
 void AddFootprintOptions(CLI::App* cmd, std::string* filter, double* band) {
   cmd->add_option("--footprint-filter", *filter,
-                  "How the candidates' finger footprints are read: median (3 x 3) or none (sessions 6-10)")
+                  "How the candidates' finger footprints are read: median (3 x 3) or none (the rule before ec2502b)")
       ->check(CLI::IsMember({"median", "none"}))
       ->capture_default_str();
-  cmd->add_option("--table-band-m", *band, "Footprints at most this high are the table (0: off, sessions 6-10) [m]")
+  cmd->add_option("--table-band-m", *band, "Footprints at most this high are the table (0: off, as before ec2502b) [m]")
       ->check(CLI::Range(0.0, 0.02))
       ->capture_default_str();
 }

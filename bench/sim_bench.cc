@@ -56,9 +56,9 @@ struct TrialCase {
   int multipoint_iterations = WorldConfig{}.convex_multipoint_iterations;  ///< 0: before issue #10
   bool separating_axis_test = WorldConfig{}.separating_axis_test;          ///< false: before issue #10
   bool warm_starting = WorldConfig{}.articulated_warm_starting;            ///< false: before issue #10
-  bool robot_rolling = WorldConfig{}.robot_rolling_friction;               ///< true: before session 14
-  double sleep_below_mps = TrialConfig{}.sleep_below_mps;                   ///< 0: before session 15
-  int solver_iterations = WorldConfig{}.solver_iterations;                  ///< 150: before session 16
+  bool robot_rolling = WorldConfig{}.robot_rolling_friction;               ///< true: before setting 11
+  double sleep_below_mps = TrialConfig{}.sleep_below_mps;                   ///< 0: before setting 12
+  int solver_iterations = WorldConfig{}.solver_iterations;                  ///< 150: before setting 13
 };
 
 }  // namespace
@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
       // Objects asleep from the settle until the gripper comes near (setting 12): without it.
       {"box, never asleep", "box", {0.5, 0.0, 0.025}, 3, true, true, false, 0.0},
       {"cylinder, never asleep", "cylinder", {0.5, 0.0, 0.07}, 3, true, true, false, 0.0},
-      // The solver's cap (setting 13): the cap before session 16.
+      // The solver's cap (setting 13): the cap before it.
       {"box, solver cap 150", "box", {0.5, 0.0, 0.025}, 3, true, true, false, TrialConfig{}.sleep_below_mps, 150},
       {"cylinder, solver cap 150", "cylinder", {0.5, 0.0, 0.07}, 3, true, true, false, TrialConfig{}.sleep_below_mps, 150},
   };
