@@ -36,12 +36,10 @@ void ProgressLine::Update(int done, const std::string& text) {
   printed_text_ = text;
 }
 
-void ProgressLine::Finish(const std::string& text) {
+void ProgressLine::Finish() {
   if (!enabled_ || finished_) return;
   finished_ = true;
-  if (!text.empty()) {
-    std::fprintf(stderr, live_ ? "\r%s   \n" : "%s\n", text.c_str());
-  } else if (live_) {
+  if (live_) {
     if (line_open_) std::fprintf(stderr, "\n");
   } else if (!last_text_.empty() && last_text_ != printed_text_) {
     std::fprintf(stderr, "%s\n", last_text_.c_str());  // the final state, when no tenth showed it

@@ -23,8 +23,7 @@ class ProgressLine {
   /// `done` of the total finished; `text` the whole line to show (it names the counts itself).
   void Update(int done, const std::string& text);
   /// Ends the line: the live line gets its newline, the plain log its last line if not shown yet.
-  /// A non-empty `text` replaces the last state as the line that stays.
-  void Finish(const std::string& text = "");
+  void Finish();
 
  private:
   int total_;

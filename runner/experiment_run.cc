@@ -58,8 +58,7 @@ void CheckAndRecordExperiment(const Experiment& experiment, const fs::path& dir,
 // records this run's provenance otherwise.
 void CheckAndRecordProvenance(const Experiment& experiment, const RunOptions& options, int shard_trials,
                               const fs::path& dir, bool have_trials) {
-  RunProvenance now = CurrentProvenance(experiment, options.shard, options.shards);
-  now.shard_trials = shard_trials;
+  const RunProvenance now = CurrentProvenance(experiment, options.shard, options.shards, shard_trials);
   const fs::path path = dir / "provenance.json";
   if (have_trials) {
     if (!fs::exists(path)) {

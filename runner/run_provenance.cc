@@ -30,10 +30,11 @@ std::vector<std::string> CommandFiles(const DetectorSpec& spec) {
 
 }  // namespace
 
-RunProvenance CurrentProvenance(const Experiment& experiment, int shard, int shards) {
+RunProvenance CurrentProvenance(const Experiment& experiment, int shard, int shards, int shard_trials) {
   RunProvenance p;
   p.shard = shard;
   p.shards = shards;
+  p.shard_trials = shard_trials;
   p.version = kNasgraspVersion;
   p.physics_version = kPhysicsVersion;
   p.look_version = kLookVersion;

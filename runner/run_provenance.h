@@ -24,9 +24,9 @@ struct RunProvenance {
   int shard_trials = 0;       ///< the trials of that part: a complete folder holds this many
 };
 
-/// This process and the experiment's detector files. @throws std::runtime_error naming a file
-///   that cannot be read.
-RunProvenance CurrentProvenance(const Experiment& experiment, int shard = 0, int shards = 1);
+/// This process and the experiment's detector files, for the shard of `shards` that plans
+/// `shard_trials` trials. @throws std::runtime_error naming a file that cannot be read.
+RunProvenance CurrentProvenance(const Experiment& experiment, int shard, int shards, int shard_trials);
 
 std::string ProvenanceJson(const RunProvenance& provenance);
 /// @throws std::runtime_error naming `path` and the field when the JSON is malformed.

@@ -94,16 +94,22 @@ const char* TypeOf(int position) {
   return "normal";
 }
 
-// The top K of stage one by score, ties broken by IoU, in log order otherwise.
+// Best score first, ties broken by IoU, in log order otherwise.
+std::vector<nlohmann::json> BestFirst(std::vector<nlohmann::json> candidates) {
+  std::stable_sort(candidates.begin(), candidates.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
+    const double sa = a["score"], sb = b["score"];
+    return sa != sb ? sa > sb : a["proxy_iou"].get<double>() > b["proxy_iou"].get<double>();
+  });
+  return candidates;
+}
+
+// The top K of stage one.
 std::vector<nlohmann::json> TopK(const std::vector<nlohmann::json>& log, std::size_t k) {
   std::vector<nlohmann::json> stage1;
   for (const auto& c : log) {
     if (c["stage"] == 1) stage1.push_back(c);
   }
-  std::stable_sort(stage1.begin(), stage1.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
-    const double sa = a["score"], sb = b["score"];
-    return sa != sb ? sa > sb : a["proxy_iou"].get<double>() > b["proxy_iou"].get<double>();
-  });
+  stage1 = BestFirst(stage1);
   stage1.resize(std::min(k, stage1.size()));
   return stage1;
 }
@@ -202,12 +208,7 @@ TEST_F(SearchCommandTest, WritesLogTablesPrunedSpaceFinalistAndPlot) {
   }
 
   // One finalist, the best of both stages, retrained at 224 px with its model saved.
-  std::vector<nlohmann::json> both = log;
-  std::stable_sort(both.begin(), both.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
-    const double sa = a["score"], sb = b["score"];
-    return sa != sb ? sa > sb : a["proxy_iou"].get<double>() > b["proxy_iou"].get<double>();
-  });
-  const std::string best = both.front()["genome"];
+  const std::string best = BestFirst(log).front()["genome"];
   std::ifstream final_csv(out / "final.csv");
   std::getline(final_csv, line);
   EXPECT_EQ(line, "genome,stage,proxy_score,accuracy,params,fps");

@@ -19,6 +19,7 @@
 #include "runner/experiment_run.h"
 #include "runner/report.h"
 #include "tests/support/test_support.h"
+#include "tests/support/trial_outcomes.h"
 
 namespace nasgrasp {
 namespace {
@@ -26,6 +27,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using nasgrasp::testing::ErrorOf;
+using nasgrasp::testing::Outcomes;
 
 Experiment Small() {
   // One file per test process: ctest runs this file's tests in parallel.
@@ -42,16 +44,6 @@ objects:
 outputs: {strips: failures}
 )";
   return LoadExperiment(path.string());
-}
-
-// Outcome columns only (not the wall times).
-std::vector<std::string> Outcomes(const std::vector<TrialRecord>& records) {
-  std::vector<std::string> rows;
-  for (auto r : records) {
-    r.detect_s = r.trial_s = 0.0;
-    rows.push_back(TrialCsvRow(r));
-  }
-  return rows;
 }
 
 fs::path Fresh(const std::string& name) {

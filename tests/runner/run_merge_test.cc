@@ -14,6 +14,7 @@
 #include "runner/experiment_run.h"
 #include "runner/run_provenance.h"
 #include "tests/support/test_support.h"
+#include "tests/support/trial_outcomes.h"
 
 namespace nasgrasp {
 namespace {
@@ -21,6 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using nasgrasp::testing::ErrorOf;
+using nasgrasp::testing::Outcomes;
 
 const fs::path& Root() {
   static const fs::path root = [] {
@@ -52,15 +54,6 @@ std::string RunShard(const Experiment& ex, const std::string& out, int shard, in
   options.progress = false;
   RunExperiment(ex, options);
   return options.out_dir;
-}
-
-std::vector<std::string> Outcomes(const std::vector<TrialRecord>& records) {
-  std::vector<std::string> rows;
-  for (auto r : records) {
-    r.detect_s = r.trial_s = 0.0;
-    rows.push_back(TrialCsvRow(r));
-  }
-  return rows;
 }
 
 class RunMergeTest : public ::testing::Test {
