@@ -107,4 +107,26 @@ double FisherLowerTail(int k1, int n1, int k2, int n2) {
   return std::min(1.0, p);
 }
 
+double DetectableDrop(int n1, int k2, int n2, double alpha, double power) {
+  // The test flags k1 <= k_max (its p-value grows with k1); P(k1 <= k_max) falls as p1 grows.
+  int k_max = -1;
+  while (k_max + 1 <= n1 && FisherLowerTail(k_max + 1, n1, k2, n2) < alpha) ++k_max;
+  if (k_max < 0) return -1.0;
+  auto flagged = [&](double p1) {
+    double sum = 0.0;
+    for (int k = 0; k <= k_max; ++k) {
+      sum += std::exp(LogChoose(n1, k) + k * std::log(p1) + (n1 - k) * std::log1p(-p1));
+    }
+    return sum;
+  };
+  const double baseline = static_cast<double>(k2) / n2;
+  double low = 1e-12, high = baseline;  // flagged(low) ~ 1 >= power
+  if (flagged(high) >= power) return 0.0;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (low + high);
+    (flagged(mid) >= power ? low : high) = mid;
+  }
+  return baseline - low;
+}
+
 }  // namespace nasgrasp

@@ -37,4 +37,11 @@ Wilson WilsonInterval(int k, int n, double z = 1.96);
 /// both samples (k1 of n1, k2 of n2) share one success rate. Small = sample 1 is worse.
 double FisherLowerTail(int k1, int n1, int k2, int n2);
 
+/// The smallest drop in success rate that FisherLowerTail, at `alpha`, detects with probability
+/// `power` in a run of n1 trials, against a baseline of k2 successes in n2 trials: the run's true
+/// rate p1 is lowered from k2 / n2 until P(the run's k1 gives a p-value below alpha) >= power.
+/// @returns k2 / n2 - p1 (a rate, 0..1), or a negative value when no run of n1 trials can be
+///   flagged (too few trials, or a baseline too low).
+double DetectableDrop(int n1, int k2, int n2, double alpha = 0.05, double power = 0.8);
+
 }  // namespace nasgrasp

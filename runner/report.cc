@@ -10,6 +10,8 @@
 #include <sstream>
 
 #include "common/atomic_file.h"
+#include "common/statistics.h"
+#include "common/text_format.h"
 #include "sim/grasp_outcome.h"
 
 namespace nasgrasp {
@@ -249,6 +251,12 @@ CheckResult CheckAgainstBaseline(const nlohmann::json& summary, const nlohmann::
     return p < level;
   };
   out.regressed = line("all", summary, baseline, alpha);
+  const double drop = DetectableDrop(summary["trials"], baseline["successes"], baseline["trials"], alpha, 0.8);
+  out.lines.push_back(drop < 0 ? "no drop is detectable with " + std::to_string(summary["trials"].get<int>()) +
+                                     " trials against this baseline (one-sided Fisher, alpha " + FormatFixed(alpha, 2) + ")"
+                               : "smallest drop detectable with power 0.8 (one-sided Fisher, alpha " +
+                                     FormatFixed(alpha, 2) + ", " + std::to_string(summary["trials"].get<int>()) +
+                                     " trials): " + FormatFixed(100.0 * drop, 1) + " points");
   int count = 0;
   for (const auto& [d, det] : baseline["per_detector"].items()) count += static_cast<int>(det["per_object"].size());
   for (const auto& [d, det] : baseline["per_detector"].items()) {

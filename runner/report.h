@@ -26,7 +26,8 @@ struct CheckResult {
   std::vector<std::string> lines;  ///< what to print
 };
 /// Compares a run's summary with a baseline summary.json: overall and per (detector, object),
-/// flagging drops with p < alpha (per object: alpha / number of objects, Bonferroni).
+/// flagging drops with p < alpha (per object: alpha / number of objects, Bonferroni), and the
+/// smallest overall drop the run's trial count detects with power 0.8 (DetectableDrop).
 CheckResult CheckAgainstBaseline(const nlohmann::json& summary, const nlohmann::json& baseline, double alpha = 0.05);
 
 struct GapResult {

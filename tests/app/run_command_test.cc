@@ -59,6 +59,10 @@ TEST(RunCommandTest, RunThenCheckAgainstBaselines) {
   }
   std::ofstream(dir / "better.json") << better.dump();
   const auto worse = RunNasgrasp("check " + (dir / "out").string() + " --baseline " + (dir / "better.json").string());
+  // 4 trials against 100/100 flag 3 or fewer successes: a true rate 33.1 points lower is flagged
+  // 80 % of the time (exact, Python's math.comb).
+  EXPECT_THAT(worse.text, HasSubstr("smallest drop detectable with power 0.8 (one-sided Fisher, alpha 0.05, 4 trials): "
+                                    "33.1 points"));
   if (summary["successes"].get<int>() < 4) {
     EXPECT_EQ(worse.exit_code, 1) << worse.text;
     EXPECT_THAT(worse.text, HasSubstr("REGRESSED"));

@@ -1,0 +1,41 @@
+// DetectableDrop against an independent exact computation and against simulated runs.
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "common/statistics.h"
+
+namespace nasgrasp {
+namespace {
+
+// Exact figures from Python's math.comb (integer arithmetic, the table in docs/experiments.md).
+TEST(DetectableDropTest, AgreesWithAnExactComputation) {
+  EXPECT_NEAR(100 * DetectableDrop(30, 94, 100), 19.07, 0.01);
+  EXPECT_NEAR(100 * DetectableDrop(100, 94, 100), 10.67, 0.01);
+  EXPECT_NEAR(100 * DetectableDrop(400, 94, 100), 7.57, 0.01);
+  EXPECT_NEAR(100 * DetectableDrop(50, 47, 50), 18.14, 0.01);
+  EXPECT_NEAR(100 * DetectableDrop(100, 100, 100), 6.63, 0.01);
+  // One trial against 1 of 2 can never reach p < 0.05.
+  EXPECT_LT(DetectableDrop(1, 1, 2), 0.0);
+}
+
+// Runs drawn at the detectable rate are flagged about 80 % of the time, and 3 points above it
+// clearly less often.
+TEST(DetectableDropTest, SimulatedRunsAreFlaggedWithThePower) {
+  const int n1 = 100, k2 = 94, n2 = 100;
+  const double p1 = 0.94 - DetectableDrop(n1, k2, n2);
+  auto flagged = [&](double p, std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    std::binomial_distribution<int> run(n1, p);
+    int hits = 0;
+    const int draws = 20000;
+    for (int i = 0; i < draws; ++i) hits += FisherLowerTail(run(rng), n1, k2, n2) < 0.05;
+    return static_cast<double>(hits) / draws;
+  };
+  EXPECT_NEAR(flagged(p1, 1), 0.80, 0.01);  // binomial standard error of 20,000 draws: 0.003
+  EXPECT_LT(flagged(p1 + 0.03, 2), 0.65);
+}
+
+}  // namespace
+}  // namespace nasgrasp
