@@ -29,9 +29,10 @@ test-all: build
 # AddressSanitizer + UBSan (docs/testing.md): its own build folder, without jemalloc, then the tests
 # that exercise memory the most. Any report fails the test it came from.
 SANITIZE_BUILD ?= build-sanitize
-SANITIZE_TESTS ?= SearchCommandTest|ArchitectureSearchTest|TrainerTest|DatasetGenerator|ExperimentRun|RunCommandTest|CommandDetector|RunExternalDetectors|CodeChecks
+SANITIZE_TESTS ?= SearchCommandTest|ArchitectureSearchTest|TrainerTest|DatasetGenerator|ExperimentRun|RunMerge|RunCommandTest|MainTest|CommandDetector|QuirkyCommand|CommandRun|Sha256|DetectableDrop|CodeChecks
 SANITIZE_TARGETS ?= search_command_test architecture_search_test trainer_test dataset_generator_test \
-  experiment_run_test run_command_test command_detector_test run_external_detectors_test main_test
+  experiment_run_test run_merge_test run_command_test command_detector_test run_external_detectors_test main_test \
+  sha256_test statistics_test
 sanitize: deps
 	@cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=Release -DNASGRASP_SANITIZE=address,undefined \
 	  -DNASGRASP_BUILD_BENCH=OFF > /dev/null
