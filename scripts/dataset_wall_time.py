@@ -4,7 +4,7 @@
 Usage: scripts/dataset_wall_time.py DIR [--gap-s 120]
 
 Each finished scene leaves DIR/_done/<index>, written when the scene is done. Sorted by time,
-a gap between two markers longer than --gap-s is a pause (a stopped generator, a session end)
+a gap between two markers longer than --gap-s is a pause (a stopped generator, a stop)
 and is left out, with the first scene of each stretch; the rest is running time. Prints the
 scenes, the stretches, the running time and seconds per scene, and the time 5,000 scenes would
 take at that rate.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The exact commands that made the shipped weights in results/models/ (issue #14, session 10; run
+# The exact commands that made the shipped weights in results/models/ (issue #14, 2026-12-17; run
 # from the repository root after `make build`). The three trainings ran two at a time, one
 # thread each; the times are from that run on the 2-core machine (docs/retraining.md has the
 # logs' key figures).
@@ -10,11 +10,11 @@ RUNS=${RUNS:-/var/tmp/nasgrasp/train}
 # 1. The issue #13 dataset: procedural objects only (the experiments' objects are held out),
 #    dense gantry labels. The models were trained on its first 968 scenes (0-967), which is what
 #    this command makes (about 1 h with 2 jobs); --scenes 5000 continues the same run, and the
-#    first 968 scenes stay the same. Its candidates were planned with the sessions 6-10 footprint
-#    rule (the two last flags; the trials use the session 11 rule, docs/experiments.md).
+#    first 968 scenes stay the same. Its candidates were planned with the 2026-12-16 to 2026-12-17 footprint
+#    rule (the two last flags; the trials use the 2026-12-17 rule, docs/experiments.md).
 #    Labels depend on the physics too: the data the shipped weights saw was made by the code of
-#    sessions 9-10 (the weights are commit 7d9b3d9). Later physics changes relabel some grasps
-#    (session 13: objects touching in piles; session 14: the pads' rolling rows, physics_version
+#    2026-12-17 (the weights are commit 7d9b3d9). Later physics changes relabel some grasps
+#    (2026-12-17: objects touching in piles; 2026-12-21: the pads' rolling rows, physics_version
 #    1 in _dataset.yaml), so this command with today's binary makes similar but not identical
 #    data; a checkout of 7d9b3d9 is the closest code to the one that made it.
 $BIN dataset generate --out "$DATA" --scenes 968 --seed 1 --jobs 2 --footprint-filter none --table-band-m 0

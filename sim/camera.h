@@ -89,10 +89,10 @@ struct PixelGraspConfig {
   double finger_clearance_m = 0.005;  ///< fingertips and palm stay this far above what is under them [m]
   /// How the surfaces under the fingers, the palm and between the fingers are read: "median":
   /// each pixel's height is the median of its 3 x 3 neighbourhood before the highest is taken
-  /// (session 11); "none": the plain highest return (sessions 6-10, the shipped training data).
+  /// (2026-12-17); "none": the plain highest return (2026-12-16 to 2026-12-17, the shipped training data).
   std::string footprint_filter = "median";
   /// A finger footprint whose highest surface is at most this high is the bare table, and the
-  /// fingertips may go down to the table limit (min_tcp_z_m) there [m]; 0: off (sessions 6-10).
+  /// fingertips may go down to the table limit (min_tcp_z_m) there [m]; 0: off (2026-12-16 to 2026-12-17).
   /// The default is 5 sigma of the trials' sensor noise at 0.70 m after the 3 x 3 median.
   double table_band_m = 0.004;
   /// The finger footprints are read this much wider on every side [m]. 0 measured best on the
@@ -104,9 +104,9 @@ struct PixelGraspConfig {
   /// "pixel": the TCP above the surface point the grasp's centre pixel sees; "view_middle": that
   /// point moved, along the camera's horizontal viewing direction, to the middle of the object
   /// seen there (an oblique camera sees an object's front face, whose points lie off the object's
-  /// middle; looking straight down nothing moves); "closing_middle" (session 12): moved along the
+  /// middle; looking straight down nothing moves); "closing_middle" (2026-12-17): moved along the
   /// jaws' closing line to the middle of the object points seen on it, so that the open fingers
-  /// clear the object on both sides (sessions 1-11: "pixel"). docs/experiments.md, "Grasp centre".
+  /// clear the object on both sides (2026-12-13 to 2026-12-17: "pixel"). docs/experiments.md, "Grasp centre".
   std::string grasp_centre = "closing_middle";
   double centre_reach_m = 0.10;  ///< "view_middle", "closing_middle": object points this far along count [m]
 };

@@ -9,3 +9,6 @@ add_subdirectory(faults)
 # One definition per type name across the libraries (scripts/check_unique_types.py says why).
 add_test(NAME CodeChecks.UniqueTypeNames
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_unique_types.py ${PROJECT_SOURCE_DIR})
+# No tracked file numbers working sessions (scripts/check_no_work_history.py says why).
+add_test(NAME CodeChecks.NoWorkHistory
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_no_work_history.py ${PROJECT_SOURCE_DIR})

@@ -102,7 +102,7 @@ TEST(DatasetGeneratorTest, AKilledRunResumesWithEverySceneExactlyOnce) {
 }
 
 // A folder records the settings its labels depend on; a resume with others (another seed, the
-// sessions 6-10 footprint rule) is refused naming the field, before anything is written.
+// 2026-12-16 to 2026-12-17 footprint rule) is refused naming the field, before anything is written.
 TEST(DatasetGeneratorTest, AResumeWithOtherSettingsIsRefusedNamingTheField) {
   const fs::path dir = fs::temp_directory_path() / "nasgrasp_gen_settings";
   fs::remove_all(dir);
@@ -125,7 +125,7 @@ TEST(DatasetGeneratorTest, AResumeWithOtherSettingsIsRefusedNamingTheField) {
   }
   EXPECT_FALSE(fs::exists(dir / "_done"));
   EXPECT_EQ(ReadAll(dir / "_dataset.yaml"), recorded);
-  // Scenes without the file (a folder from before session 11): the settings are unknown.
+  // Scenes without the file (a folder from before 2026-12-17): the settings are unknown.
   fs::remove(dir / "_dataset.yaml");
   fs::create_directories(dir / "_done");
   { std::ofstream(dir / "_done" / "0") << "ok"; }
@@ -169,7 +169,7 @@ TEST(DatasetGeneratorTest, ADatasetReachedThroughSymbolicLinksLoads) {
   EXPECT_EQ(IndexDataset("jacquard:" + linked.string()).size(), 2u);
 }
 
-// `text` without its line that starts with `key` (a settings file as an older session wrote it).
+// `text` without its line that starts with `key` (a settings file as an older build wrote it).
 std::string WithoutLine(std::string text, const std::string& key) {
   const std::size_t start = text.find(key);
   return start == std::string::npos ? text : text.erase(start, text.find('\n', start) - start + 1);
@@ -203,11 +203,11 @@ TEST(DatasetGeneratorTest, TexturesChangeTheColoursOnly) {
   EXPECT_NE(recorded.find("textures: true"), std::string::npos) << recorded;
   EXPECT_NE(recorded.find("look_version: " + std::to_string(kLookVersion)), std::string::npos) << recorded;
   EXPECT_NE(ReadAll(plain_dir / "_dataset.yaml").find("look_version: 0"), std::string::npos);
-  // A textured folder from session 11 has no look_version line: its shadows and ambient
+  // A textured folder from 2026-12-17 has no look_version line: its shadows and ambient
   // occlusion came from another renderer, and a resume is refused.
   { std::ofstream(textured_dir / "_dataset.yaml") << WithoutLine(recorded, "look_version"); }
   EXPECT_THROW(RecordOrCheckSettings(textured), std::runtime_error);
-  // So is a plain folder labelled before session 14's physics (no physics_version line).
+  // So is a plain folder labelled before setting 11's physics (no physics_version line).
   const std::string plain_recorded = ReadAll(plain_dir / "_dataset.yaml");
   ASSERT_NE(plain_recorded.find("physics_version: " + std::to_string(kPhysicsVersion)), std::string::npos)
       << plain_recorded;
