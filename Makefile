@@ -4,7 +4,7 @@ JOBS ?= 2
 # Leaks are not checked: LibTorch, OpenMPI and Mesa keep allocations until exit by design.
 ASAN_OPTIONS ?= detect_leaks=0:abort_on_error=1:detect_stack_use_after_return=0
 
-.PHONY: all deps build run test test-all sanitize bench examples clean
+.PHONY: all deps build run test test-all regress sanitize bench examples clean
 
 all: build
 
@@ -25,6 +25,11 @@ test: build
 
 test-all: build
 	@cd $(BUILD) && ctest -j $(JOBS) --output-on-failure --timeout 1200
+
+# The regression gate (experiments/regress.txt): fresh runs checked against the shipped
+# baselines; exit 1 on a significant drop. .ci/run runs it after the tests.
+regress: build
+	@bash scripts/regress.sh $(BUILD)
 
 # AddressSanitizer + UBSan (docs/testing.md): its own build folder, without jemalloc, then the tests
 # that exercise memory the most. Any report fails the test it came from.

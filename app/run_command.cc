@@ -9,6 +9,7 @@
 #include "app/mpi_ranks.h"
 #include "runner/experiment_run.h"
 #include "runner/report.h"
+#include "runner/run_identity.h"
 
 namespace nasgrasp::app {
 namespace {
@@ -44,6 +45,21 @@ void CompareInRun(const std::string& dir, const std::string& pair, double alpha)
   std::cout << a << (r.significant ? " is significantly above " : " is not significantly above ") << b
             << " (one-sided Fisher exact test, alpha " << alpha << ")\n";
   if (!r.significant) ExitCode() = 1;
+}
+
+// `check --baseline`: a baseline of another experiment or detector is refused (exit 2), naming
+// each difference, unless `allow` says to compare anyway.
+void RefuseUnlikeBaseline(const std::string& dir, const std::string& baseline_path, const nlohmann::json& baseline,
+                          bool allow) {
+  const auto differences = BaselineDifferences(baseline, ReadRunIdentity(dir));
+  if (differences.empty()) return;
+  std::string text;
+  for (const auto& d : differences) text += "\n  " + d;
+  if (!allow) {
+    throw std::invalid_argument(baseline_path + " is not a baseline of the run in " + dir + " (baseline -> run):" + text +
+                                "\ncompare with a baseline of the same experiment and detectors, or pass --allow-different");
+  }
+  std::cout << "comparing with a baseline of another experiment or detector (--allow-different):" << text << "\n";
 }
 
 void PrintSummary(const std::string& dir) {
@@ -132,14 +148,19 @@ void RegisterRunCommand(CLI::App* app) {
   check->add_option("--compare", *gap, "A,B: is detector A significantly above B in this run (one-sided)")
       ->excludes(base_opt);
   check->add_option("--alpha", *alpha, "Significance level (per object: Bonferroni)")->capture_default_str();
-  check->callback([dir, baseline, gap, alpha] {
+  auto allow_different = std::make_shared<bool>(false);
+  check->add_flag("--allow-different", *allow_different,
+                  "Compare with a baseline of another experiment or detector (the differences are printed)")
+      ->needs(base_opt);
+  check->callback([dir, baseline, gap, alpha, allow_different] {
     if (!gap->empty()) {
       CompareInRun(*dir, *gap, *alpha);
       return;
     }
     if (baseline->empty()) throw std::invalid_argument("check: give --baseline FILE or --compare A,B");
-    const CheckResult r =
-        CheckAgainstBaseline(ReadJson(*dir + "/summary.json", "(not a run folder?)"), ReadJson(*baseline, "baseline"), *alpha);
+    const nlohmann::json base = ReadJson(*baseline, "baseline");
+    RefuseUnlikeBaseline(*dir, *baseline, base, *allow_different);
+    const CheckResult r = CheckAgainstBaseline(ReadJson(*dir + "/summary.json", "(not a run folder?)"), base, *alpha);
     for (const auto& line : r.lines) std::cout << line << "\n";
     std::cout << (r.regressed ? "REGRESSION: success rate dropped significantly\n" : "no significant drop\n");
     if (r.regressed) ExitCode() = 1;

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "common/field_checks.h"
+#include "common/text_format.h"
 #include "model/map_conventions.h"
 #include "sim/camera.h"
 #include "sim/depth_sensor.h"
@@ -126,6 +127,16 @@ struct ExperimentCamera {
   LookConfig look;       ///< textures, highlights, sRGB, ambient occlusion, colour noise (sim/render_look.h)
   bool self_filter = false;  ///< the robot's pixels return no depth (sim/depth_sensor.h, ApplySelfFilter)
 
+  static constexpr double kMinHeightM = 0.10;  ///< lowest camera position above the table [m]
+  /// Largest angle between the optical axis and straight down; the oblique preset is 35 [deg].
+  static constexpr double kMaxTiltDeg = 75.0;
+  /// The optical axis's angle from straight down [deg] (0 when position and target coincide).
+  double TiltFromDownDeg() const {
+    const Eigen::Vector3d axis = target - position;
+    if (axis.norm() < 1e-12) return 0.0;
+    return std::acos(std::clamp(-axis.z() / axis.norm(), -1.0, 1.0)) * 180.0 / M_PI;
+  }
+
   /// Intrinsics and X_WC (image up along +X of W when looking straight down, else along +Z).
   CameraConfig Config() const;
   /// Position, target and intrinsics from the named preset (sim/camera.h), `preset` kept.
@@ -148,6 +159,15 @@ struct ExperimentCamera {
     a->Visit("position", &position);
     a->Visit("target", &target);
     a->Require((target - position).norm() >= 0.05, "target", "must be at least 5 cm from camera.position");
+    // The detectors and the depth model assume a camera above the table looking down at it (the
+    // table's top is z = 0, sim/world.h); below it or looking sideways, every frame is the slab's
+    // underside or the room, and a run would record detector failures that are the camera's.
+    a->Require(position.z() >= kMinHeightM, "position",
+               "z = " + FormatFixed(position.z(), 3) + " m: the camera must be above the table (its top is z = 0), "
+               "at least " + FormatFixed(kMinHeightM, 2) + " m");
+    a->Require(TiltFromDownDeg() <= kMaxTiltDeg, "target",
+               "the camera looks " + FormatFixed(TiltFromDownDeg(), 0) + " degrees from straight down; at most " +
+                   FormatFixed(kMaxTiltDeg, 0) + " to see the table from above");
     a->Visit("intrinsics", &intrinsics);
     if (a->Has("noise") && Archive::kReading) noise.enabled = true;  // a `noise:` block turns it on
     a->Visit("noise", &noise);

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 
 namespace nasgrasp {
@@ -73,8 +74,28 @@ class TorchScriptNetwork : public ExportedNetwork {
     return maps;
   }
 
+  std::string InputMismatch(int channels, int size) override {
+    torch::NoGradGuard no_grad;
+    const torch::Tensor probe = torch::zeros({1, channels, size, size});
+    try {
+      module_.forward({probe});
+    } catch (const std::exception& e) {
+      return "it does not run on a " + Shape(probe) + " input (" + LastLine(e.what()) + ")";
+    }
+    return "";
+  }
+
  private:
   static std::string FirstLine(const std::string& text) { return text.substr(0, text.find('\n')); }
+  // TorchScript puts the interpreter's trace first and the failing operation's own error last.
+  static std::string LastLine(const std::string& text) {
+    std::istringstream lines(text);
+    std::string line, last;
+    while (std::getline(lines, line)) {
+      if (line.find_first_not_of(" \t") != std::string::npos) last = line;
+    }
+    return last;
+  }
   static std::string Shape(const torch::Tensor& t) {
     std::string s = "[";
     for (long k = 0; k < t.dim(); ++k) s += (k ? "," : "") + std::to_string(t.size(k));
@@ -96,14 +117,18 @@ struct WireReader {
     }
     return false;
   }
-  // The next field: its number and, for length-delimited ones, its bytes; false at the end.
-  bool Next(int* field, WireReader* bytes) {
+  // The next field: its number and, for length-delimited ones, its bytes (for varints, `value`);
+  // false at the end.
+  bool Next(int* field, WireReader* bytes, std::uint64_t* value = nullptr) {
     std::uint64_t key = 0, n = 0;
     if (p >= end || !Varint(&key)) return false;
     *field = static_cast<int>(key >> 3);
     *bytes = WireReader{p, p};
     switch (key & 7) {
-      case 0: return Varint(&n);
+      case 0:
+        if (!Varint(&n)) return false;
+        if (value != nullptr) *value = n;
+        return true;
       case 1: p += 8; return p <= end;
       case 5: p += 4; return p <= end;
       case 2:
@@ -116,12 +141,73 @@ struct WireReader {
   }
 };
 
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// One ValueInfoProto: its name (1) and, through type (2) -> tensor_type (1) -> shape (2) ->
+// dim (1), each dimension's dim_value (1), or -1 for a named free one (dim_param, 2).
+void ReadValueInfo(WireReader info, std::string* name, std::vector<long>* dims) {
+  const unsigned char* none = info.p;
+  WireReader part{none, none}, type{none, none}, tensor{none, none}, shape{none, none}, dim{none, none};
+  int field = 0;
+  std::uint64_t value = 0;
+  while (info.Next(&field, &part)) {
+    if (field == 1) *name = std::string(reinterpret_cast<const char*>(part.p), part.end - part.p);
+    if (field != 2) continue;
+    while (part.Next(&field, &type)) {
+      if (field != 1) continue;
+      while (type.Next(&field, &tensor)) {
+        if (field != 2) continue;
+        while (tensor.Next(&field, &shape)) {
+          if (field != 1) continue;
+          long size = -1;
+          while (shape.Next(&field, &dim, &value)) {
+            if (field == 1) size = static_cast<long>(value);
+          }
+          dims->push_back(size);
+        }
+      }
+    }
+  }
+}
+
+// The shape of the graph's first input that is not a weight (GraphProto.input = 11, minus the
+// names of its initializers, 5, TensorProto.name = 8). Empty when the file cannot be walked.
+std::vector<long> OnnxGraphInputShape(const std::string& path) {
+  const std::string data = ReadFile(path);
+  const auto* begin = reinterpret_cast<const unsigned char*>(data.data());
+  WireReader model{begin, begin + data.size()}, bytes{begin, begin};
+  int field = 0;
+  while (model.Next(&field, &bytes)) {
+    if (field != 7) continue;
+    std::vector<std::string> weights;
+    std::vector<std::pair<std::string, std::vector<long>>> inputs;
+    WireReader graph = bytes, item{begin, begin}, part{begin, begin};
+    while (graph.Next(&field, &item)) {
+      if (field == 5) {
+        WireReader tensor = item;
+        while (tensor.Next(&field, &part)) {
+          if (field == 8) weights.emplace_back(reinterpret_cast<const char*>(part.p), part.end - part.p);
+        }
+      } else if (field == 11) {
+        inputs.emplace_back();
+        ReadValueInfo(item, &inputs.back().first, &inputs.back().second);
+      }
+    }
+    for (const auto& [name, dims] : inputs) {
+      if (std::find(weights.begin(), weights.end(), name) == weights.end()) return dims;
+    }
+  }
+  return {};
+}
+
 // The graph's output names in the file's order (ModelProto.graph = 7, GraphProto.output = 12,
 // ValueInfoProto.name = 1). OpenCV lists them sorted by name, which would shuffle a network's
 // tuple of maps. Empty when the file cannot be walked.
 std::vector<std::string> OnnxGraphOutputs(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string data = ReadFile(path);
   const auto* begin = reinterpret_cast<const unsigned char*>(data.data());
   WireReader model{begin, begin + data.size()}, field_bytes{begin, begin};
   std::vector<std::string> names;
@@ -156,6 +242,17 @@ class OnnxNetwork : public ExportedNetwork {
     std::sort(sorted_a.begin(), sorted_a.end());
     std::sort(sorted_b.begin(), sorted_b.end());
     if (sorted_a == sorted_b) outputs_ = ordered;  // else OpenCV renamed them: keep its order
+  }
+
+  std::string InputMismatch(int channels, int size) override {
+    const std::vector<long> dims = OnnxGraphInputShape(path_);
+    if (dims.size() != 4) return "";  // not declared as [N,C,H,W]: nothing to hold it to
+    const bool ok = (dims[1] < 0 || dims[1] == channels) && (dims[2] < 0 || dims[2] == size) &&
+                    (dims[3] < 0 || dims[3] == size);
+    if (ok) return "";
+    std::string shape = "[";
+    for (std::size_t k = 0; k < dims.size(); ++k) shape += (k ? "," : "") + (dims[k] < 0 ? "N" : std::to_string(dims[k]));
+    return "its input is declared " + shape + "]";
   }
 
   std::vector<FloatImage> Run(const torch::Tensor& input) override {

@@ -22,6 +22,10 @@ class ExportedNetwork {
   /// @throws std::runtime_error naming the file when the network fails or returns something
   ///   that is not maps.
   virtual std::vector<FloatImage> Run(const torch::Tensor& input) = 0;
+  /// Whether the network takes a [1,channels,size,size] input: "" when it does, else what it
+  /// takes instead. An ONNX file is read for its declared input shape (free dimensions accept
+  /// anything); a TorchScript module, which declares none, is run once on zeros of that shape.
+  virtual std::string InputMismatch(int channels, int size) = 0;
   const std::string& path() const { return path_; }
 
  protected:

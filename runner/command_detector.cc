@@ -144,6 +144,10 @@ void CommandDetector::FailAndRestart(const std::string& what) {
   child_.reset();  // the next request starts a fresh child
   std::error_code ec;
   fs::remove(scratch_dir_ + "/stderr.log", ec);
+  if (replies_ == 0 && ++failures_before_reply_ >= kTriesBeforeGivingUp) {
+    throw DetectorNeverAnsweredError("detector '" + config_.name + "' answered none of its first " +
+                                     std::to_string(failures_before_reply_) + " requests; the last: " + detail);
+  }
   throw std::runtime_error(detail);
 }
 
@@ -206,8 +210,10 @@ Detection CommandDetector::Detect(const RgbdFrame& frame, const CameraConfig& ca
     const std::string what = e.what();
     // A line that is not a reply leaves the stream out of step: start the child again.
     if (what.rfind("the reply is not", 0) == 0 || what.rfind("the reply's id", 0) == 0) FailAndRestart(what);
+    ++replies_;  // a reply, if a wrong one: the detector is alive
     throw;
   }
+  ++replies_;
   d.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return d;
 }

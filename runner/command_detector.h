@@ -5,7 +5,8 @@
 // the crop the networks would see; each reply is one line with the ranked grasps, in image
 // pixels or in W. A child that crashes, hangs past the timeout or prints something that is not
 // a reply fails that one request (Detect throws, the trial records `no_grasp` with the reason)
-// and is started again for the next.
+// and is started again for the next. A command that has answered none of its first
+// kTriesBeforeGivingUp requests is broken, not unlucky: the run stops (DetectorNeverAnsweredError).
 
 #include <memory>
 #include <stdexcept>
@@ -23,7 +24,15 @@ class FrameFilesError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A command detector that has answered none of its first requests (a typo, a missing script, a
+/// crash at start-up). Every trial would be `no_grasp`: trials let it through and the run stops.
+class DetectorNeverAnsweredError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 struct CommandDetectorConfig {
+  std::string name;         ///< the experiment's name for it, for messages
   std::string command;      ///< run by /bin/sh -c
   std::string working_dir;  ///< where it runs ("" = the current folder)
   double timeout_s = 30.0;  ///< longest wait for one reply, the child's start-up included [s]
@@ -46,6 +55,9 @@ class CommandDetector : public Detector {
   /// The children started so far (1 + restarts).
   int starts() const { return starts_; }
 
+  /// Failed requests before any reply after which Detect throws DetectorNeverAnsweredError.
+  static constexpr int kTriesBeforeGivingUp = 3;
+
  private:
   std::string Exchange(const std::string& request);  // one request, one reply line
   [[noreturn]] void FailAndRestart(const std::string& what);
@@ -55,6 +67,8 @@ class CommandDetector : public Detector {
   std::unique_ptr<ChildProcess> child_;
   long next_id_ = 1;
   int starts_ = 0;
+  int replies_ = 0;             // requests answered with a reply (grasps or a reported error)
+  int failures_before_reply_ = 0;
 };
 
 /// The grasps of one reply line, in image pixels: `grasps` as given, `grasps_world` (p_WT, yaw,

@@ -48,8 +48,20 @@ class NetworkDetector : public Detector {
 // A TorchScript or ONNX network with its conventions (model/map_conventions.h).
 class ExportedMapDetector : public Detector {
  public:
+  /// @throws std::invalid_argument when the network does not take what its conventions give it.
   ExportedMapDetector(const DetectorSpec& spec, int crop_size)
-      : network_(LoadExportedNetwork(spec)), conventions_(spec.conventions), crop_size_(ExportedCropSize(spec, crop_size)) {}
+      : network_(LoadExportedNetwork(spec)), conventions_(spec.conventions), crop_size_(ExportedCropSize(spec, crop_size)) {
+    const MapInputConfig& in = conventions_.input;
+    const std::string mismatch = network_->InputMismatch(static_cast<int>(in.channels.size()), in.size);
+    if (mismatch.empty()) return;
+    std::string channels;
+    for (const auto& c : in.channels) channels += (channels.empty() ? "" : ",") + c;
+    throw std::invalid_argument("detector '" + spec.name + "' (" + network_->path() + "): " + mismatch + ", but " +
+                                (spec.preset.empty() ? std::string("its input") : "preset " + spec.preset) + " gives [1," +
+                                std::to_string(in.channels.size()) + "," + std::to_string(in.size) + "," +
+                                std::to_string(in.size) + "] (channels " + channels + ", " + std::to_string(in.size) +
+                                " px): name the preset it was trained with, or set input: {channels, size}");
+  }
 
   Detection Detect(const RgbdFrame& frame, const CameraConfig& camera, bool) override {
     Detection d;
@@ -126,11 +138,18 @@ int ExportedCropSize(const DetectorSpec& spec, int crop_size) {
 
 CommandDetectorConfig CommandConfig(const DetectorSpec& spec, int crop_size) {
   CommandDetectorConfig config;
+  config.name = spec.name;
   config.command = spec.command;
   config.working_dir = spec.workdir;
   config.timeout_s = spec.timeout_s;
   config.crop_size = crop_size;
   return config;
+}
+
+void CheckDetectorsLoad(const std::vector<DetectorSpec>& detectors, int crop_size, double stroke_m) {
+  for (const DetectorSpec& spec : detectors) {
+    if (!spec.model.empty() || spec.is_map_file()) MakeDetector(spec, crop_size, stroke_m);
+  }
 }
 
 std::unique_ptr<Detector> MakeDetector(const DetectorSpec& spec, int crop_size, double stroke_m) {

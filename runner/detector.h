@@ -48,6 +48,12 @@ CommandDetectorConfig CommandConfig(const DetectorSpec& spec, int crop_size);
 /// @throws std::runtime_error naming a bad model file.
 std::unique_ptr<Detector> MakeDetector(const DetectorSpec& spec, int crop_size, double stroke_m);
 
+/// Loads every model, TorchScript and ONNX detector of `detectors` once, so that a file that does
+/// not load or a network whose input does not match its preset stops a run before its first
+/// trial (commands are tried by their first trials: DetectorNeverAnsweredError).
+/// @throws std::invalid_argument or std::runtime_error naming the detector and the file.
+void CheckDetectorsLoad(const std::vector<DetectorSpec>& detectors, int crop_size, double stroke_m);
+
 /// Image centre of the pixels more than `height_m` above the table plane z = 0 inside the
 /// ObjectRegion (runner/pixel_grasp_command.h); the image centre when there are none.
 Point2 ObjectCentre(const RgbdFrame& frame, const CameraConfig& camera, double height_m = 0.005);

@@ -156,6 +156,7 @@ std::vector<TrialRecord> ReadRunTrials(const std::string& dir) {
 
 std::vector<TrialRecord> RunExperiment(const Experiment& experiment, const RunOptions& options) {
   CheckOptions(options);
+  CheckDetectorsLoad(experiment.detectors, experiment.crop_size, experiment.trial.robot.gripper.stroke_m);
   const fs::path dir = options.out_dir;
   fs::create_directories(dir / "parts");
   const FolderLock lock(dir.string());

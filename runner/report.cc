@@ -12,6 +12,7 @@
 #include "common/atomic_file.h"
 #include "common/statistics.h"
 #include "common/text_format.h"
+#include "runner/run_identity.h"
 #include "sim/grasp_outcome.h"
 
 namespace nasgrasp {
@@ -173,7 +174,11 @@ nlohmann::json Summarize(const std::vector<TrialRecord>& records, const std::str
 void WriteRunOutputs(const std::string& dir_text, const std::vector<TrialRecord>& records, const std::string& name,
                      int max_strips) {
   const fs::path dir = dir_text;
-  const nlohmann::json summary = Summarize(records, name);
+  nlohmann::json summary = Summarize(records, name);
+  // A run folder's summary says what made it, so that it can serve as a baseline (run_identity.h).
+  if (fs::exists(dir / "experiment.yaml") && fs::exists(dir / "provenance.json")) {
+    summary["identity"] = IdentityJson(ReadRunIdentity(dir.string()));
+  }
   WriteFileAtomically((dir / "summary.json").string(), summary.dump(2) + "\n");
   const auto detectors = Detectors(records);
   std::vector<std::string> confusion_files;

@@ -12,22 +12,12 @@
 #include "common/atomic_file.h"
 #include "runner/experiment_run.h"
 #include "runner/report.h"
+#include "runner/run_identity.h"
 #include "runner/run_provenance.h"
 
 namespace nasgrasp {
 namespace fs = std::filesystem;
 namespace {
-
-// An absolute path in a shard's experiment.yaml names a file in its own checkout: compare the
-// name only (the detector files are compared by hash in provenance.json).
-void StripFolders(YAML::Node node) {
-  if (node.IsMap() || node.IsSequence()) {
-    for (auto it = node.begin(); it != node.end(); ++it) StripFolders(node.IsMap() ? it->second : *it);
-  } else if (node.IsScalar()) {
-    const std::string value = node.Scalar();
-    if (!value.empty() && value[0] == '/') node = fs::path(value).filename().string();
-  }
-}
 
 struct Shard {
   std::string dir;
@@ -45,13 +35,12 @@ Shard ReadShard(const std::string& dir) {
   }
   s.provenance = ReadProvenance((fs::path(dir) / "provenance.json").string());
   const std::string yaml_path = (fs::path(dir) / "experiment.yaml").string();
+  // Shards compare by name where paths differ (the detector files by hash in provenance.json).
+  s.experiment = PortableExperimentYaml(yaml_path, true);
   try {
-    YAML::Node experiment = YAML::LoadFile(yaml_path);
-    s.name = experiment["name"].as<std::string>("merged");
-    StripFolders(experiment);
-    s.experiment = YAML::Dump(experiment);
+    s.name = YAML::Load(s.experiment)["name"].as<std::string>("merged");
   } catch (const YAML::Exception& e) {
-    throw std::runtime_error(yaml_path + ": " + e.what());
+    throw std::runtime_error(yaml_path + ": name: " + e.what());
   }
   s.trials = ReadRunTrials(dir);
   return s;

@@ -97,12 +97,22 @@ std::vector<std::string> ProvenanceDifferences(const RunProvenance& before, cons
     differ("shard", std::to_string(before.shard) + "/" + std::to_string(before.shards),
            std::to_string(now.shard) + "/" + std::to_string(now.shards));
   }
-  for (const auto& [file, hash] : before.detector_files) {
-    const auto found = now.detector_files.find(file);
-    differ("detector file " + file, hash, found == now.detector_files.end() ? "" : found->second);
+  for (auto& d : FileHashDifferences(before.detector_files, now.detector_files)) out.push_back(std::move(d));
+  return out;
+}
+
+std::vector<std::string> FileHashDifferences(const std::map<std::string, std::string>& before,
+                                             const std::map<std::string, std::string>& now) {
+  std::vector<std::string> out;
+  auto differ = [&](const std::string& file, const std::string& a, const std::string& b) {
+    if (a != b) out.push_back("detector file " + file + ": " + (a.empty() ? "(none)" : a) + " -> " + (b.empty() ? "(none)" : b));
+  };
+  for (const auto& [file, hash] : before) {
+    const auto found = now.find(file);
+    differ(file, hash, found == now.end() ? "" : found->second);
   }
-  for (const auto& [file, hash] : now.detector_files) {
-    if (!before.detector_files.count(file)) differ("detector file " + file, "", hash);
+  for (const auto& [file, hash] : now) {
+    if (!before.count(file)) differ(file, "", hash);
   }
   return out;
 }

@@ -32,6 +32,10 @@ std::string ProvenanceJson(const RunProvenance& provenance);
 /// @throws std::runtime_error naming `path` and the field when the JSON is malformed.
 RunProvenance ReadProvenance(const std::string& path);
 
+/// "detector file KEY: before -> now" for each key whose hash differs or is on one side only.
+std::vector<std::string> FileHashDifferences(const std::map<std::string, std::string>& before,
+                                             const std::map<std::string, std::string>& now);
+
 /// Every difference between two provenances, "field: before -> now", one per line.
 /// `with_binary` false leaves the binary's hash and the shard out (shards from other checkouts).
 std::vector<std::string> ProvenanceDifferences(const RunProvenance& before, const RunProvenance& now,

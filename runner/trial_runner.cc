@@ -128,6 +128,8 @@ std::optional<GraspCommand> TrialWorker::ChooseGrasp(const TrialSpec& spec, cons
     return plan.command;
   } catch (const FrameFilesError&) {
     throw;  // the harness's own failure (a full disk), not the detector's: the run stops
+  } catch (const DetectorNeverAnsweredError&) {
+    throw;  // a command that never worked: every trial would be no_grasp, so the run stops
   } catch (const std::exception& e) {
     r->detail = std::string("detector failed: ") + e.what();
     return std::nullopt;

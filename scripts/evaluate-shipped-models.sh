@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The evaluations behind the README's issue #14 tables, on the weights in results/models/ (run
 # from the repository root after `make build`; ~25 min on the 2-core machine). Writes the
-# baselines results/*.json that `nasgrasp check --baseline` compares with.
+# baselines results/*.json that `nasgrasp check --baseline` compares with. `--trials-only` skips
+# step 1 (it needs the training data) and re-makes the robot trials and the baselines.
 set -euo pipefail
+TRIALS_ONLY=0; [ "${1:-}" = "--trials-only" ] && TRIALS_ONLY=1
 BIN=${BIN:-build/nasgrasp}
 DATA=${DATA:-/var/tmp/nasgrasp/sim_v2}      # scripts/train-shipped-models.sh, step 1
 SHARED=${SHARED:-../shared/data}             # the real samples (optional)
@@ -11,6 +13,7 @@ mkdir -p "$OUT"
 # 1. Rectangle metric: the held-out object-wise fold of the training data (objects never seen in
 #    training), the real Cornell and Jacquard samples; both crops.
 for m in model_ii ggcnn grconvnet; do
+  [ "$TRIALS_ONLY" = 1 ] && break
   for crop in center gt; do
     $BIN eval --model results/models/$m.pt --data "sim:$DATA" --split object:5:0 --crop $crop --json > "$OUT/eval_${m}_sim_$crop.json"
     if [ -d "$SHARED/cornell" ]; then
@@ -21,11 +24,13 @@ for m in model_ii ggcnn grconvnet; do
   done
 done
 # 2. Robot trials (the outcomes do not depend on --jobs), then the baselines.
-for e in targets distractors deformables unseen compare compare_no_finger_check compare_as_predicted \
-         targets_realistic_look ggcnn_released ggcnn_released_cornell_kinect ggcnn_released_oblique_d435; do
+for e in targets distractors deformables unseen targets_hint distractors_hint compare compare_no_finger_check \
+         compare_as_predicted targets_realistic_look ggcnn_released ggcnn_released_cornell_kinect ggcnn_released_oblique_d435; do
   $BIN run experiments/$e.yaml --out "$OUT/$e" --jobs "${JOBS:-2}"
 done
 for e in targets distractors deformables unseen; do cp "$OUT/$e/summary.json" results/${e}_model_ii.json; done
+# The hand-picked grasps on every rigid catalogue object: the physics' own baseline (make regress).
+for e in targets_hint distractors_hint; do cp "$OUT/$e/summary.json" results/$e.json; done
 for e in compare compare_no_finger_check compare_as_predicted targets_realistic_look ggcnn_released; do
   cp "$OUT/$e/summary.json" results/$e.json
   cp "$OUT/$e/comparison.md" results/$e.md

@@ -22,3 +22,5 @@ target_include_directories(search_command_test SYSTEM PRIVATE ${OpenCV_INCLUDE_D
 add_dependencies(search_command_test nasgrasp)
 nasgrasp_add_test(main_test SOURCES main_test.cc TIMEOUT 300)
 add_dependencies(main_test nasgrasp)
+nasgrasp_add_test(regress_test SOURCES regress_test.cc LIBS nlohmann_json::nlohmann_json TIMEOUT 300)
+add_dependencies(regress_test nasgrasp)

@@ -1,6 +1,6 @@
 // End to end through the command line: `nasgrasp run` on a small antipodal experiment, `check`
-// exiting 1 against a much better baseline and 0 against its own result, and a bad experiment
-// file rejected with exit code 2 before any trial runs.
+// exiting 1 against a much better baseline, 0 against its own result and 2 against another
+// experiment's, and a bad experiment file rejected with exit code 2 before any trial runs.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -71,6 +71,28 @@ TEST(RunCommandTest, RunThenCheckAgainstBaselines) {
   const auto again = RunNasgrasp("run " + (dir / "exp.yaml").string() + " --out " + (dir / "out").string());
   EXPECT_NE(again.exit_code, 0);
   EXPECT_THAT(again.text, HasSubstr("--resume"));
+}
+
+// `check` compares like with like: another experiment's baseline is refused with exit 2, naming
+// the field, before any figure is printed; --allow-different compares anyway and says so.
+TEST(RunCommandTest, CheckRefusesAnotherExperimentsBaseline) {
+  const fs::path a = ExperimentFolder("nasgrasp_cli_like_a", "like", 3, 2, "none");
+  const fs::path b = ExperimentFolder("nasgrasp_cli_like_b", "like", 4, 2, "none");
+  for (const fs::path& dir : {a, b}) {
+    const auto run = RunNasgrasp("run " + (dir / "exp.yaml").string() + " --out " + (dir / "out").string());
+    ASSERT_EQ(run.exit_code, 0) << run.text;
+  }
+  const std::string check = "check " + (a / "out").string() + " --baseline " + (b / "out" / "summary.json").string();
+  const auto refused = RunNasgrasp(check);
+  EXPECT_EQ(refused.exit_code, 2) << refused.text;
+  EXPECT_THAT(refused.text, HasSubstr("is not a baseline of the run"));
+  EXPECT_THAT(refused.text, HasSubstr("seed: 4 -> 3"));
+  EXPECT_THAT(refused.text, ::testing::Not(HasSubstr("vs baseline")));
+  const auto allowed = RunNasgrasp(check + " --allow-different");
+  EXPECT_NE(allowed.exit_code, 2) << allowed.text;
+  EXPECT_THAT(allowed.text, HasSubstr("--allow-different"));
+  EXPECT_THAT(allowed.text, HasSubstr("seed: 4 -> 3"));
+  EXPECT_THAT(allowed.text, HasSubstr("vs baseline"));
 }
 
 TEST(RunCommandTest, MpiRanksGiveTheSameRowsAsOneProcess) {

@@ -120,6 +120,45 @@ TEST(ExportedNetworkRun, TorchScriptAndOnnxGiveTheSameTrials) {
   fs::remove_all(dir);
 }
 
+// The released GG-CNN (1 channel, 300 px) under preset grconvnet (4 channels, 224 px) is refused
+// before a run folder exists, through ONNX's declared input and TorchScript's probe alike.
+TEST(ExportedNetworkRun, ANetworkWhoseInputDoesNotMatchItsPresetIsRefused) {
+  const fs::path models = fs::path(NASGRASP_SOURCE_ROOT) / "results" / "models" / "ggcnn_cornell_released";
+  const fs::path dir = FreshFolder("nasgrasp_wrong_preset");
+  const std::pair<const char*, const char*> cases[] = {
+      {"onnx: ggcnn_cornell.onnx", "its input is declared [1,1,300,300]"},
+      {"torchscript: ggcnn_cornell.pt", "expected input[1, 4, 224, 224] to have 1 channels"}};
+  for (const auto& [entry, says] : cases) {
+    std::ofstream(dir / "exp.yaml") << "name: wrong\ndetectors:\n  - {name: released, "
+                                    << std::string(entry).replace(std::string(entry).find(' ') + 1, 0,
+                                                                  models.string() + "/")
+                                    << ", preset: grconvnet}\nobjects:\n  - {name: mug, poses: random, count: 1}\n";
+    const auto run = RunNasgrasp("run " + (dir / "exp.yaml").string() + " --out " + (dir / "out").string());
+    EXPECT_EQ(run.exit_code, 2) << run.text;
+    EXPECT_THAT(run.text, HasSubstr("detector 'released'"));
+    EXPECT_THAT(run.text, HasSubstr(says));
+    EXPECT_THAT(run.text, HasSubstr("preset grconvnet gives [1,4,224,224]"));
+    EXPECT_FALSE(fs::exists(dir / "out")) << entry;
+  }
+  fs::remove_all(dir);
+}
+
+// A `command:` detector that never answers (here it exits 3 at once, saying why on stderr) stops
+// the run with exit 2 naming it and its stderr, instead of recording every trial as no_grasp.
+TEST(CommandRun, ACommandThatNeverAnswersStopsTheRun) {
+  const fs::path dir = FreshFolder("nasgrasp_dead_command");
+  std::ofstream(dir / "exp.yaml")
+      << "name: dead\ndetectors:\n  - {name: broken, command: \"echo no module named torch >&2; exit 3\"}\n"
+      << "objects:\n  - {name: can, poses: random, count: 8}\noutputs: {strips: none}\n";
+  const auto run = RunNasgrasp("run " + (dir / "exp.yaml").string() + " --out " + (dir / "out").string() + " --jobs 2");
+  EXPECT_EQ(run.exit_code, 2) << run.text;
+  EXPECT_THAT(run.text, HasSubstr("detector 'broken' answered none of its first 3 requests"));
+  EXPECT_THAT(run.text, HasSubstr("its stderr ends: no module named torch"));
+  EXPECT_FALSE(fs::exists(dir / "out" / "summary.json"));
+  EXPECT_LT(ReadTrials(dir / "out" / "trials.csv").size(), 8u);  // stopped, not run to the end
+  fs::remove_all(dir);
+}
+
 TEST(CommandRun, PythonAntipodalGivesTheCppBaselinesGrasps) {
   if (testing::PythonWithTorch().empty()) GTEST_SKIP() << "no /usr/bin/python3 with numpy and cv2";
   const fs::path dir = FreshFolder("nasgrasp_antipodal_py");

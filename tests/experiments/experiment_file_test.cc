@@ -198,6 +198,31 @@ outputs: {strips: some}
   EXPECT_THAT(message, HasSubstr("outputs.strips: must be one of all, failures, none (got 'some')"));
 }
 
+// A camera under the table or looking sideways would make every trial a detector failure.
+TEST(ExperimentFileTest, ACameraThatCannotSeeTheTableFromAboveIsRefused) {
+  const std::string below = Write("exp_camera_below.yaml", R"(detector: {baseline: antipodal}
+camera: {position: [0.5, 0.0, -0.2], target: [0.5, 0.0, 0.0]}
+objects:
+  - {name: box}
+)");
+  EXPECT_THAT(ErrorOf([&] { LoadExperiment(below); }),
+              HasSubstr("camera.position: z = -0.200 m: the camera must be above the table"));
+  const std::string sideways = Write("exp_camera_sideways.yaml", R"(detector: {baseline: antipodal}
+camera: {position: [0.0, 0.0, 0.3], target: [1.0, 0.0, 0.35]}
+objects:
+  - {name: box}
+)");
+  EXPECT_THAT(ErrorOf([&] { LoadExperiment(sideways); }),
+              HasSubstr("camera.target: the camera looks 93 degrees from straight down; at most 75"));
+  // The oblique preset (35 degrees) is a camera from above.
+  const std::string oblique = Write("exp_camera_oblique.yaml", R"(detector: {baseline: antipodal}
+camera: {preset: oblique_d435}
+objects:
+  - {name: box}
+)");
+  EXPECT_EQ(ErrorOf([&] { LoadExperiment(oblique); }), "");
+}
+
 TEST(ExperimentFileTest, RandomPoseRangesMustBeLowToHigh) {
   const std::string path = Write("exp_bad_ranges.yaml", R"(detector: {baseline: antipodal}
 objects:

@@ -10,3 +10,4 @@ add_test(NAME PhysicsCheck.all_rows COMMAND $<TARGET_FILE:nasgrasp> physics-chec
 set_tests_properties(PhysicsCheck.all_rows PROPERTIES TIMEOUT 600)
 nasgrasp_add_test(command_detector_test SOURCES command_detector_test.cc LIBS nasgrasp_runner)
 nasgrasp_add_test(run_merge_test SOURCES run_merge_test.cc LIBS nasgrasp_runner TIMEOUT 300)
+nasgrasp_add_test(run_identity_test SOURCES run_identity_test.cc LIBS nasgrasp_runner TIMEOUT 300)

@@ -1,7 +1,7 @@
 // A detector in another process: the protocol's replies parsed and checked, and children that
 // crash, hang or print garbage failing one request each (with the reason) and being started again
-// for the next. The child scripts are small Python programs written here (the standard library
-// only).
+// for the next; a command that has never answered gives up after its first few tries. The child
+// scripts are small Python programs written here (the standard library only).
 
 #include "runner/command_detector.h"
 
@@ -112,12 +112,53 @@ INSTANTIATE_TEST_SUITE_P(
                       Fault{"outside", "grasp 0 at (700.0, 239.0) px is outside the 640 x 480 image", 1}),
     [](const ::testing::TestParamInfo<Fault>& info) { return std::string(info.param.quirk); });
 
-TEST(CommandDetector, ACommandThatCannotRunFailsEachRequest) {
-  CommandDetector detector(Config("/no/such/detector --flag"));
+TEST(CommandDetector, ACommandThatNeverAnswersStopsAfterItsFirstTries) {
+  CommandDetectorConfig config = Config("/no/such/detector --flag");
+  config.name = "mine";
+  CommandDetector detector(config);
   const CameraConfig camera;
-  EXPECT_NE(ErrorOf([&] { detector.Detect(BlockFrame(), camera, false); }).find("exit status 127"), std::string::npos);
-  EXPECT_NE(ErrorOf([&] { detector.Detect(BlockFrame(), camera, false); }).find("exit status 127"), std::string::npos);
-  EXPECT_EQ(detector.starts(), 2);
+  for (int k = 1; k < CommandDetector::kTriesBeforeGivingUp; ++k) {  // a trial's failure, each
+    try {
+      detector.Detect(BlockFrame(), camera, false);
+      ADD_FAILURE() << "request " << k << " answered";
+    } catch (const DetectorNeverAnsweredError& e) {
+      ADD_FAILURE() << "gave up at request " << k << ": " << e.what();
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("exit status 127"), std::string::npos) << e.what();
+    }
+  }
+  try {
+    detector.Detect(BlockFrame(), camera, false);
+    ADD_FAILURE() << "the last try answered";
+  } catch (const DetectorNeverAnsweredError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("detector 'mine' answered none of its first 3 requests"), std::string::npos) << what;
+    EXPECT_NE(what.find("exit status 127"), std::string::npos) << what;
+  }
+  EXPECT_EQ(detector.starts(), CommandDetector::kTriesBeforeGivingUp);
+}
+
+// Once it has answered, a child's crashes stay one trial's failure each, however many.
+TEST(CommandDetector, ACommandThatHasAnsweredIsNeverGivenUp) {
+  const std::string flag = (fs::temp_directory_path() / ("nasgrasp_answered_" + std::to_string(getpid()))).string();
+  fs::remove(flag);
+  // The first child answers request 1 and crashes on request 2; every later child exits at once.
+  CommandDetector detector(
+      Config("if [ -e " + flag + " ]; then exit 4; fi; touch " + flag + "; exec " + Script("crash", 2)));
+  const CameraConfig camera;
+  EXPECT_EQ(ErrorOf([&] { detector.Detect(BlockFrame(), camera, false); }), "");
+  for (int k = 0; k < 2 * CommandDetector::kTriesBeforeGivingUp; ++k) {
+    try {
+      detector.Detect(BlockFrame(), camera, false);
+      ADD_FAILURE() << "request " << k + 2 << " answered";
+    } catch (const DetectorNeverAnsweredError& e) {
+      ADD_FAILURE() << "gave up on a detector that had answered: " << e.what();
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(k == 0 ? "exit status 3" : "exit status 4"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(detector.starts(), 2 * CommandDetector::kTriesBeforeGivingUp);
+  fs::remove(flag);
 }
 
 TEST(ParseCommandReply, PixelsAndWorldGrasps) {

@@ -1,0 +1,77 @@
+// The regression gate (scripts/regress.sh, `make regress`) on a set of its own: it passes against
+// an honest baseline, exits 1 naming the experiment when a baseline of the same run holds more
+// successes than the run gets, and exits 2 when a baseline is missing.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "tests/support/test_support.h"
+
+namespace nasgrasp {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using nasgrasp::testing::CommandOutput;
+using nasgrasp::testing::RunNasgrasp;
+using nasgrasp::testing::RunShell;
+
+// The transparent glass leaves the antipodal detector only holes: 0 of 3, no physics, fast.
+class RegressTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    // One folder per test: ctest -j runs them side by side.
+    dir_ = fs::temp_directory_path() /
+           ("nasgrasp_regress_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    std::ofstream(dir_ / "glass.yaml") << "name: glass\nseed: 3\ndetector: {baseline: antipodal}\n"
+                                       << "objects:\n  - {name: glass, poses: random, count: 3}\n"
+                                       << "outputs: {strips: none}\n";
+    const auto run = RunNasgrasp("run " + (dir_ / "glass.yaml").string() + " --out " + (dir_ / "base").string());
+    ASSERT_EQ(run.exit_code, 0) << run.text;
+    std::ifstream(dir_ / "base" / "summary.json") >> summary_;
+    ASSERT_EQ(summary_["successes"], 0) << "the glass is meant to defeat the detector";
+  }
+  CommandOutput Regress(const std::string& baseline) {
+    std::ofstream(dir_ / "set.txt") << "# a test set\n" << (dir_ / "glass.yaml").string() << "  " << baseline << "\n";
+    return RunShell("cd " + std::string(NASGRASP_SOURCE_ROOT) + " && OUT=" + (dir_ / "regress").string() +
+                    " bash scripts/regress.sh " + NASGRASP_BINARY_DIR + " " + (dir_ / "set.txt").string());
+  }
+  fs::path dir_;
+  nlohmann::json summary_;
+};
+
+TEST_F(RegressTest, AnHonestBaselinePasses) {
+  const auto out = Regress((dir_ / "base" / "summary.json").string());
+  EXPECT_EQ(out.exit_code, 0) << out.text;
+  EXPECT_THAT(out.text, HasSubstr("glass: ok"));
+  EXPECT_THAT(out.text, HasSubstr("regress: no significant drop"));
+}
+
+TEST_F(RegressTest, ADropFails) {
+  nlohmann::json better = summary_;  // the same experiment and detector, 30 of 30
+  better["trials"] = better["successes"] = 30;
+  for (auto& [d, det] : better["per_detector"].items()) {
+    det["trials"] = det["successes"] = 30;
+    for (auto& [o, c] : det["per_object"].items()) c["trials"] = c["successes"] = 30;
+  }
+  std::ofstream(dir_ / "better.json") << better.dump();
+  const auto out = Regress((dir_ / "better.json").string());
+  EXPECT_EQ(out.exit_code, 1) << out.text;
+  EXPECT_THAT(out.text, HasSubstr("glass: REGRESSED"));
+  EXPECT_THAT(out.text, HasSubstr("regress: a significant drop"));
+}
+
+TEST_F(RegressTest, AMissingBaselineIsBadInput) {
+  const auto out = Regress((dir_ / "nowhere.json").string());
+  EXPECT_EQ(out.exit_code, 2) << out.text;
+  EXPECT_THAT(out.text, HasSubstr("nowhere.json"));
+}
+
+}  // namespace
+}  // namespace nasgrasp
