@@ -12,6 +12,7 @@ add_executable(nasgrasp
   objects_command.cc
   physics_check_command.cc
   render_command.cc
+  results_command.cc
   run_command.cc
   search_command.cc
   train_command.cc

@@ -21,5 +21,6 @@ void RegisterEvalCommand(CLI::App* app);
 void RegisterRunCommand(CLI::App* app);
 void RegisterSearchCommand(CLI::App* app);
 void RegisterPhysicsCheckCommand(CLI::App* app);
+void RegisterResultsCommand(CLI::App* app);
 
 }  // namespace nasgrasp::app

@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
   nasgrasp::app::RegisterRunCommand(&app);
   nasgrasp::app::RegisterSearchCommand(&app);
   nasgrasp::app::RegisterPhysicsCheckCommand(&app);
+  nasgrasp::app::RegisterResultsCommand(&app);
   int code = 0;
   try {
     app.parse(argc, argv);

@@ -13,6 +13,7 @@ add_library(nasgrasp_runner
   grasp_depth_figure.cc
   label_agreement.cc
   report.cc
+  results_table.cc
   run_identity.cc
   run_merge.cc
   run_provenance.cc

@@ -2,7 +2,7 @@
 """Fail when a tracked file speaks of how the project was written instead of what it is.
 
 The project speaks to its users in versions, dates and commits (docs/CHANGELOG.md); a line that
-numbers a working session ("session 14", "the session-4 model") means nothing to a reader and
+numbers a working session (the word followed by its number) means nothing to a reader and
 cannot be looked up. Usage: check_no_work_history.py REPO_ROOT. Exit 1 lists file:line: text.
 """
 import os

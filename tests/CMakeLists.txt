@@ -12,3 +12,7 @@ add_test(NAME CodeChecks.UniqueTypeNames
 # No tracked file numbers working sessions (scripts/check_no_work_history.py says why).
 add_test(NAME CodeChecks.NoWorkHistory
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_no_work_history.py ${PROJECT_SOURCE_DIR})
+# The README's results table is the one results/*.json give (nasgrasp results-table).
+add_test(NAME CodeChecks.ReadmeResultsTable
+  COMMAND $<TARGET_FILE:nasgrasp> results-table --results ${PROJECT_SOURCE_DIR}/results
+          --check ${PROJECT_SOURCE_DIR}/README.md)
