@@ -4,7 +4,7 @@ JOBS ?= 2
 # Leaks are not checked: LibTorch, OpenMPI and Mesa keep allocations until exit by design.
 ASAN_OPTIONS ?= detect_leaks=0:abort_on_error=1:detect_stack_use_after_return=0
 
-.PHONY: all deps build run test test-all regress sanitize bench examples clean
+.PHONY: all deps build run test regress sanitize bench examples clean
 
 all: build
 
@@ -19,12 +19,9 @@ build: deps
 run: build
 	@bash scripts/run-demo.sh $(BUILD)
 
-# Fast tests (the default CI run); `make test-all` adds the slow ones.
+# Every test (the CI run: about 5 minutes on 2 cores once built).
 test: build
-	@cd $(BUILD) && ctest -LE slow -j $(JOBS) --output-on-failure --timeout 600
-
-test-all: build
-	@cd $(BUILD) && ctest -j $(JOBS) --output-on-failure --timeout 1200
+	@cd $(BUILD) && ctest -j $(JOBS) --output-on-failure --timeout 600
 
 # The regression gate (experiments/regress.txt): fresh runs checked against the shipped
 # baselines; exit 1 on a significant drop. .ci/run runs it after the tests.

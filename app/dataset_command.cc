@@ -1,7 +1,7 @@
-// `nasgrasp dataset generate`: the physics-labelled simulated dataset (runner/dataset_generator.h).
+// `nasgrasp dataset generate`: the physics-labelled simulated dataset (runner/dataset/dataset_generator.h).
 // `nasgrasp dataset info`: what a dataset folder holds.
-// `nasgrasp dataset stats`: what a generated dataset holds (runner/dataset_stats.h).
-// `nasgrasp dataset agreement`: the labeller against the full UR5 trial (runner/label_agreement.h).
+// `nasgrasp dataset stats`: what a generated dataset holds (runner/dataset/dataset_stats.h).
+// `nasgrasp dataset agreement`: the labeller against the full UR5 trial (runner/dataset/label_agreement.h).
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -16,9 +16,9 @@
 #include "common/atomic_file.h"
 #include "model/grasp_dataset.h"
 #include "model/grasp_drawing.h"
-#include "runner/dataset_generator.h"
-#include "runner/dataset_stats.h"
-#include "runner/label_agreement.h"
+#include "runner/dataset/dataset_generator.h"
+#include "runner/dataset/dataset_stats.h"
+#include "runner/dataset/label_agreement.h"
 
 namespace nasgrasp::app {
 namespace {

@@ -21,12 +21,12 @@
 #include "model/model_file.h"
 #include "model/preprocess.h"
 #include "experiments/experiment_file.h"
-#include "runner/command_detector.h"
-#include "runner/detector.h"
-#include "runner/grasp_depth_figure.h"
-#include "runner/pixel_grasp_command.h"
-#include "sim/camera.h"
-#include "sim/render_output.h"
+#include "runner/trials/command_detector.h"
+#include "runner/trials/detector.h"
+#include "runner/trials/grasp_depth_figure.h"
+#include "runner/trials/pixel_grasp_command.h"
+#include "sim/render/camera.h"
+#include "sim/render/render_output.h"
 
 namespace nasgrasp::app {
 namespace {

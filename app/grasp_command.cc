@@ -6,7 +6,7 @@
 #include "app/arg_parsing.h"
 #include "app/commands.h"
 #include "app/object_flags.h"
-#include "sim/single_trial.h"
+#include "sim/trial/single_trial.h"
 
 namespace nasgrasp::app {
 namespace {

@@ -1,4 +1,4 @@
-// `nasgrasp info`: versions of the linked libraries.
+// `nasgrasp info`: versions of the project, its physics and look, and the linked libraries.
 
 #include <LinearMath/btScalar.h>
 #include <assimp/version.h>
@@ -9,7 +9,10 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
-#include "sim/source_root.h"
+#include "common/source_root.h"
+#include "common/version.h"
+#include "sim/physics/world.h"
+#include "sim/render/render_look.h"
 
 namespace nasgrasp::app {
 
@@ -22,7 +25,9 @@ namespace {
 
 nlohmann::json Versions() {
   nlohmann::json v;
-  v["nasgrasp"] = "0.1.0";
+  v["nasgrasp"] = kNasgraspVersion;
+  v["physics_version"] = std::to_string(kPhysicsVersion);  // what a trial's physics is (sim/physics/world.h)
+  v["look_version"] = std::to_string(kLookVersion);
   v["bullet"] = std::to_string(btGetVersion() / 100) + "." + std::to_string(btGetVersion() % 100);
   v["bullet_precision"] = btIsDoublePrecision() ? "double" : "single";
   v["eigen"] = std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) +

@@ -8,9 +8,9 @@
 #include "app/mpi_ranks.h"
 #include "common/progress_line.h"
 #include "common/version.h"
-#include "sim/memory_tuning.h"
-#include "sim/render_look.h"
-#include "sim/world.h"
+#include "common/memory_tuning.h"
+#include "sim/render/render_look.h"
+#include "sim/physics/world.h"
 
 // Read by jemalloc (linked into the binary) at start-up: never return freed pages to the OS.
 // Measured: a GG-CNN training step 12 s with glibc's allocator, 2 s with this.

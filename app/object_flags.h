@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "sim/scene_object.h"
+#include "sim/trial/scene_object.h"
 
 namespace nasgrasp::app {
 

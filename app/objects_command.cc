@@ -7,11 +7,11 @@
 
 #include "app/commands.h"
 #include "objects/catalogue.h"
-#include "sim/convex_parts.h"
-#include "sim/mass_properties.h"
-#include "sim/settle_check.h"
-#include "sim/squeeze_check.h"
-#include "sim/source_root.h"
+#include "sim/physics/convex_parts.h"
+#include "sim/physics/mass_properties.h"
+#include "sim/trial/settle_check.h"
+#include "sim/trial/squeeze_check.h"
+#include "common/source_root.h"
 
 namespace nasgrasp::app {
 namespace {

@@ -1,11 +1,11 @@
-// `nasgrasp physics-check [--json] [--quick]`: the known-answer physics table (runner/physics_checks.h);
+// `nasgrasp physics-check [--json] [--quick]`: the known-answer physics table (runner/physics_check/physics_checks.h);
 // exits 1 when a row fails.
 
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
-#include "runner/physics_checks.h"
+#include "runner/physics_check/physics_checks.h"
 
 namespace nasgrasp::app {
 namespace {

@@ -6,13 +6,13 @@
 #include "app/arg_parsing.h"
 #include "app/commands.h"
 #include "common/config_fields.h"
-#include "sim/depth_sensor.h"
+#include "sim/render/depth_sensor.h"
 #include "app/object_flags.h"
 #include "experiments/experiment_file.h"
-#include "sim/grasp_executor.h"
-#include "sim/primitive_object.h"
-#include "sim/render_output.h"
-#include "sim/renderer.h"
+#include "sim/robot/grasp_executor.h"
+#include "sim/physics/primitive_object.h"
+#include "sim/render/render_output.h"
+#include "sim/render/renderer.h"
 
 namespace nasgrasp::app {
 namespace {
@@ -33,7 +33,7 @@ struct RenderFlags {
   std::uint64_t seed = 0;
 };
 
-// --look: "realistic" or a YAML file of LookConfig's fields (sim/render_look.h).
+// --look: "realistic" or a YAML file of LookConfig's fields (sim/render/render_look.h).
 LookConfig LookFromFlag(const std::string& text) {
   if (text.empty()) return {};
   if (text == "realistic") return RealisticLook();
@@ -104,7 +104,7 @@ void RegisterRenderCommand(CLI::App* app) {
                   "Camera position X,Y,Z [m], looking at the object (default: 0.70 m above "
                   "(0.5, 0), looking down)");
   cmd->add_option("--camera-preset", flags->camera_preset,
-                  "Camera preset: overhead_d435 (the default view), cornell_kinect, oblique_d435 (sim/camera.h)");
+                  "Camera preset: overhead_d435 (the default view), cornell_kinect, oblique_d435 (sim/render/camera.h)");
   cmd->add_flag("--noise", flags->noise, "Apply the depth-sensor model (noise, edge holes)");
   cmd->add_flag("--kinect", flags->kinect,
                 "A Kinect v1-like structured-light sensor: the noise, disparity steps, projector shadows");

@@ -1,11 +1,11 @@
 // `nasgrasp results-table`: the README's results table from the shipped baselines
-// (runner/results_table.h); --check exits 1 when a document's copy differs, --update rewrites it.
+// (runner/runs/results_table.h); --check exits 1 when a document's copy differs, --update rewrites it.
 
 #include <iostream>
 
 #include "app/commands.h"
 #include "common/atomic_file.h"
-#include "runner/results_table.h"
+#include "runner/runs/results_table.h"
 
 namespace nasgrasp::app {
 

@@ -1,5 +1,5 @@
 // `nasgrasp run EXPERIMENT.yaml`, `nasgrasp merge DIR...`, `nasgrasp check DIR --baseline FILE|--compare A,B`:
-// batch grasp experiments (runner/experiment_run.h, runner/report.h).
+// batch grasp experiments (runner/runs/experiment_run.h, runner/runs/report.h).
 
 #include <filesystem>
 #include <fstream>
@@ -7,9 +7,9 @@
 
 #include "app/commands.h"
 #include "app/mpi_ranks.h"
-#include "runner/experiment_run.h"
-#include "runner/report.h"
-#include "runner/run_identity.h"
+#include "runner/runs/experiment_run.h"
+#include "runner/runs/report.h"
+#include "runner/runs/run_identity.h"
 
 namespace nasgrasp::app {
 namespace {

@@ -20,10 +20,10 @@
 #include <vector>
 
 #include "objects/catalogue.h"
-#include "runner/command_detector.h"
-#include "runner/detector.h"
-#include "sim/memory_tuning.h"
-#include "sim/single_trial.h"
+#include "runner/trials/command_detector.h"
+#include "runner/trials/detector.h"
+#include "common/memory_tuning.h"
+#include "sim/trial/single_trial.h"
 
 namespace nasgrasp {
 namespace {

@@ -1,15 +1,15 @@
-// Labelling benchmark: the dataset labeller (floating gripper, sim/gripper_labeller.h) against the
-// full UR5 trial (sim/single_trial.h, the experiments' settings) on the same candidates, drawn
+// Labelling benchmark: the dataset labeller (floating gripper, sim/trial/gripper_labeller.h) against the
+// full UR5 trial (sim/trial/single_trial.h, the experiments' settings) on the same candidates, drawn
 // and planned as `nasgrasp dataset generate` draws them (single objects), in one run on one core.
-// The timing loop is the agreement check's (runner/label_agreement.h).
+// The timing loop is the agreement check's (runner/dataset/label_agreement.h).
 // Usage: labeller_bench [--scenes N] [--candidates K]
 
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 
-#include "runner/label_agreement.h"
-#include "sim/memory_tuning.h"
+#include "runner/dataset/label_agreement.h"
+#include "common/memory_tuning.h"
 
 int main(int argc, char** argv) {
   using namespace nasgrasp;

@@ -9,10 +9,10 @@
 #include <cstring>
 #include <string>
 
-#include "sim/grasp_executor.h"
-#include "sim/memory_tuning.h"
-#include "sim/primitive_object.h"
-#include "sim/renderer.h"
+#include "sim/robot/grasp_executor.h"
+#include "common/memory_tuning.h"
+#include "sim/physics/primitive_object.h"
+#include "sim/render/renderer.h"
 
 namespace {
 
@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
   Robot robot(&scene, RobotConfig{}, JointVector::Zero());
   MoveToHome(&robot, GraspSequenceConfig{});
   const BodyId object = SpawnPrimitive(&scene, DefaultPrimitive("cylinder"), 0.5, 0.0, 0.0);
-  // The realistic look (sim/render_look.h): a wood table, a shiny printed label on the object.
+  // The realistic look (sim/render/render_look.h): a wood table, a shiny printed label on the object.
   const LookConfig look = RealisticLook();
   Appearance textured;
   textured.materials[scene.table()] = look.table;

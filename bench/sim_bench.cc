@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/memory_tuning.h"
-#include "sim/single_trial.h"
+#include "common/memory_tuning.h"
+#include "sim/trial/single_trial.h"
 
 namespace nasgrasp {
 namespace {

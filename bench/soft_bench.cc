@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "objects/catalogue.h"
-#include "sim/memory_tuning.h"
-#include "sim/squeeze_check.h"
+#include "common/memory_tuning.h"
+#include "sim/trial/squeeze_check.h"
 
 namespace nasgrasp {
 namespace {

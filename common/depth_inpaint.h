@@ -1,6 +1,6 @@
 #pragma once
 // Filling depth holes the one way the project does it (a network's input, model/preprocess.cc,
-// and the sensor model's `filled` variant, sim/depth_sensor.cc): OpenCV's Navier-Stokes
+// and the sensor model's `filled` variant, sim/render/depth_sensor.cc): OpenCV's Navier-Stokes
 // inpainting on the depth scaled to [0, 1] by its valid range, scaled back. Header-only: it needs
 // OpenCV, which the libraries that call it link and common/ does not.
 

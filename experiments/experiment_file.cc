@@ -102,9 +102,8 @@ void CheckObjects(const fs::path& dir, Experiment* ex, std::vector<std::string>*
     ExperimentObject& obj = ex->objects[i];
     const std::string where = "objects[" + std::to_string(i) + "].";
     if (!obj.name.empty()) {
-      // A mesh file (or anything with a folder in it) is relative to the experiment file.
-      const bool path = IsMeshPath(obj.name) || obj.name.find('/') != std::string::npos;
-      const std::string resolved = path ? Resolve(dir, obj.name) : obj.name;
+      // A file is relative to the experiment file; resolving it here checks it once, in objects/.
+      const std::string resolved = NamesObjectFile(obj.name) ? Resolve(dir, obj.name) : obj.name;
       try {
         ResolveObject(resolved, obj.scale, obj.mass_kg);
         obj.name = resolved;

@@ -17,10 +17,10 @@
 #include "common/field_checks.h"
 #include "common/text_format.h"
 #include "model/map_conventions.h"
-#include "sim/camera.h"
-#include "sim/depth_sensor.h"
-#include "sim/render_look.h"
-#include "sim/single_trial.h"
+#include "sim/render/camera.h"
+#include "sim/render/depth_sensor.h"
+#include "sim/render/render_look.h"
+#include "sim/trial/single_trial.h"
 
 namespace nasgrasp {
 
@@ -115,17 +115,17 @@ struct ExperimentOutputs {
 
 /// The eye-to-hand camera: where it is, what it looks at, its intrinsics and its depth noise.
 struct ExperimentCamera {
-  /// overhead_d435 | cornell_kinect | oblique_d435 (sim/camera.h) sets position, target and
+  /// overhead_d435 | cornell_kinect | oblique_d435 (sim/render/camera.h) sets position, target and
   /// intrinsics; the fields given beside it override them. "" = the fields alone.
   std::string preset;
   Eigen::Vector3d position = CameraConfig::DefaultCameraPose().translation();  ///< p_WC [m]
   Eigen::Vector3d target{position.x(), position.y(), 0.0};  ///< the point it looks at, in W [m]
   CameraIntrinsics intrinsics;
   DepthSensorConfig noise;
-  bool room = false;  ///< render a floor and walls around the table (sim/renderer.h, Appearance::room)
-  bool shadows = false;  ///< shadows from the key light (sim/renderer.h, Lighting::shadows)
-  LookConfig look;       ///< textures, highlights, sRGB, ambient occlusion, colour noise (sim/render_look.h)
-  bool self_filter = false;  ///< the robot's pixels return no depth (sim/depth_sensor.h, ApplySelfFilter)
+  bool room = false;  ///< render a floor and walls around the table (sim/render/renderer.h, Appearance::room)
+  bool shadows = false;  ///< shadows from the key light (sim/render/renderer.h, Lighting::shadows)
+  LookConfig look;       ///< textures, highlights, sRGB, ambient occlusion, colour noise (sim/render/render_look.h)
+  bool self_filter = false;  ///< the robot's pixels return no depth (sim/render/depth_sensor.h, ApplySelfFilter)
 
   static constexpr double kMinHeightM = 0.10;  ///< lowest camera position above the table [m]
   /// Largest angle between the optical axis and straight down; the oblique preset is 35 [deg].
@@ -139,7 +139,7 @@ struct ExperimentCamera {
 
   /// Intrinsics and X_WC (image up along +X of W when looking straight down, else along +Z).
   CameraConfig Config() const;
-  /// Position, target and intrinsics from the named preset (sim/camera.h), `preset` kept.
+  /// Position, target and intrinsics from the named preset (sim/render/camera.h), `preset` kept.
   /// @throws std::invalid_argument for an unknown name.
   void ApplyPreset(const std::string& name) {
     const CameraView view = CameraPresetView(name);
@@ -160,7 +160,7 @@ struct ExperimentCamera {
     a->Visit("target", &target);
     a->Require((target - position).norm() >= 0.05, "target", "must be at least 5 cm from camera.position");
     // The detectors and the depth model assume a camera above the table looking down at it (the
-    // table's top is z = 0, sim/world.h); below it or looking sideways, every frame is the slab's
+    // table's top is z = 0, sim/physics/world.h); below it or looking sideways, every frame is the slab's
     // underside or the room, and a run would record detector failures that are the camera's.
     a->Require(position.z() >= kMinHeightM, "position",
                "z = " + FormatFixed(position.z(), 3) + " m: the camera must be above the table (its top is z = 0), "

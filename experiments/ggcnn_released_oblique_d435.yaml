@@ -1,5 +1,5 @@
 # The GG-CNN authors' released weights (trained on real Cornell images) on the 100 target trials,
-# through TorchScript, seen by the oblique_d435 camera preset (sim/camera.h; the same 100 poses).
+# through TorchScript, seen by the oblique_d435 camera preset (sim/render/camera.h; the same 100 poses).
 # The files: results/models/ggcnn_cornell_released/README.md. Fields: docs/experiments.md.
 # The grasp centre moves to the middle of what the oblique view sees (docs/experiments.md).
 # Run: nasgrasp run experiments/ggcnn_released_oblique_d435.yaml --jobs 2

@@ -10,7 +10,7 @@
 #include <stdexcept>
 
 #include "common/config_fields.h"
-#include "sim/source_root.h"
+#include "common/source_root.h"
 
 namespace nasgrasp {
 namespace {
@@ -199,7 +199,7 @@ ObjectSpec Catalogue::Spec(const CatalogueEntry& entry) const {
   }
   RigidObjectSpec rigid;
   try {
-    rigid = LoadRigidObject(entry.mesh_path, entry.scale, entry.mass_kg);
+    rigid = LoadRigidObject(entry.mesh_path, entry.scale, entry.mass_kg, GripperConfig{}.stroke_m);
   } catch (const std::exception& e) {
     throw std::runtime_error(path_ + ": object '" + entry.name + "': " + e.what());
   }
@@ -237,7 +237,8 @@ ObjectSpec ResolveObject(const std::string& name_or_path, double scale, double m
     ObjectSpec spec;
     spec.name = std::filesystem::path(name_or_path).stem().string();
     spec.category = "user";
-    spec.rigid = LoadRigidObject(name_or_path, scale > 0 ? scale : 1.0, mass_kg > 0 ? mass_kg : 0.1);
+    spec.rigid = LoadRigidObject(name_or_path, scale > 0 ? scale : 1.0, mass_kg > 0 ? mass_kg : 0.1,
+                                 GripperConfig{}.stroke_m);
     spec.rigid->name = spec.name;
     return spec;
   }

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/scene_object.h"
+#include "sim/trial/scene_object.h"
 
 namespace nasgrasp {
 
@@ -22,7 +22,7 @@ struct CatalogueEntry {
   double restitution = 0.0;
   Eigen::Vector4f rgba{0.7f, 0.7f, 0.7f, 1.0f};
   bool transparent = false;
-  std::optional<Material> material;  ///< pattern and highlights with textures on (sim/render_look.h)
+  std::optional<Material> material;  ///< pattern and highlights with textures on (sim/render/render_look.h)
   ObjectGraspHint grasp;
   /// Deformables: the soft-body model instead of a mesh (`soft:` block; its mass, friction and
   /// colour are the entry's).
@@ -62,6 +62,11 @@ std::vector<std::string> EntryDifferences(const CatalogueEntry& a, const Catalog
 
 /// Whether `text` names a mesh file (ends in .obj, .stl or .ply, any case).
 bool IsMeshPath(const std::string& text);
+/// Whether an object's name is a file, not a catalogue or primitive name: a mesh path, or
+/// anything with a folder in it. An experiment resolves such a name against its own folder.
+inline bool NamesObjectFile(const std::string& name) {
+  return IsMeshPath(name) || name.find('/') != std::string::npos;
+}
 
 /// What an `--object` value names: "box" / "cylinder" / "sphere", a catalogue name, or a path
 /// ending in .obj/.stl/.ply (with `scale` and `mass_kg`, 0 = catalogue/primitive default).

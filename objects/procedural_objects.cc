@@ -9,9 +9,9 @@
 #include "common/atomic_file.h"
 #include "common/config_fields.h"
 #include "common/seeding.h"
-#include "sim/convex_parts.h"
-#include "sim/mass_properties.h"
-#include "sim/rigid_object.h"
+#include "sim/physics/convex_parts.h"
+#include "sim/physics/mass_properties.h"
+#include "sim/physics/rigid_object.h"
 
 namespace nasgrasp {
 namespace {
@@ -300,7 +300,7 @@ ProceduralObject LoadProceduralObject(const std::string& yaml_path) {
   ReadFields(LoadYamlFile(yaml_path, "procedural object"), &fields, &problems);
   ThrowIfProblems(yaml_path, "procedural object", problems);
   const std::string mesh = (fs::path(yaml_path).parent_path() / (o.name + ".obj")).string();
-  const RigidObjectSpec loaded = LoadRigidObject(mesh, 1.0, o.mass_kg);
+  const RigidObjectSpec loaded = LoadRigidObject(mesh, 1.0, o.mass_kg, GripperConfig{}.stroke_m);
   for (const auto& part : loaded.parts) o.parts.push_back(*part);
   return o;
 }

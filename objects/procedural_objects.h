@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/scene_object.h"
-#include "sim/triangle_mesh.h"
+#include "sim/trial/scene_object.h"
+#include "sim/physics/triangle_mesh.h"
 
 namespace nasgrasp {
 

@@ -16,3 +16,6 @@ add_test(NAME CodeChecks.NoWorkHistory
 add_test(NAME CodeChecks.ReadmeResultsTable
   COMMAND $<TARGET_FILE:nasgrasp> results-table --results ${PROJECT_SOURCE_DIR}/results
           --check ${PROJECT_SOURCE_DIR}/README.md)
+# Each room includes only from the rooms below it (scripts/check_rooms.py says why).
+add_test(NAME CodeChecks.OneWayRooms
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_rooms.py ${PROJECT_SOURCE_DIR})

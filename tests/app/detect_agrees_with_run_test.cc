@@ -10,9 +10,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "runner/detector.h"
-#include "runner/pixel_grasp_command.h"
-#include "sim/render_output.h"
+#include "runner/trials/detector.h"
+#include "runner/trials/pixel_grasp_command.h"
+#include "sim/render/render_output.h"
 #include "tests/support/test_support.h"
 
 namespace nasgrasp {

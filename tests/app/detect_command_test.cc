@@ -117,7 +117,7 @@ TEST(DetectCommandTest, OtherPeoplesDetectorsThroughDetector) {
   EXPECT_TRUE(std::filesystem::exists(dir / "ts" / "network_view.png"));
   EXPECT_NEAR(ts["world"]["x"].get<double>(), 0.5, 0.06);  // on the mug (8 cm across, with handle)
   EXPECT_NEAR(ts["world"]["y"].get<double>(), 0.02, 0.06);
-  if (nasgrasp::testing::PythonWithTorch().empty()) GTEST_SKIP() << "no /usr/bin/python3 with numpy and cv2";
+  if (nasgrasp::testing::PythonWithNumpyAndCv().empty()) GTEST_SKIP() << "no /usr/bin/python3 with numpy and cv2";
   const auto py = best("{command: '/usr/bin/python3 " + std::string(NASGRASP_SOURCE_ROOT) +
                            "/examples/antipodal_detector.py'}",
                        "py");

@@ -19,20 +19,21 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using nasgrasp::testing::RunNasgrasp;
 
-// A fresh temporary folder holding exp.yaml: `count` random box poses for the antipodal baseline.
+// A fresh temporary folder holding exp.yaml: `count` random poses of `object` for the antipodal
+// baseline.
 fs::path ExperimentFolder(const std::string& folder, const std::string& name, int seed, int count,
-                          const std::string& strips) {
+                          const std::string& strips, const std::string& object = "box") {
   const fs::path dir = fs::temp_directory_path() / folder;
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ofstream(dir / "exp.yaml") << "name: " << name << "\nseed: " << seed << "\ndetector: {baseline: antipodal}\n"
-                                  << "objects:\n  - {name: box, poses: random, count: " << count << "}\n"
+                                  << "objects:\n  - {name: " << object << ", poses: random, count: " << count << "}\n"
                                   << "outputs: {strips: " << strips << "}\n";
   return dir;
 }
 
 TEST(RunCommandTest, RunThenCheckAgainstBaselines) {
-  const fs::path dir = ExperimentFolder("nasgrasp_cli_run", "cli", 3, 4, "all");
+  const fs::path dir = ExperimentFolder("nasgrasp_cli_run", "cli", 3, 4, "all", "glass");
   const auto run = RunNasgrasp("run " + (dir / "exp.yaml").string() + " --out " + (dir / "out").string() + " --jobs 2");
   ASSERT_EQ(run.exit_code, 0) << run.text;
   EXPECT_THAT(run.text, HasSubstr("cli: "));
@@ -63,10 +64,11 @@ TEST(RunCommandTest, RunThenCheckAgainstBaselines) {
   // 80 % of the time (exact, Python's math.comb).
   EXPECT_THAT(worse.text, HasSubstr("smallest drop detectable with power 0.8 (one-sided Fisher, alpha 0.05, 4 trials): "
                                     "33.1 points"));
-  if (summary["successes"].get<int>() < 4) {
-    EXPECT_EQ(worse.exit_code, 1) << worse.text;
-    EXPECT_THAT(worse.text, HasSubstr("REGRESSED"));
-  }
+  // The transparent glass leaves the detector holes only: 0 of 4, so the drop is certain.
+  ASSERT_EQ(summary["successes"], 0) << "the glass is meant to defeat the antipodal detector";
+  EXPECT_EQ(worse.exit_code, 1) << worse.text;
+  EXPECT_THAT(worse.text, HasSubstr("REGRESSED"));
+  EXPECT_THAT(worse.text, HasSubstr("all                            0/4   vs baseline 100/100"));
   // A second run into the same folder is refused without --resume.
   const auto again = RunNasgrasp("run " + (dir / "exp.yaml").string() + " --out " + (dir / "out").string());
   EXPECT_NE(again.exit_code, 0);

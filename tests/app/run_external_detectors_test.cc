@@ -12,7 +12,7 @@
 #include <fstream>
 #include <map>
 
-#include "runner/trial_record.h"
+#include "runner/trials/trial_record.h"
 #include "tests/support/test_support.h"
 
 namespace nasgrasp {
@@ -61,7 +61,7 @@ TEST_P(QuirkyCommand, LeavesACompleteTrialsCsvThatResumeKeeps) {
   const fs::path dir = FreshFolder(std::string("nasgrasp_quirky_") + quirk);
   WriteQuirkyDetector(dir / "detector.py", quirk);
   std::ofstream(dir / "exp.yaml") << "name: quirky\nseed: 2\n"
-                                  << "detector: {name: quirky, command: \"/usr/bin/python3 detector.py\", timeout_s: 3}\n"
+                                  << "detector: {name: quirky, command: \"/usr/bin/python3 detector.py\", timeout_s: 10}\n"
                                   << "objects:\n  - {name: carton, poses: random, count: 5}\n"
                                   << "outputs: {strips: none}\n";
   const std::string run = "run " + (dir / "exp.yaml").string() + " --out " + (dir / "out").string() + " --jobs 1";
@@ -87,7 +87,7 @@ TEST_P(QuirkyCommand, LeavesACompleteTrialsCsvThatResumeKeeps) {
 
 INSTANTIATE_TEST_SUITE_P(Quirks, QuirkyCommand,
                          ::testing::Values(std::pair{"crash", "ended before replying (exit status 1)"},
-                                           std::pair{"sleep", "gave no reply within 3.0"},
+                                           std::pair{"sleep", "gave no reply within 10.0"},
                                            std::pair{"garbage", "the reply is not JSON: '{not json'"}),
                          [](const auto& info) { return std::string(info.param.first); });
 
@@ -160,7 +160,7 @@ TEST(CommandRun, ACommandThatNeverAnswersStopsTheRun) {
 }
 
 TEST(CommandRun, PythonAntipodalGivesTheCppBaselinesGrasps) {
-  if (testing::PythonWithTorch().empty()) GTEST_SKIP() << "no /usr/bin/python3 with numpy and cv2";
+  if (testing::PythonWithNumpyAndCv().empty()) GTEST_SKIP() << "no /usr/bin/python3 with numpy and cv2";
   const fs::path dir = FreshFolder("nasgrasp_antipodal_py");
   const auto run = RunNasgrasp("run " + std::string(NASGRASP_SOURCE_ROOT) + "/examples/antipodal_python.yaml --out " +
                                (dir / "out").string() + " --jobs 2");

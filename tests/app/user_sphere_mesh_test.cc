@@ -9,7 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "sim/primitive_object.h"
+#include "sim/physics/primitive_object.h"
 #include "tests/support/test_support.h"
 
 namespace nasgrasp {

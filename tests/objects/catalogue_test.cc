@@ -9,8 +9,8 @@
 #include <fstream>
 #include <set>
 
-#include "sim/settle_check.h"
-#include "sim/single_trial.h"
+#include "sim/trial/settle_check.h"
+#include "sim/trial/single_trial.h"
 
 namespace nasgrasp {
 namespace {
@@ -66,11 +66,8 @@ TEST(CatalogueTest, EveryObjectSettlesWithoutSinkingOrExploding) {
 }
 
 TEST(CatalogueTest, HandPickedGraspOfEachRigidTarget) {
-  // Each target at three yaws. The bottle's neck and the ball slipped as faceted hulls; since
-  // #10 they collide as exact cylinders and spheres (docs/objects.md) and hold 8/10 and 10/10 on
-  // the target poses, but they stay counted here, not required.
-  const std::set<std::string> known_problems{"bottle", "ball"};
-  int known_problem_successes = 0;
+  // Each target at three yaws, every one held: the bottle's neck and the ball, which slipped as
+  // faceted hulls, collide as exact cylinders and spheres (docs/objects.md).
   for (const auto& e : Catalogue::Default().entries()) {
     if (e.category != "target") continue;
     const ObjectSpec spec = Catalogue::Default().Spec(e);
@@ -78,16 +75,11 @@ TEST(CatalogueTest, HandPickedGraspOfEachRigidTarget) {
       ObjectPlacement placement;
       placement.yaw = yaw;
       const TrialResult trial = RunTrial(TrialConfig{}, spec, placement, std::nullopt);
-      if (known_problems.count(e.name)) {
-        known_problem_successes += trial.grasp.success;
-        continue;
-      }
       EXPECT_TRUE(trial.grasp.success)
           << e.name << " at yaw " << yaw << ": " << ReasonName(trial.grasp.reason) << ", "
           << trial.grasp.detail;
     }
   }
-  RecordProperty("bottle_and_ball_successes_of_6", known_problem_successes);
 }
 
 TEST(CatalogueTest, MalformedYamlNamesFileAndLine) {

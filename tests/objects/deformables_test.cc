@@ -5,8 +5,8 @@
 #include <gtest/gtest.h>
 
 #include "objects/catalogue.h"
-#include "sim/single_trial.h"
-#include "sim/squeeze_check.h"
+#include "sim/trial/single_trial.h"
+#include "sim/trial/squeeze_check.h"
 
 namespace nasgrasp {
 namespace {

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "objects/catalogue.h"
-#include "sim/single_trial.h"
+#include "sim/trial/single_trial.h"
 
 namespace nasgrasp {
 namespace {

@@ -8,7 +8,7 @@
 #include <set>
 #include <tuple>
 
-#include "sim/mass_properties.h"
+#include "sim/physics/mass_properties.h"
 
 namespace nasgrasp {
 namespace {

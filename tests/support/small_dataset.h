@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "runner/dataset_generator.h"
+#include "runner/dataset/dataset_generator.h"
 
 namespace nasgrasp::testing {
 

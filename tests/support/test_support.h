@@ -50,6 +50,16 @@ inline std::string PythonWithTorch() {
   return python;
 }
 
+/// Debian's Python when it can import numpy and cv2 (what examples/antipodal_detector.py needs);
+/// "" when not.
+inline std::string PythonWithNumpyAndCv() {
+  static const std::string python = [] {
+    const std::string p = "/usr/bin/python3";
+    return RunShell(p + " -c 'import numpy, cv2'").exit_code == 0 ? p : std::string();
+  }();
+  return python;
+}
+
 /// Runs examples/export_networks.py --test-networks into `dir`: grconvnet_style, ggcnn_random
 /// and, when ../shared has the weights, ggcnn_cornell. The script's output when it fails, else "".
 inline std::string ExportExampleNetworks(const std::string& dir) {

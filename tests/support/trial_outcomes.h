@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "runner/trial_record.h"
+#include "runner/trials/trial_record.h"
 
 namespace nasgrasp::testing {
 

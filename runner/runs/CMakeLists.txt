@@ -1,0 +1,14 @@
+# Run folders: experiments run over worker processes, resumed, sharded and merged; what made
+# them (provenance, identity); their reports, the baseline check and the README's results table.
+add_library(nasgrasp_runner_runs
+  calibration_report.cc
+  experiment_run.cc
+  report.cc
+  results_table.cc
+  run_identity.cc
+  run_merge.cc
+  run_provenance.cc
+)
+target_include_directories(nasgrasp_runner_runs PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(nasgrasp_runner_runs PUBLIC nasgrasp_runner_trials)
+target_compile_options(nasgrasp_runner_runs PRIVATE -Wall -Wextra -Wno-unused-parameter)

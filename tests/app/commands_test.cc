@@ -1,0 +1,194 @@
+// The commands no other test runs, each through the command line as a user runs it, each checked
+// on what it prints or writes: info, objects list and make-meshes, model bench, the dataset's
+// stats, info, show and agreement on a generated set, train and eval on it, run --shard with
+// merge (and merge's refusals), and check's refusals and --compare.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "tests/support/test_support.h"
+
+namespace nasgrasp {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using nasgrasp::testing::RunNasgrasp;
+
+nlohmann::json Json(const std::string& text) {
+  const auto start = text.find_first_of("[{");
+  return nlohmann::json::parse(text.substr(start == std::string::npos ? 0 : start));
+}
+
+// A folder of its own for each test (ctest runs them as parallel processes).
+class CommandsTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() /
+            ("nasgrasp_commands_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+  }
+  void TearDown() override { fs::remove_all(root_); }
+  std::string Dir(const std::string& name) const { return (root_ / name).string(); }
+  // A 3-scene generated dataset (about 9 s on 2 cores); the generator's exit code.
+  int Generate() const {
+    return RunNasgrasp("--quiet dataset generate --out " + Dir("ds") + " --scenes 3 --seed 2 --jobs 2").exit_code;
+  }
+  fs::path root_;
+};
+
+TEST_F(CommandsTest, InfoNamesTheLinkedLibrariesAndTheVersions) {
+  const auto out = RunNasgrasp("info");
+  ASSERT_EQ(out.exit_code, 0) << out.text;
+  for (const char* line : {"bullet: 3.", "eigen: 3.", "nasgrasp: ", "physics_version: ", "look_version: "}) {
+    EXPECT_THAT(out.text, HasSubstr(line));
+  }
+}
+
+TEST_F(CommandsTest, ObjectsListShowsEveryCatalogueObject) {
+  const auto out = RunNasgrasp("objects list");
+  ASSERT_EQ(out.exit_code, 0) << out.text;
+  for (const char* name : {"carton", "hammer", "ring", "star", "sponge", "glass", "cable"}) {
+    EXPECT_THAT(out.text, HasSubstr(name));
+  }
+}
+
+// The procedural meshes rebuilt equal the shipped ones (to the shipped files' 6 digits).
+TEST_F(CommandsTest, MakeMeshesRebuildsTheShippedMeshes) {
+  const auto out = RunNasgrasp("objects make-meshes --out " + Dir("meshes"));
+  ASSERT_EQ(out.exit_code, 0) << out.text;
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(Dir("meshes"))) {
+    const fs::path shipped = fs::path(NASGRASP_SOURCE_ROOT) / "objects" / "meshes" / entry.path().filename();
+    ASSERT_TRUE(fs::exists(shipped)) << shipped;
+    std::ifstream a(entry.path()), b(shipped);
+    std::string la, lb;
+    int vertices = 0;
+    while (std::getline(a, la) && std::getline(b, lb)) {
+      if (la.rfind("v ", 0) != 0) {
+        EXPECT_EQ(la, lb) << entry.path().filename();
+        continue;
+      }
+      std::istringstream va(la.substr(2)), vb(lb.substr(2));
+      for (int k = 0; k < 3; ++k) {
+        double x = 0, y = 0;
+        va >> x;
+        vb >> y;
+        EXPECT_NEAR(x, y, 1e-6) << entry.path().filename() << ": " << la << " / " << lb;
+      }
+      ++vertices;
+    }
+    EXPECT_FALSE(std::getline(a, la) || std::getline(b, lb)) << entry.path().filename() << ": lengths differ";
+    EXPECT_GE(vertices, 8) << entry.path().filename();  // a box has 8
+    ++files;
+  }
+  EXPECT_EQ(files, 14);  // the 10 targets, 3 distractors and the glass
+}
+
+TEST_F(CommandsTest, ModelBenchTimesEachArchitecture) {
+  const auto out = RunNasgrasp("model bench --arch ggcnn --arch B,H,SE,L,A,H,SE,K --repeats 2 --threads 1 --json");
+  ASSERT_EQ(out.exit_code, 0) << out.text;
+  const auto rows = Json(out.text);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0]["params"], 62420);  // GG-CNN (Morrison et al. 2018): 62,420 parameters
+  EXPECT_EQ(rows[0]["ratio_to_first"], 1.0);
+  for (const auto& r : rows) EXPECT_GT(r["median_ms"].get<double>(), 0.0);
+  EXPECT_EQ(RunNasgrasp("model bench --arch Q,Q,Q,Q,Q,Q,Q,Q").exit_code, 2);
+}
+
+// dataset stats, info and show on a generated set, then train and eval on it.
+TEST_F(CommandsTest, DatasetCommandsAndTrainAndEvalOnAGeneratedSet) {
+  ASSERT_EQ(Generate(), 0);
+  const auto stats = RunNasgrasp("dataset stats " + Dir("ds") + " --json");
+  ASSERT_EQ(stats.exit_code, 0) << stats.text;
+  const auto s = Json(stats.text);
+  EXPECT_EQ(s["scenes"], 3);
+  EXPECT_EQ(s["failed_scenes"], 0);
+  EXPECT_EQ(s["experiment_objects"], 0);
+  EXPECT_TRUE(fs::exists(Dir("ds") + "/_stats/contact_sheet.png"));
+  const auto info = RunNasgrasp("dataset info sim:" + Dir("ds") + " --json");
+  ASSERT_EQ(info.exit_code, 0) << info.text;
+  const auto i = Json(info.text);
+  EXPECT_EQ(i["samples"], 3);
+  EXPECT_EQ(i["positive_grasps"], s["positives"]);  // two readers of the same labels
+  const auto show = RunNasgrasp("dataset show sim:" + Dir("ds") + " --out " + Dir("show") + " --count 2");
+  ASSERT_EQ(show.exit_code, 0) << show.text;
+  int images = 0;
+  for (const auto& e : fs::directory_iterator(Dir("show"))) images += !cv::imread(e.path().string()).empty();
+  EXPECT_EQ(images, 2);
+  EXPECT_EQ(RunNasgrasp("dataset info sim:" + Dir("nowhere")).exit_code, 2);
+
+  const auto train = RunNasgrasp("--quiet train --arch ggcnn --data sim:" + Dir("ds") +
+                                 " --epochs 1 --batch 2 --split image:3:0 --out " + Dir("train"));
+  ASSERT_EQ(train.exit_code, 0) << train.text;
+  for (const char* f : {"model.pt", "log.csv", "loss.png", "config.json"}) {
+    EXPECT_TRUE(fs::exists(Dir("train") + "/" + f)) << f;
+  }
+  const auto eval = RunNasgrasp("eval --model " + Dir("train") + "/model.pt --data sim:" + Dir("ds") + " --json");
+  ASSERT_EQ(eval.exit_code, 0) << eval.text;
+  const auto e = Json(eval.text);
+  ASSERT_EQ(e["models"].size(), 1u);
+  EXPECT_EQ(e["models"][0]["n"], 3);
+  EXPECT_EQ(e["models"][0]["params"], 62420);
+  EXPECT_EQ(RunNasgrasp("eval --model " + Dir("nowhere.pt") + " --data sim:" + Dir("ds")).exit_code, 2);
+}
+
+TEST_F(CommandsTest, AgreementComparesTheLabellerWithTheTrial) {
+  const auto out = RunNasgrasp("--quiet dataset agreement --scenes 1 --candidates 3 --seed 2 --json");
+  ASSERT_EQ(out.exit_code, 0) << out.text;
+  const auto a = Json(out.text);
+  EXPECT_EQ(a["candidates"], 3);
+  EXPECT_GE(a["agreement"].get<double>(), 0.0);
+  EXPECT_LE(a["agreement"].get<double>(), 1.0);
+}
+
+// Two shards merged give one run's rows; a missing shard and a missing baseline are refused.
+TEST_F(CommandsTest, ShardsMergeAndCheckRefusesWhatItCannotCompare) {
+  std::ofstream(Dir("exp.yaml")) << "name: cmd\nseed: 4\ndetectors:\n  - {baseline: antipodal}\n  - {baseline: hint}\n"
+                                 << "objects:\n  - {name: box, poses: random, count: 2}\noutputs: {strips: none}\n";
+  for (const char* shard : {"0/2", "1/2"}) {
+    const auto run = RunNasgrasp("--quiet run " + Dir("exp.yaml") + " --shard " + shard + " --out " + Dir("s") +
+                                 std::string(1, shard[0]));
+    ASSERT_EQ(run.exit_code, 0) << run.text;
+  }
+  const auto missing = RunNasgrasp("merge " + Dir("s0") + " --out " + Dir("merged"));
+  EXPECT_EQ(missing.exit_code, 2) << missing.text;
+  EXPECT_THAT(missing.text, HasSubstr("shard 1/2 is missing"));
+  const auto merged = RunNasgrasp("merge " + Dir("s0") + " " + Dir("s1") + " --out " + Dir("merged"));
+  ASSERT_EQ(merged.exit_code, 0) << merged.text;
+  EXPECT_THAT(merged.text, HasSubstr("cmd: "));
+  const auto whole = RunNasgrasp("--quiet run " + Dir("exp.yaml") + " --out " + Dir("whole"));
+  ASSERT_EQ(whole.exit_code, 0) << whole.text;
+  const auto rows = [](const std::string& dir) {
+    nlohmann::json s;
+    std::ifstream(dir + "/summary.json") >> s;
+    return s["per_detector"].dump();
+  };
+  EXPECT_EQ(rows(Dir("merged")), rows(Dir("whole")));
+  // The merged run is a baseline of the whole run: the same experiment and detectors.
+  EXPECT_EQ(RunNasgrasp("check " + Dir("whole") + " --baseline " + Dir("merged") + "/summary.json").exit_code, 0);
+  const auto no_baseline = RunNasgrasp("check " + Dir("whole") + " --baseline " + Dir("nowhere.json"));
+  EXPECT_EQ(no_baseline.exit_code, 2);
+  EXPECT_THAT(no_baseline.text, HasSubstr("nowhere.json"));
+  // --compare: the hand-picked grasps are not significantly above the antipodal ones on 2 trials.
+  const auto compare = RunNasgrasp("check " + Dir("whole") + " --compare hint,antipodal");
+  EXPECT_EQ(compare.exit_code, 1) << compare.text;
+  EXPECT_THAT(compare.text, HasSubstr("hint is not significantly above antipodal"));
+  const auto unknown = RunNasgrasp("check " + Dir("whole") + " --compare hint,ggcnn");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_THAT(unknown.text, HasSubstr("detector 'ggcnn' is not in this run"));
+}
+
+}  // namespace
+}  // namespace nasgrasp

@@ -1,0 +1,6 @@
+nasgrasp_add_test(renderer_test SOURCES renderer_test.cc LIBS nasgrasp_sim)
+nasgrasp_add_test(egl_context_test SOURCES egl_context_test.cc LIBS nasgrasp_sim)
+nasgrasp_add_test(camera_test SOURCES camera_test.cc LIBS nasgrasp_sim ${OpenCV_LIBS})
+target_include_directories(camera_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+nasgrasp_add_test(depth_sensor_test SOURCES depth_sensor_test.cc LIBS nasgrasp_sim)
+nasgrasp_add_test(render_look_test SOURCES render_look_test.cc LIBS nasgrasp_sim)

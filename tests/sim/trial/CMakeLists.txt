@@ -1,0 +1,1 @@
+nasgrasp_add_test(gripper_labeller_test SOURCES gripper_labeller_test.cc LIBS nasgrasp_sim)
