@@ -10,6 +10,7 @@
 #include "runner/runs/experiment_run.h"
 #include "runner/runs/report.h"
 #include "runner/runs/run_identity.h"
+#include "runner/runs/sweep_run.h"
 
 namespace nasgrasp::app {
 namespace {
@@ -76,8 +77,20 @@ void PrintSummary(const std::string& dir) {
   std::printf("report: %s/report.html\n", dir.c_str());
 }
 
+// One line per value and detector, from sweep.csv.
+void PrintSweep(const std::string& dir) {
+  const Sweep sweep = ReadSweepJson(dir);
+  std::printf("sweep of %s over %zu values:\n", sweep.field.c_str(), sweep.values.size());
+  std::ifstream table(dir + "/sweep.csv");
+  std::string line;
+  std::getline(table, line);  // header
+  while (std::getline(table, line)) std::printf("  %s\n", line.c_str());
+  std::printf("table: %s/sweep.csv, plot: %s/sweep.png\n", dir.c_str(), dir.c_str());
+}
+
 void Run(const RunFlags& f) {
-  const Experiment experiment = LoadExperiment(f.experiment);
+  const std::optional<Sweep> sweep = ReadSweep(f.experiment);
+  const Experiment experiment = sweep ? SweptExperiment(f.experiment, *sweep, 0) : LoadExperiment(f.experiment);
   RunOptions options;
   options.out_dir = f.out.empty() ? "runs/" + experiment.name : f.out;
   options.jobs = f.jobs;
@@ -93,6 +106,12 @@ void Run(const RunFlags& f) {
     }
   }
   const MpiRanks& mpi = CurrentMpiRanks();
+  if (sweep) {
+    if (mpi.active()) throw std::invalid_argument("a sweep runs with --jobs or --shard, not under mpirun");
+    RunSweep(f.experiment, *sweep, options);
+    PrintSweep(options.out_dir);
+    return;
+  }
   if (mpi.active()) {
     // Each rank runs its share as a shard in its own folder; rank 0 merges them.
     if (!f.shard.empty()) throw std::invalid_argument("--shard cannot be combined with mpirun");
@@ -132,6 +151,11 @@ void RegisterRunCommand(CLI::App* app) {
   merge->add_option("dirs", *dirs, "Run folders")->required();
   merge->add_option("--out", *merge_out, "Merged run folder")->required();
   merge->callback([dirs, merge_out] {
+    if (!dirs->empty() && std::filesystem::exists(std::filesystem::path(dirs->front()) / "sweep.json")) {
+      MergeSweeps(*dirs, *merge_out);
+      PrintSweep(*merge_out);
+      return;
+    }
     MergeRuns(*dirs, *merge_out);
     PrintSummary(*merge_out);
   });

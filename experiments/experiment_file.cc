@@ -190,9 +190,14 @@ int Experiment::TrialCount() const {
   return n * static_cast<int>(detectors.size());
 }
 
-Experiment LoadExperiment(const std::string& path) {
-  const YAML::Node root = LoadYamlFile(path, "experiment file");
+Experiment LoadExperiment(const std::string& path) { return ExperimentFromYaml(LoadYamlFile(path, "experiment file"), path); }
+
+Experiment ExperimentFromYaml(const YAML::Node& root, const std::string& path) {
   if (!root.IsMap()) throw std::runtime_error(path + ": expected a map at the top level");
+  if (root["sweep"]) {
+    throw std::runtime_error(path + ": sweep: this experiment is a sweep; nasgrasp run runs each of its values "
+                             "(experiments/experiment_sweep.h)");
+  }
   Experiment ex;
   std::vector<std::string> problems;
   ReadFields(root, &ex, &problems);

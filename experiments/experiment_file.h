@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include <yaml-cpp/yaml.h>
+
 #include "common/field_checks.h"
 #include "common/text_format.h"
 #include "model/map_conventions.h"
@@ -229,6 +231,9 @@ struct Experiment {
 
 /// @throws std::runtime_error with every problem found, each naming the file and the field.
 Experiment LoadExperiment(const std::string& path);
+/// The same from a YAML tree; `path` names it in errors, and relative file names in it are
+/// resolved against its folder. A tree with a `sweep:` block is refused (experiment_sweep.h).
+Experiment ExperimentFromYaml(const YAML::Node& root, const std::string& path);
 
 /// One detector entry as an experiment file writes it (`{onnx: g.onnx, preset: ggcnn}`), given
 /// inline or as the path of a YAML file; relative paths are resolved against that file's folder,

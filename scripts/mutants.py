@@ -16,13 +16,15 @@ Writes the table (markdown) to --out, row by row, and resumes after a kill (muta
 the table are skipped).
 """
 import argparse
+import json
 import os
 import subprocess
 import sys
 import time
 
 RUNS = "ExperimentRunTest|ReportTest|RunCommandTest|RegressTest|CommandsTest"
-# (file, the code as it is, the mutant, targets to build, tests to run (ctest -R), what it breaks)
+# (file, the code as it is, the mutant, targets to build besides the binaries of the tests run,
+# tests to run (ctest -R), what it breaks)
 MUTANTS = [
     ("common/statistics.cc", "const double centre = (p + z2 / (2 * n)) / (1 + z2 / n);",
      "const double centre = (p + z2 / n) / (1 + z2 / n);", "calibration_report_test statistics_test",
@@ -30,9 +32,9 @@ MUTANTS = [
     ("common/statistics.cc", "for (int x = std::max(0, K - n2); x <= std::min(k1, K); ++x) {",
      "for (int x = std::max(0, K - n2); x < std::min(k1, K); ++x) {", "statistics_test",
      "DetectableDrop|" + RUNS, "Fisher tail leaves out the observed count"),
-    ("common/statistics.cc", "while (k_max + 1 <= n1 && FisherLowerTail(k_max + 1, n1, k2, n2) < alpha) ++k_max;",
-     "while (k_max + 1 <= n1 && FisherLowerTail(k_max + 1, n1, k2, n2) <= alpha) ++k_max;", "statistics_test",
-     "DetectableDrop|" + RUNS, "detectable drop's rejection region"),
+    ("common/statistics.cc", "const double baseline = static_cast<double>(k2) / n2;",
+     "const double baseline = (k2 + 1.0) / n2;", "statistics_test",
+     "DetectableDrop|" + RUNS, "detectable drop measured from the wrong baseline rate"),
     ("runner/runs/report.cc", "const bool drop = line(d + \"/\" + o, summary[\"per_detector\"][d][\"per_object\"][o], base, alpha / std::max(1, count));",
      "const bool drop = line(d + \"/\" + o, summary[\"per_detector\"][d][\"per_object\"][o], base, alpha);",
      "experiment_run_test run_command_test regress_test", RUNS, "check without the Bonferroni correction"),
@@ -96,6 +98,18 @@ def run(cmd, cwd, log):
         return subprocess.run(cmd, cwd=cwd, stdout=f, stderr=subprocess.STDOUT, shell=True).returncode
 
 
+def test_targets(build, tests):
+    """The build targets of the test binaries `ctest -R tests` runs: every one of them must be
+    rebuilt with the mutant, or a stale binary would pass for it."""
+    out = subprocess.run(["ctest", "-R", tests, "--show-only=json-v1"], cwd=build, capture_output=True, text=True)
+    targets = set()
+    for test in json.loads(out.stdout).get("tests", []):
+        command = test.get("command") or []
+        if command and command[0].startswith(build) and os.path.basename(command[0]) != "nasgrasp":
+            targets.add(os.path.basename(command[0]))
+    return sorted(targets)
+
+
 def failed_tests(build, log):
     names = []
     path = os.path.join(build, "Testing", "Temporary", "LastTestsFailed.log")
@@ -133,7 +147,8 @@ def main():
             sys.exit(f"mutants: #{number}: {path} holds the original {text.count(before)} times (update the mutant)")
         open(source, "w").write(text.replace(before, after))
         try:
-            if run(f"cmake --build build -j2 --target nasgrasp {targets}", tree, log) != 0:
+            binaries = " ".join(sorted(set(targets.split()) | set(test_targets(build, tests))))
+            if run(f"cmake --build build -j2 --target nasgrasp {binaries}", tree, log) != 0:
                 result = "does not build (not counted)"
             elif run(f"ctest -R '{tests}' -j2 --timeout 600", build, log) != 0:
                 result = "killed by " + ", ".join(failed_tests(build, log)[:3])

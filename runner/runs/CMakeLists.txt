@@ -6,6 +6,7 @@ add_library(nasgrasp_runner_runs
   report.cc
   results_table.cc
   run_identity.cc
+  sweep_run.cc
   run_merge.cc
   run_provenance.cc
 )

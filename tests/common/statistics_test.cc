@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <random>
 
 #include "common/statistics.h"
@@ -35,6 +37,22 @@ TEST(DetectableDropTest, SimulatedRunsAreFlaggedWithThePower) {
   };
   EXPECT_NEAR(flagged(p1, 1), 0.80, 0.01);  // binomial standard error of 20,000 draws: 0.003
   EXPECT_LT(flagged(p1 + 0.03, 2), 0.65);
+}
+
+// The Wilson interval's closed forms: with k = 0 the upper bound is z^2 / (n + z^2); with
+// k = n the lower bound is n / (n + z^2); at k = n / 2 it is symmetric about 1/2 with half-width
+// z sqrt(1/(4n) + z^2/(4n^2)) / (1 + z^2/n).
+TEST(WilsonTest, ClosedFormsAtTheEndsAndTheMiddle) {
+  const double z = 1.96, z2 = z * z;
+  EXPECT_DOUBLE_EQ(WilsonInterval(0, 10).low, 0.0);
+  EXPECT_NEAR(WilsonInterval(0, 10).high, z2 / (10 + z2), 1e-12);  // 0.27753
+  EXPECT_NEAR(WilsonInterval(10, 10).low, 10 / (10 + z2), 1e-12);  // 0.72246
+  EXPECT_DOUBLE_EQ(WilsonInterval(10, 10).high, 1.0);
+  const double half = z * std::sqrt(1.0 / 40 + z2 / 400) / (1 + z2 / 10);  // 0.26341
+  EXPECT_NEAR(WilsonInterval(5, 10).low, 0.5 - half, 1e-12);
+  EXPECT_NEAR(WilsonInterval(5, 10).high, 0.5 + half, 1e-12);
+  EXPECT_DOUBLE_EQ(WilsonInterval(0, 0).low, 0.0);  // no trials: nothing known
+  EXPECT_DOUBLE_EQ(WilsonInterval(0, 0).high, 1.0);
 }
 
 }  // namespace

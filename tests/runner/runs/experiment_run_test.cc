@@ -138,6 +138,43 @@ TEST(ReportTest, CheckFlagsAMuchBetterBaselineOnly) {
   EXPECT_NEAR(FisherLowerTail(0, 5, 5, 5), 1.0 / 252.0, 1e-9);  // C(10,5) = 252
 }
 
+// A summary of one detector with these objects' successes out of 10 each.
+nlohmann::json TenEach(const std::map<std::string, int>& successes) {
+  std::vector<TrialRecord> records;
+  for (const auto& [object, k] : successes) {
+    for (int i = 0; i < 10; ++i) {
+      TrialRecord r;
+      r.index = static_cast<int>(records.size());
+      r.detector = "d";
+      r.object = object;
+      r.success = i < k;
+      r.reason = r.success ? FailureReason::kNone : FailureReason::kMissed;
+      records.push_back(r);
+    }
+  }
+  return Summarize(records, "ten");
+}
+
+// Per object, the level is alpha / the number of objects: a drop of 10/10 -> 6/10 has one-sided
+// p = C(10,6) / C(20,16) = 210 / 4845 = 0.043, under 0.05 but over 0.025, and overall 16/20 against
+// 20/20 has p = 4845 / 91390 = 0.053: not flagged. Without the correction it would be.
+TEST(ReportTest, ThePerObjectLevelIsCorrectedForTheNumberOfObjects) {
+  EXPECT_NEAR(FisherLowerTail(6, 10, 10, 10), 210.0 / 4845.0, 1e-12);
+  EXPECT_NEAR(FisherLowerTail(16, 20, 20, 20), 4845.0 / 91390.0, 1e-12);
+  const CheckResult check = CheckAgainstBaseline(TenEach({{"a", 6}, {"b", 10}}), TenEach({{"a", 10}, {"b", 10}}));
+  EXPECT_FALSE(check.regressed);
+}
+
+// A drop on one object stays a regression whatever the objects after it show.
+TEST(ReportTest, ADropIsNotMaskedByTheObjectsAfterIt) {
+  const CheckResult check = CheckAgainstBaseline(TenEach({{"a", 0}, {"b", 10}, {"c", 10}}),
+                                                 TenEach({{"a", 10}, {"b", 10}, {"c", 10}}));
+  EXPECT_TRUE(check.regressed);
+  int flagged = 0;
+  for (const auto& line : check.lines) flagged += line.find("REGRESSED") != std::string::npos;
+  EXPECT_EQ(flagged, 2);  // overall and d/a
+}
+
 TEST(ReportTest, CompareDetectorsTellsASignificantGapFromANoisyOne) {
   // The same 40 trials for three detectors: 38, 30 and 20 successes.
   std::vector<TrialRecord> records;
