@@ -157,7 +157,8 @@ def main():
         finally:
             open(source, "w").write(text)
         with open(args.out, "a") as f:
-            f.write(f"| {number} | `{path}` | {what} | `{tests}` | {result} |\n")
+            escaped = tests.replace("|", "\\|")  # a pipe would end the table's cell
+            f.write(f"| {number} | `{path}` | {what} | `{escaped}` | {result} |\n")
         elapsed = time.time() - start
         print(f"mutants {count}/{len(todo)}  #{number}: {result}  {elapsed / count:.0f} s each, "
               f"left {elapsed / count * (len(todo) - count) / 60:.0f} min", flush=True)
