@@ -175,6 +175,33 @@ nlohmann::json Summarize(const std::vector<TrialRecord>& records, const std::str
   return j;
 }
 
+// comparison.md: the detectors side by side, as the paper's tables 6 and 7.
+static void WriteComparison(const fs::path& dir, const std::vector<TrialRecord>& records, const nlohmann::json& summary,
+                            const std::vector<std::string>& detectors) {
+  std::ostringstream md;
+  md << "| object |";
+  for (const auto& d : detectors) md << " " << d << " |";
+  md << "\n|---|";
+  for (std::size_t i = 0; i < detectors.size(); ++i) md << "---|";
+  md << "\n";
+  for (const auto& o : Objects(records)) {
+    md << "| " << o << " |";
+    for (const auto& d : detectors) {
+      const auto& c = summary["per_detector"][d]["per_object"][o];
+      md << " " << c["successes"].get<int>() << "/" << c["trials"].get<int>() << " |";
+    }
+    md << "\n";
+  }
+  md << "| **all** |";
+  for (const auto& d : detectors) {
+    const auto& c = summary["per_detector"][d];
+    md << " **" << c["successes"].get<int>() << "/" << c["trials"].get<int>() << "** ("
+       << Percent(c["rate"].get<double>()) << ") |";
+  }
+  md << "\n";
+  WriteFileAtomically((dir / "comparison.md").string(), md.str());
+}
+
 void WriteRunOutputs(const std::string& dir_text, const std::vector<TrialRecord>& records, const std::string& name,
                      int max_strips) {
   const fs::path dir = dir_text;
@@ -198,29 +225,7 @@ void WriteRunOutputs(const std::string& dir_text, const std::vector<TrialRecord>
       WriteConfusion(dir, "confusion_" + d, mine, name + " (" + d + ")");
       confusion_files.push_back("confusion_" + d + ".png");
     }
-    // Side by side, as the paper's tables 6 and 7.
-    std::ostringstream md;
-    md << "| object |";
-    for (const auto& d : detectors) md << " " << d << " |";
-    md << "\n|---|";
-    for (std::size_t i = 0; i < detectors.size(); ++i) md << "---|";
-    md << "\n";
-    for (const auto& o : Objects(records)) {
-      md << "| " << o << " |";
-      for (const auto& d : detectors) {
-        const auto& c = summary["per_detector"][d]["per_object"][o];
-        md << " " << c["successes"].get<int>() << "/" << c["trials"].get<int>() << " |";
-      }
-      md << "\n";
-    }
-    md << "| **all** |";
-    for (const auto& d : detectors) {
-      const auto& c = summary["per_detector"][d];
-      md << " **" << c["successes"].get<int>() << "/" << c["trials"].get<int>() << "** ("
-         << Percent(c["rate"].get<double>()) << ") |";
-    }
-    md << "\n";
-    WriteFileAtomically((dir / "comparison.md").string(), md.str());
+    WriteComparison(dir, records, summary, detectors);
   }
   // report.html: the summary, the confusion matrices and the strips.
   std::ostringstream html;
