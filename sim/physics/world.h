@@ -205,6 +205,14 @@ class World {
   void SoftBodySurface(BodyId id, TriangleMesh* out) const;
   /// Moves every node by `offset_m` (setting up a drop).
   void TranslateSoftBody(BodyId id, const Eigen::Vector3d& offset_m);
+  /// Takes a soft body out of the simulation when no node moves faster than `rest_speed_mps`:
+  /// parked, its nodes stop where they are and nothing collides with it. Returns whether it is
+  /// parked. A soft body at rest costs several times the UR5 per step (bench/soft_bench), so a
+  /// trial parks it while the gripper is far.
+  bool ParkSoftBody(BodyId id, double rest_speed_mps);
+  /// Puts a parked soft body back into the simulation, at rest where it stopped.
+  void UnparkSoftBody(BodyId id);
+  bool SoftBodyParked(BodyId id) const;
 
   /// Adds a motor on the joint of Bullet link `link` of a multibody of this world; World keeps
   /// and steps it until it is destroyed.
@@ -270,6 +278,7 @@ class World {
   BodyId Register(BodyInfo info, btCollisionObject* object);
   btRigidBody* FindRigidBody(BodyId id) const;
   btSoftBody* FindSoftBody(BodyId id) const;
+  std::size_t SoftBodyIndex(BodyId id) const;  ///< into the soft bodies' parallel arrays
 
   WorldConfig config_;
   std::unique_ptr<Impl> impl_;

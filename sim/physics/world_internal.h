@@ -84,6 +84,8 @@ struct World::Impl {
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;  // by MotorId::value
   std::vector<std::unique_ptr<btSoftBody>> soft_bodies;
   std::vector<BodyId> soft_body_ids;  // parallel to soft_bodies
+  std::vector<std::vector<btDeformableLagrangianForce*>> soft_body_forces;  // parallel too
+  std::vector<bool> soft_body_parked;                                       // parallel too
   std::vector<std::unique_ptr<btDeformableLagrangianForce>> forces;
 };
 

@@ -194,8 +194,10 @@ BodyId World::AddSoftObject(const std::string& name, const SoftObjectSpec& spec,
   world_->addSoftBody(body.get());
 
   const btVector3 gravity(0, 0, static_cast<btScalar>(-config_.gravity_mps2));
+  std::vector<btDeformableLagrangianForce*> body_forces;
   auto add_force = [&](std::unique_ptr<btDeformableLagrangianForce> force) {
     world_->addForce(body.get(), force.get());
+    body_forces.push_back(force.get());
     impl_->forces.push_back(std::move(force));
   };
   add_force(std::make_unique<btDeformableGravityForce>(gravity));
@@ -225,6 +227,8 @@ BodyId World::AddSoftObject(const std::string& name, const SoftObjectSpec& spec,
   const BodyId id = Register(info_entry, body.get());
   impl_->soft_body_ids.push_back(id);
   impl_->soft_bodies.push_back(std::move(body));
+  impl_->soft_body_forces.push_back(body_forces);
+  impl_->soft_body_parked.push_back(false);
   return id;
 }
 
@@ -323,5 +327,42 @@ void World::TranslateSoftBody(BodyId id, const Eigen::Vector3d& offset_m) {
   shift.setOrigin(ToBt(offset_m));
   body->transform(shift);
 }
+
+std::size_t World::SoftBodyIndex(BodyId id) const {
+  for (std::size_t i = 0; i < impl_->soft_body_ids.size(); ++i) {
+    if (impl_->soft_body_ids[i] == id) return i;
+  }
+  throw std::out_of_range("no soft body with id " + std::to_string(id.value));
+}
+
+bool World::ParkSoftBody(BodyId id, double rest_speed_mps) {
+  const std::size_t i = SoftBodyIndex(id);
+  if (impl_->soft_body_parked[i]) return true;
+  btSoftBody* body = impl_->soft_bodies[i].get();
+  for (int n = 0; n < body->m_nodes.size(); ++n) {
+    if (body->m_nodes[n].m_v.length() > rest_speed_mps) return false;
+  }
+  for (int n = 0; n < body->m_nodes.size(); ++n) {
+    body->m_nodes[n].m_v.setZero();
+    body->m_nodes[n].m_vn.setZero();
+  }
+  body->m_faceRigidContacts.clear();
+  body->m_nodeRigidContacts.clear();
+  world_->removeSoftBody(body);  // also takes it out of its forces and the solver's indices
+  impl_->soft_body_parked[i] = true;
+  return true;
+}
+
+void World::UnparkSoftBody(BodyId id) {
+  const std::size_t i = SoftBodyIndex(id);
+  if (!impl_->soft_body_parked[i]) return;
+  btSoftBody* body = impl_->soft_bodies[i].get();
+  world_->addSoftBody(body);
+  // Bullet merges forces by type: each goes back to the force object it was first added to.
+  for (btDeformableLagrangianForce* force : impl_->soft_body_forces[i]) world_->addForce(body, force);
+  impl_->soft_body_parked[i] = false;
+}
+
+bool World::SoftBodyParked(BodyId id) const { return impl_->soft_body_parked[SoftBodyIndex(id)]; }
 
 }  // namespace nasgrasp

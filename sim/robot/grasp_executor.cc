@@ -48,6 +48,7 @@ class Sequence {
       result.reason = abort.reason;
       result.detail = abort.detail;
     }
+    Wake();
     result.lift_height_m = unstable_ ? 0.0 : Rise();
     result.max_grip_force_n = max_grip_force_n_;
     result.sim_time_s = world_->time_s() - t0;
@@ -67,7 +68,33 @@ class Sequence {
     if (problem) throw Abort{FailureReason::kUnreachable, *problem};
   }
 
+  // A soft target at rest leaves the simulation while the TCP is far from it (until it wakes).
+  void ParkOrWake() {
+    const Eigen::Vector3d p = hand_->X_WT().translation();
+    if (!parked_) {
+      target_.bounds(&parked_lo_, &parked_hi_);
+      if (Distance(p) < config_.soft_wake_distance_m) {
+        may_park_ = false;
+        return;
+      }
+      parked_ = target_.park(config_.soft_rest_speed_mps);
+      return;
+    }
+    if (Distance(p) < config_.soft_wake_distance_m) Wake();
+  }
+
+  double Distance(const Eigen::Vector3d& p) const {
+    return (p - p.cwiseMax(parked_lo_).cwiseMin(parked_hi_)).norm();
+  }
+
+  void Wake() {
+    if (parked_) target_.unpark();
+    parked_ = false;
+    may_park_ = false;
+  }
+
   void StepOnce(Phase phase) {
+    if (may_park_) ParkOrWake();
     hand_->CommandGripper(gripper_speed_, hand_->gripper().force_limit_n);
     if (auto problem = world_->Step()) {
       unstable_ = true;
@@ -183,6 +210,7 @@ class Sequence {
   }
 
   void Close() {
+    Wake();
     const auto& g = hand_->gripper();
     gripper_speed_ = -g.close_speed_mps;
     const double dt = world_->time_step_s();
@@ -223,6 +251,7 @@ class Sequence {
     // Plan everything before moving: an unreachable grasp never starts.
     const GraspPoses poses{X_above, X_pre, X_grasp, X_lift};
     Require(hand_->Plan(poses));
+    may_park_ = config_.soft_wake_distance_m > 0 && target_.park && target_.unpark && target_.bounds;
     const auto& g = hand_->gripper();
     gripper_speed_ = g.open_speed_mps;
     hand_->MoveToPreGrasp(poses, [this] { StepOnce(Phase::kApproach); });
@@ -263,6 +292,9 @@ class Sequence {
   GripState grip_;
   bool fingers_on_object_ = false;
   bool unstable_ = false;
+  bool may_park_ = false;  // a parkable soft target, not yet woken
+  bool parked_ = false;
+  Eigen::Vector3d parked_lo_ = Eigen::Vector3d::Zero(), parked_hi_ = Eigen::Vector3d::Zero();
   int steps_ = 0;
 };
 

@@ -44,6 +44,13 @@ struct GraspSequenceConfig {
   double shake_amplitude_m = 0.0;    ///< optional shake during the hold (0 = none)
   double shake_frequency_hz = 2.0;
   double path_check_step_m = 0.01;   ///< spacing of IK checks along straight lines
+  /// A soft target that can be parked (GraspTarget::park) leaves the simulation once it rests
+  /// during the approach, until the TCP comes this close to its bounds: the fingers reach at
+  /// most half the stroke (0.0425 m) and the pad depth (0.02 m) from the TCP. 0: never parked.
+  double soft_wake_distance_m = 0.10;
+  /// No node faster than this: the soft target rests. A sponge on the table never goes below
+  /// about 1 mm/s (contact jitter of 1-3 mm/s), so it parks at one instant of that jitter.
+  double soft_rest_speed_mps = 0.002;
   /// Plan with the elbow above the shoulder-wrist line only: near full extension the elbow-down
   /// branch is close in joint space, and a flip would sweep the forearm through the table.
   bool elbow_up_only = true;
@@ -67,6 +74,12 @@ struct GraspTarget {
   /// Soft bodies only: whether the body touches a collider. Their contacts are not in Bullet's
   /// manifolds, so the pad force is then the gripper actuator's force.
   std::function<bool(BodyId)> soft_touches;
+  /// Soft bodies, optional: takes the body out of the simulation if no node is faster than the
+  /// speed given, returning whether it did (see GraspSequenceConfig::soft_wake_distance_m);
+  /// puts it back; and its bounds.
+  std::function<bool(double rest_speed_mps)> park;
+  std::function<void()> unpark;
+  std::function<void(Eigen::Vector3d* lo, Eigen::Vector3d* hi)> bounds;
   /// Optional: a damage check run every step after closing; returns a reason when damaged.
   std::function<std::optional<std::string>(const GripState&)> damage_check;
 };

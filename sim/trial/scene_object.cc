@@ -54,6 +54,13 @@ PlacedObject PlaceSoftObject(World* world, const ObjectSpec& spec, double x, dou
     return world->SoftBodyTouches(id, other);
   };
   placed.target.damage_check = SoftDamageCheck(world, id, *spec.soft);
+  placed.target.park = [world, id](double rest_speed_mps) {
+    return world->ParkSoftBody(id, rest_speed_mps);
+  };
+  placed.target.unpark = [world, id]() { world->UnparkSoftBody(id); };
+  placed.target.bounds = [world, id](Eigen::Vector3d* lo, Eigen::Vector3d* hi) {
+    world->SoftBodyBounds(id, lo, hi);
+  };
   // A soft body has no orientation of its own: O keeps the placement yaw, follows the node
   // centroid in x and y and stands at the lowest node.
   const Eigen::Matrix3d R_WO = X_WO.linear();

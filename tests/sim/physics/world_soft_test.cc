@@ -94,3 +94,36 @@ TEST(WorldSoftTest, SoftSurfaceIsRenderedWhereTheNodesAre) {
 
 }  // namespace
 }  // namespace nasgrasp
+
+namespace nasgrasp {
+namespace {
+
+// A parked sponge stays exactly where it stopped, feels no gravity, and once back it settles on
+// the table as before; a moving one is not parked.
+TEST(WorldSoftTest, ParkedSpongeStopsAndComesBack) {
+  Sponge s;
+  World world(s.config);
+  const BodyId id = s.AddTo(&world);
+  world.TranslateSoftBody(id, Eigen::Vector3d(0, 0, 0.03));  // falling: not at rest
+  for (int k = 0; k < 6; ++k) ASSERT_FALSE(world.Step().has_value());
+  EXPECT_FALSE(world.ParkSoftBody(id, 0.002));
+  EXPECT_FALSE(world.SoftBodyParked(id));
+  EXPECT_TRUE(world.ParkSoftBody(id, 1e9));  // any speed counts as rest
+  EXPECT_TRUE(world.SoftBodyParked(id));
+  const Eigen::Vector3d c = world.SoftBodyCentroid(id);
+  for (int k = 0; k < 48; ++k) ASSERT_FALSE(world.Step().has_value());
+  EXPECT_EQ(world.SoftBodyCentroid(id), c);  // bit for bit: nothing moved it
+  world.UnparkSoftBody(id);
+  EXPECT_FALSE(world.SoftBodyParked(id));
+  for (int k = 0; k < 240; ++k) ASSERT_FALSE(world.Step().has_value()) << "step " << k;
+  Eigen::Vector3d lo, hi;
+  world.SoftBodyBounds(id, &lo, &hi);
+  EXPECT_LT(world.SoftBodyCentroid(id).z(), c.z() - 0.02);  // gravity and the table came back
+  EXPECT_GT(lo.z(), -0.002);
+  EXPECT_NEAR(hi.z() - lo.z(), 0.04, 0.004);
+  world.UnparkSoftBody(id);  // not parked: nothing happens
+  EXPECT_THROW(world.ParkSoftBody(BodyId{99}, 1.0), std::out_of_range);
+}
+
+}  // namespace
+}  // namespace nasgrasp

@@ -3,3 +3,4 @@ nasgrasp_add_test(urdf_parser_test SOURCES urdf_parser_test.cc LIBS nasgrasp_sim
 nasgrasp_add_test(trajectory_test SOURCES trajectory_test.cc LIBS nasgrasp_sim)
 nasgrasp_add_test(robot_test SOURCES robot_test.cc LIBS nasgrasp_sim)
 nasgrasp_add_test(grasp_executor_test SOURCES grasp_executor_test.cc LIBS nasgrasp_sim)
+nasgrasp_add_test(grasp_sequence_outcome_test SOURCES grasp_sequence_outcome_test.cc LIBS nasgrasp_sim)

@@ -60,6 +60,47 @@ TEST(GraspExecutorTest, ASettledObjectSleepsUntilTheGripperComesNear) {
   }
 }
 
+// A soft target leaves the simulation once it rests during the approach and comes back before
+// the pads reach it: the TCP is then at least soft_wake_distance_m from its bounds.
+TEST(GraspExecutorTest, ASoftTargetIsParkedUntilTheGripperComesNear) {
+  ObjectSpec sponge;  // SoftObjectSpec's defaults: a 5 x 8 x 4 cm sponge of E = 30 kPa
+  sponge.name = "sponge";
+  sponge.soft = SoftObjectSpec{};
+  GraspCommand command;
+  command.p_WT = {0.5, 0.0, 0.02};
+  command.width_m = 0.05;
+  for (const double wake_m : {0.10, 0.0}) {
+    TrialConfig config;
+    config.robot.gripper.force_limit_n = 5.0;
+    config.sequence.soft_wake_distance_m = wake_m;
+    config.sequence.lift_height_m = 0.05;  // shorter than a trial's: the test is about the approach
+    config.sequence.hold_time_s = 0.1;
+    TrialScene scene = SetUpTrialScene(config, sponge, ObjectPlacement{});
+    ASSERT_FALSE(scene.problem.has_value());
+    const BodyId body = scene.placed.body_ids.front();
+    Eigen::Vector3d lo, hi;
+    scene.world->SoftBodyBounds(body, &lo, &hi);
+    int parked_steps = 0;
+    double nearest_parked_m = 1e9;
+    const GraspResult grasp = ExecuteGrasp(
+        scene.world.get(), scene.robot.get(), scene.placed.target, command, config.sequence,
+        [&](const char*) {
+          if (!scene.world->SoftBodyParked(body)) return;
+          ++parked_steps;
+          const Eigen::Vector3d p = scene.robot->X_WT().translation();
+          nearest_parked_m = std::min(nearest_parked_m, (p - p.cwiseMax(lo).cwiseMin(hi)).norm());
+        });
+    EXPECT_TRUE(grasp.success) << grasp.detail;
+    EXPECT_FALSE(scene.world->SoftBodyParked(body));
+    if (wake_m > 0) {
+      EXPECT_GT(parked_steps, 100);  // the move to the pre-grasp pose, and most of the descent
+      EXPECT_GE(nearest_parked_m, wake_m - 0.01);  // at most one step (< 1 cm) closer
+    } else {
+      EXPECT_EQ(parked_steps, 0);
+    }
+  }
+}
+
 TEST(GraspExecutorTest, GraspBesideTheCubeMisses) {
   const TrialResult trial = Trial("box", {0.5, 0.12, 0.025}, 0.0);
   EXPECT_FALSE(trial.grasp.success);
