@@ -20,6 +20,14 @@ if(NASGRASP_SANITIZE)
   add_link_options(-fsanitize=${NASGRASP_SANITIZE})
 endif()
 
+# Coverage for every target (`make coverage`, scripts/coverage.sh): gcov counters; -O1 keeps the
+# physics tests within their timeouts while most lines still map to their code.
+option(NASGRASP_COVERAGE "Build with gcov coverage counters" OFF)
+if(NASGRASP_COVERAGE)
+  add_compile_options(--coverage -O1)
+  add_link_options(--coverage)
+endif()
+
 # Where the data folders live, so the binaries find robots/ and objects/ from any working directory.
 set(NASGRASP_SOURCE_ROOT "${CMAKE_CURRENT_SOURCE_DIR}")
 

@@ -4,7 +4,7 @@ JOBS ?= 2
 # Leaks are not checked: LibTorch, OpenMPI and Mesa keep allocations until exit by design.
 ASAN_OPTIONS ?= detect_leaks=0:abort_on_error=1:detect_stack_use_after_return=0
 
-.PHONY: all deps build run test regress sanitize bench examples clean
+.PHONY: all deps build run test regress sanitize coverage bench examples clean
 
 all: build
 
@@ -41,6 +41,12 @@ sanitize: deps
 	@cmake --build $(SANITIZE_BUILD) -j $(JOBS) --target nasgrasp $(SANITIZE_TARGETS)
 	@cd $(SANITIZE_BUILD) && ASAN_OPTIONS=$(ASAN_OPTIONS) UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest -R '$(SANITIZE_TESTS)' -j $(JOBS) --output-on-failure --timeout 1800
+
+# Line and branch coverage per library (docs/testing.md): its own build folder, every test.
+COVERAGE_BUILD ?= build-coverage
+coverage:
+	@bash scripts/install-deps.sh --coverage
+	@bash scripts/coverage.sh $(COVERAGE_BUILD) $(JOBS)
 
 bench: build
 	@$(BUILD)/bench/sim_bench

@@ -10,6 +10,7 @@
 #include "runner/runs/experiment_run.h"
 #include "runner/runs/report.h"
 #include "runner/runs/run_identity.h"
+#include "runner/runs/sweep_check.h"
 #include "runner/runs/sweep_run.h"
 
 namespace nasgrasp::app {
@@ -168,7 +169,8 @@ void RegisterRunCommand(CLI::App* app) {
       "check", "Exit 1 when success rates dropped significantly below a baseline, or (--compare A,B) when "
                "detector A is not significantly above B");
   check->add_option("dir", *dir, "Run folder")->required();
-  auto* base_opt = check->add_option("--baseline", *baseline, "A summary.json to compare with (results/*.json)");
+  auto* base_opt = check->add_option("--baseline", *baseline,
+                                     "A summary.json to compare with (results/*.json); for a sweep, a baseline sweep folder");
   check->add_option("--compare", *gap, "A,B: is detector A significantly above B in this run (one-sided)")
       ->excludes(base_opt);
   check->add_option("--alpha", *alpha, "Significance level (per object: Bonferroni)")->capture_default_str();
@@ -178,10 +180,22 @@ void RegisterRunCommand(CLI::App* app) {
       ->needs(base_opt);
   check->callback([dir, baseline, gap, alpha, allow_different] {
     if (!gap->empty()) {
+      if (IsSweepFolder(*dir)) {
+        throw std::invalid_argument("check --compare: " + *dir + " is a sweep; compare within one value's run, " +
+                                    *dir + "/values/NN");
+      }
       CompareInRun(*dir, *gap, *alpha);
       return;
     }
     if (baseline->empty()) throw std::invalid_argument("check: give --baseline FILE or --compare A,B");
+    if (IsSweepFolder(*dir)) {
+      const CheckResult r = CheckSweepAgainstBaseline(*dir, *baseline, *alpha, *allow_different);
+      for (const auto& line : r.lines) std::cout << line << "\n";
+      std::cout << (r.regressed ? "REGRESSION: success rate dropped significantly at a value\n"
+                                : "no significant drop at any value\n");
+      if (r.regressed) ExitCode() = 1;
+      return;
+    }
     const nlohmann::json base = ReadJson(*baseline, "baseline");
     RefuseUnlikeBaseline(*dir, *baseline, base, *allow_different);
     const CheckResult r = CheckAgainstBaseline(ReadJson(*dir + "/summary.json", "(not a run folder?)"), base, *alpha);

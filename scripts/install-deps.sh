@@ -22,6 +22,8 @@ PACKAGES=(
   # optional: MPI for distributed search and trials
   libopenmpi-dev openmpi-bin
 )
+# `install-deps.sh --coverage` (make coverage) adds the coverage report's tool.
+[ "${1:-}" = "--coverage" ] && PACKAGES+=(gcovr)
 
 missing=()
 for pkg in "${PACKAGES[@]}"; do

@@ -7,6 +7,7 @@ add_library(nasgrasp_runner_runs
   results_table.cc
   run_identity.cc
   sweep_run.cc
+  sweep_check.cc
   run_merge.cc
   run_provenance.cc
 )

@@ -190,5 +190,21 @@ TEST_F(CommandsTest, ShardsMergeAndCheckRefusesWhatItCannotCompare) {
   EXPECT_THAT(unknown.text, HasSubstr("detector 'ggcnn' is not in this run"));
 }
 
+// `check` of a sweep folder goes value by value (SweepTest has the decisions); --compare needs a
+// value's own run.
+TEST_F(CommandsTest, CheckOfASweepGoesValueByValue) {
+  std::ofstream(Dir("sweep.yaml")) << "name: cmd_sweep\nseed: 4\ndetector: {baseline: hint}\n"
+                                   << "objects:\n  - {name: box, poses: random, count: 1}\noutputs: {strips: none}\n"
+                                   << "sweep: {field: trial.force_limit_n, values: [10, 40]}\n";
+  ASSERT_EQ(RunNasgrasp("--quiet run " + Dir("sweep.yaml") + " --out " + Dir("sw")).exit_code, 0);
+  const auto check = RunNasgrasp("check " + Dir("sw") + " --baseline " + Dir("sw"));
+  EXPECT_EQ(check.exit_code, 0) << check.text;
+  EXPECT_THAT(check.text, HasSubstr("trial.force_limit_n = 40:"));
+  EXPECT_THAT(check.text, HasSubstr("no significant drop at any value"));
+  const auto compare = RunNasgrasp("check " + Dir("sw") + " --compare hint,antipodal");
+  EXPECT_EQ(compare.exit_code, 2);
+  EXPECT_THAT(compare.text, HasSubstr("is a sweep; compare within one value's run"));
+}
+
 }  // namespace
 }  // namespace nasgrasp

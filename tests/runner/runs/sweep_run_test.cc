@@ -4,6 +4,8 @@
 
 #include "runner/runs/sweep_run.h"
 
+#include "runner/runs/sweep_check.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -135,6 +137,57 @@ TEST(SweepTest, ShardsMergeToTheWholeSweepAndAResumeKeepsIt) {
   EXPECT_EQ(Outcomes(ReadRunTrials(whole[0])), Outcomes(ReadRunTrials(merged[0])));
   const std::string other = WriteExperiment(dir, "o.yaml", "sweep: {field: trial.force_limit_n, values: [5, 20]}\n");
   EXPECT_THAT(ErrorOf([&] { RunSweep(other, *ReadSweep(other), again); }), HasSubstr("holds another sweep"));
+}
+
+// check compares a sweep with a baseline sweep value by value: itself passes, a baseline with
+// more successes at one value is a drop at that value, another sweep is refused naming both.
+TEST(SweepTest, CheckComparesEachValueWithTheBaselineSweepsValue) {
+  const fs::path dir = Folder("check");
+  const std::string path = WriteExperiment(dir, "s.yaml", "sweep: {field: trial.force_limit_n, values: [5, 40]}\n");
+  const Sweep sweep = *ReadSweep(path);
+  RunSweep(path, sweep, Options(dir / "run"));
+  const std::string run = (dir / "run").string();
+  ASSERT_TRUE(IsSweepFolder(run));
+  EXPECT_FALSE(IsSweepFolder(SweepValueFolders(run, sweep)[0]));
+  const CheckResult same = CheckSweepAgainstBaseline(run, run, 0.05, false);
+  EXPECT_FALSE(same.regressed);
+  EXPECT_THAT(same.lines.front(), HasSubstr("over 2 values, each at alpha 0.0250"));
+  EXPECT_THAT(same.lines[1], HasSubstr("trial.force_limit_n = 5:"));
+
+  // A baseline that held 30 of 30 at 40 N: the run's 3 of 3 is no significant drop, 0 of 3 is.
+  fs::copy(run, dir / "better", fs::copy_options::recursive);
+  const std::string better = (dir / "better").string();
+  const std::string value1 = SweepValueFolders(better, sweep)[1] + "/summary.json";
+  nlohmann::json s;
+  std::ifstream(value1) >> s;
+  ASSERT_EQ(s["successes"].get<int>(), 3);  // hand-picked grasps on the boxes and the can hold
+  s["trials"] = 30;
+  s["successes"] = 30;
+  s["rate"] = 1.0;
+  for (auto& [name, o] : s["per_object"].items()) {
+    o["trials"] = 10 * o["trials"].get<int>();
+    o["successes"] = 10 * o["successes"].get<int>();
+  }
+  for (auto& [name, d] : s["per_detector"].items()) {
+    d["trials"] = 30;
+    d["successes"] = 30;
+  }
+  std::ofstream(value1) << s.dump();
+  EXPECT_FALSE(CheckSweepAgainstBaseline(run, better, 0.05, false).regressed);
+  const std::string run_value1 = SweepValueFolders(run, sweep)[1] + "/summary.json";
+  nlohmann::json r;
+  std::ifstream(run_value1) >> r;
+  r["successes"] = 0;
+  r["rate"] = 0.0;
+  for (auto& [name, o] : r["per_object"].items()) o["successes"] = 0;
+  for (auto& [name, d] : r["per_detector"].items()) d["successes"] = 0;
+  std::ofstream(run_value1) << r.dump();
+  EXPECT_TRUE(CheckSweepAgainstBaseline(run, better, 0.05, false).regressed);
+
+  const std::string other = WriteExperiment(dir, "o.yaml", "sweep: {field: trial.force_limit_n, values: [5, 20]}\n");
+  RunSweep(other, *ReadSweep(other), Options(dir / "other"));
+  EXPECT_THAT(ErrorOf([&] { CheckSweepAgainstBaseline(run, (dir / "other").string(), 0.05, false); }),
+              HasSubstr("a sweep of trial.force_limit_n over [5, 20], the run in"));
 }
 
 // The shipped drift sweeps load at every value (a typo in one would surface only mid-run).
