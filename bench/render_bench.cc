@@ -81,7 +81,7 @@ int main(int argc, char** argv) {
                 top / base);
     std::printf("%-44s %10.1f %10.2f\n", (size + " trial scene, side view (whole UR5)").c_str(),
                 side, side / base);
-    // Issue #12: the same scene with shadows from the key light (a second, depth-only pass).
+    // The same scene with shadows from the key light (a second, depth-only pass).
     Lighting lighting;
     lighting.shadows = true;
     renderer.set_lighting(lighting);

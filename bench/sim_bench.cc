@@ -53,9 +53,9 @@ struct TrialCase {
   const char* name;
   const char* object;
   Eigen::Vector3d p_WT;
-  int multipoint_iterations = WorldConfig{}.convex_multipoint_iterations;  ///< 0: before issue #10
-  bool separating_axis_test = WorldConfig{}.separating_axis_test;          ///< false: before issue #10
-  bool warm_starting = WorldConfig{}.articulated_warm_starting;            ///< false: before issue #10
+  int multipoint_iterations = WorldConfig{}.convex_multipoint_iterations;  ///< 0: Bullet's default
+  bool separating_axis_test = WorldConfig{}.separating_axis_test;          ///< false: Bullet's default
+  bool warm_starting = WorldConfig{}.articulated_warm_starting;            ///< false: Bullet's default
   bool robot_rolling = WorldConfig{}.robot_rolling_friction;               ///< true: before setting 11
   double sleep_below_mps = TrialConfig{}.sleep_below_mps;                   ///< 0: before setting 12
   int solver_iterations = WorldConfig{}.solver_iterations;                  ///< 150: before setting 13

@@ -1,6 +1,6 @@
 # The same 100 target trials for every detector (paper tables 6 and 7): each detector faces the
 # same object poses and the same sensor noise: the three networks trained here, the released
-# real-data GG-CNN (#11), the antipodal baseline and the hand-picked grasps (`hint`, the upper bound
+# real-data GG-CNN, the antipodal baseline and the hand-picked grasps (`hint`, the upper bound
 # the physics and grasp execution allow). comparison.md holds the side-by-side table.
 name: compare
 seed: 1

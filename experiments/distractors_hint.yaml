@@ -1,5 +1,5 @@
 # The distractor trials with the catalogue's hand-picked grasps (`hint`): what the physics and the
-# grasp sequence allow when the grasp is right (issue #10 asks >= 9/10 per object). Same poses as
+# grasp sequence allow when the grasp is right (the target: >= 9/10 per object). Same poses as
 # distractors.yaml. Run: nasgrasp run experiments/distractors_hint.yaml --jobs 2
 name: distractors_hint
 seed: 2

@@ -244,4 +244,16 @@ std::string ResolvedYaml(const Experiment& experiment) { return EmitYaml(WriteFi
 
 std::vector<std::string> ExperimentDifferences(const Experiment& a, const Experiment& b) { return DiffFields(a, b); }
 
+PixelGraspConfig PixelGraspFor(const Experiment& experiment, const DetectorSpec& detector) {
+  PixelGraspConfig config = experiment.pixel_grasp;
+  if (detector.planner == "off") {
+    config.finger_check = false;
+    config.grasp_centre = "pixel";
+  } else if (detector.planner == "on") {
+    config.finger_check = true;
+    config.grasp_centre = PixelGraspConfig{}.grasp_centre;
+  }
+  return config;
+}
+
 }  // namespace nasgrasp

@@ -46,6 +46,12 @@ struct DetectorSpec {
   /// `output:` override single fields of it.
   std::string preset;
   MapConventions conventions;
+  /// Overrides the trial block's grasp planning for this detector: `off` executes its grasp as
+  /// predicted (no finger check, the TCP at the grasp's own pixel), `on` with the planner (the
+  /// finger check over its ranked grasps, the TCP moved to the middle of what lies on the
+  /// closing line). Empty: the trial block's finger_check and grasp_centre. So one experiment
+  /// can run a detector both ways on the same trials.
+  std::string planner;
 
   bool is_map_file() const { return !torchscript.empty() || !onnx.empty(); }
 
@@ -65,6 +71,8 @@ struct DetectorSpec {
       a->Require(!a->Has(field) || !command.empty(), field, "only for `command` detectors");
     }
     a->Visit("baseline", &baseline);
+    if (Archive::kReading || !planner.empty()) a->Visit("planner", &planner, OneOfText{{"", "on", "off"}});
+    a->Require(!a->Has("planner") || baseline != "hint", "planner", "the hand-picked grasp is not planned");
     for (const char* field : {"preset", "input", "output"}) {
       a->Require(!a->Has(field) || is_map_file(), field, "only for `torchscript` and `onnx` detectors");
     }
@@ -228,6 +236,9 @@ struct Experiment {
   template <typename Archive>
   void Serialize(Archive* a);
 };
+
+/// The grasp planning a detector's trials use: the trial block's, or its `planner:` override.
+PixelGraspConfig PixelGraspFor(const Experiment& experiment, const DetectorSpec& detector);
 
 /// @throws std::runtime_error with every problem found, each naming the file and the field.
 Experiment LoadExperiment(const std::string& path);

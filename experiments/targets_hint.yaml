@@ -1,5 +1,5 @@
 # The target trials with the catalogue's hand-picked grasps (`hint`): what the physics and the grasp
-# sequence allow when the grasp is right (issue #10 asks >= 98/100). Same poses as targets.yaml.
+# sequence allow when the grasp is right (the target: >= 98/100). Same poses as targets.yaml.
 # Fields: docs/experiments.md. Run: nasgrasp run experiments/targets_hint.yaml --jobs 2
 name: targets_hint
 seed: 1

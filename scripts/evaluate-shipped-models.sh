@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The evaluations behind the README's issue #14 tables, on the weights in results/models/ (run
+# The evaluations behind the README's results table and docs/results.md, on the weights in results/models/ (run
 # from the repository root after `make build`; ~25 min on the 2-core machine). Writes the
 # baselines results/*.json that `nasgrasp check --baseline` compares with. `--trials-only` skips
 # step 1 (it needs the training data) and re-makes the robot trials and the baselines.
@@ -25,13 +25,13 @@ for m in model_ii ggcnn grconvnet; do
 done
 # 2. Robot trials (the outcomes do not depend on --jobs), then the baselines.
 for e in targets distractors deformables unseen targets_hint distractors_hint compare compare_no_finger_check \
-         compare_as_predicted targets_realistic_look ggcnn_released ggcnn_released_cornell_kinect ggcnn_released_oblique_d435; do
+         compare_as_predicted compare_300 targets_realistic_look ggcnn_released ggcnn_released_cornell_kinect ggcnn_released_oblique_d435; do
   $BIN run experiments/$e.yaml --out "$OUT/$e" --jobs "${JOBS:-2}"
 done
 for e in targets distractors deformables unseen; do cp "$OUT/$e/summary.json" results/${e}_model_ii.json; done
 # The hand-picked grasps on every rigid catalogue object: the physics' own baseline (make regress).
 for e in targets_hint distractors_hint; do cp "$OUT/$e/summary.json" results/$e.json; done
-for e in compare compare_no_finger_check compare_as_predicted targets_realistic_look ggcnn_released; do
+for e in compare compare_no_finger_check compare_as_predicted compare_300 targets_realistic_look ggcnn_released; do
   cp "$OUT/$e/summary.json" results/$e.json
   cp "$OUT/$e/comparison.md" results/$e.md
 done
@@ -44,4 +44,10 @@ for pair in model_ii,antipodal model_ii,ggcnn model_ii,grconvnet model_ii,ggcnn_
     echo "== $e: $pair"
     $BIN check "$OUT/$e" --compare $pair || true
   done
+done
+# On 300 trials each, as predicted and with the planner.
+for pair in model_ii,antipodal model_ii,ggcnn model_ii,grconvnet model_ii,ggcnn_released model_ii_planner,antipodal_planner \
+            model_ii_planner,model_ii; do
+  echo "== compare_300: $pair"
+  $BIN check "$OUT/compare_300" --compare $pair || true
 done

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The exact commands that made the shipped weights in results/models/ (issue #14, 2026-12-17; run
+# The exact commands that made the shipped weights in results/models/ (2026-12-17; run
 # from the repository root after `make build`). The three trainings ran two at a time, one
 # thread each; the times are from that run on the 2-core machine (docs/retraining.md has the
 # logs' key figures).
@@ -7,7 +7,7 @@ set -euo pipefail
 BIN=${BIN:-build/nasgrasp}
 DATA=${DATA:-/var/tmp/nasgrasp/sim_v2}
 RUNS=${RUNS:-/var/tmp/nasgrasp/train}
-# 1. The issue #13 dataset: procedural objects only (the experiments' objects are held out),
+# 1. The sim_v2 dataset: procedural objects only (the experiments' objects are held out),
 #    dense gantry labels. The models were trained on its first 968 scenes (0-967), which is what
 #    this command makes (about 1 h with 2 jobs); --scenes 5000 continues the same run, and the
 #    first 968 scenes stay the same. Its candidates were planned with the 2026-12-16 to 2026-12-17 footprint

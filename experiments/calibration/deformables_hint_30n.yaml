@@ -1,4 +1,4 @@
-# Calibration of the five deformables (issue #10): the hand-picked grasps of
+# Calibration of the five deformables: the hand-picked grasps of
 # deformables_hint_5n.yaml at 30 N per pad, where every object must end `damaged`.
 # Run: nasgrasp run experiments/calibration/deformables_hint_30n.yaml --jobs 2
 name: deformables_hint_30n

@@ -1,4 +1,4 @@
-# Calibration of the five deformables (issue #10): the catalogue's hand-picked grasp at the
+# Calibration of the five deformables: the catalogue's hand-picked grasp at the
 # deformables experiment's gentle 5 N per pad must succeed >= 9/10 on each object; the same
 # grasps at 30 N (deformables_hint_30n.yaml) must damage every one. Same poses as
 # ../deformables.yaml. Run: nasgrasp run experiments/calibration/deformables_hint_5n.yaml --jobs 2

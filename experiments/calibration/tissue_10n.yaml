@@ -1,4 +1,4 @@
-# The tissue's hand-picked grasp at 10 N per pad (issue #10: no `unstable` outcome in 10 tissue
+# The tissue's hand-picked grasp at 10 N per pad (the target: no `unstable` outcome in 10 tissue
 # trials at each of 5, 10, 20 and 40 N; 5 N is in deformables_hint_5n.yaml). Over its 8 N limit
 # the grasp must end `damaged`. Run: nasgrasp run experiments/calibration/tissue_10n.yaml --jobs 2
 name: tissue_10n

@@ -124,7 +124,8 @@ std::optional<GraspCommand> TrialWorker::ChooseGrasp(const TrialSpec& spec, cons
       r->detail = "the detector found no grasp";
       return std::nullopt;
     }
-    const PixelGraspPlan plan = ChooseRankedGrasp(camera_, frame, detection->grasps, experiment_.pixel_grasp,
+    const PixelGraspConfig planning = PixelGraspFor(experiment_, experiment_.detectors[spec.detector]);
+    const PixelGraspPlan plan = ChooseRankedGrasp(camera_, frame, detection->grasps, planning,
                                                   GripperPlanning{experiment_.trial.robot.gripper, experiment_.trial.sequence});
     r->grasp = detection->grasps[plan.rank];
     if (!plan.command) r->detail = plan.problem;

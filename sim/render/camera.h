@@ -81,7 +81,7 @@ Eigen::Vector3d BackProjectToWorld(const CameraConfig& camera, double u, double 
 /// TCP height from the depth seen at the grasp centre.
 struct PixelGraspConfig {
   /// "footprints": the TCP goes as deep as the surfaces under the fingers and the palm allow
-  /// (docs/experiments.md); "centre": descend_m below the surface at the grasp centre (before #10).
+  /// (docs/experiments.md); "centre": descend_m below the surface at the grasp centre.
   std::string grasp_depth = "footprints";
   double descend_m = 0.02;     ///< "centre" rule: TCP below the surface seen at the grasp centre [m]
   double min_tcp_z_m = 0.017;  ///< never lower (the fingertips stop 15 mm below the TCP) [m]

@@ -1,4 +1,4 @@
-// End-to-end tests of the `nasgrasp` binary: the commands of issue #2 as a user types them.
+// End-to-end tests of the `nasgrasp` binary: the commands as a user types them.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // A user's 6 cm sphere mesh through the command line: `nasgrasp objects check --mesh` settles it,
-// and the antipodal baseline picks it up in at least 8 of 10 random poses (issue #10). The mesh is
+// and the antipodal baseline picks it up in at least 8 of 10 random poses. The mesh is
 // generated here (a 40 x 20 UV sphere written as STL), not shipped.
 
 #include <gmock/gmock.h>

@@ -198,6 +198,42 @@ outputs: {strips: some}
   EXPECT_THAT(message, HasSubstr("outputs.strips: must be one of all, failures, none (got 'some')"));
 }
 
+// `planner:` on a detector entry overrides the trial block's planning for that detector alone,
+// reads back from what a run writes, and is refused where it means nothing.
+TEST(ExperimentFileTest, APlannerPerDetectorOverridesTheTrialBlock) {
+  const std::string path = Write("exp_planner.yaml", R"(detectors:
+  - {name: as_predicted, baseline: antipodal, planner: off}
+  - {name: planned, baseline: antipodal, planner: on}
+  - {name: block, baseline: antipodal}
+trial: {finger_check: false, grasp_centre: view_middle}
+objects:
+  - {name: box, poses: [[0.5, 0.0, 0.0]]}
+)");
+  const Experiment e = LoadExperiment(path);
+  const PixelGraspConfig off = PixelGraspFor(e, e.detectors[0]);
+  EXPECT_FALSE(off.finger_check);
+  EXPECT_EQ(off.grasp_centre, "pixel");
+  const PixelGraspConfig on = PixelGraspFor(e, e.detectors[1]);
+  EXPECT_TRUE(on.finger_check);
+  EXPECT_EQ(on.grasp_centre, "closing_middle");
+  const PixelGraspConfig block = PixelGraspFor(e, e.detectors[2]);
+  EXPECT_FALSE(block.finger_check);
+  EXPECT_EQ(block.grasp_centre, "view_middle");
+  const Experiment again = ExperimentFromYaml(YAML::Load(ResolvedYaml(e)), path);
+  EXPECT_EQ(again.detectors[0].planner, "off");
+  EXPECT_EQ(again.detectors[2].planner, "");
+  EXPECT_TRUE(ExperimentDifferences(e, again).empty());
+  const std::string bad = Write("exp_planner_bad.yaml", R"(detectors:
+  - {baseline: antipodal, planner: maybe}
+  - {baseline: hint, planner: on}
+objects:
+  - {name: box, poses: [[0.5, 0.0, 0.0]]}
+)");
+  const std::string message = ErrorOf([&] { LoadExperiment(bad); });
+  EXPECT_THAT(message, HasSubstr("detectors[0].planner: must be one of on, off (got 'maybe')"));
+  EXPECT_THAT(message, HasSubstr("detectors[1].planner: the hand-picked grasp is not planned"));
+}
+
 // A camera under the table or looking sideways would make every trial a detector failure.
 TEST(ExperimentFileTest, ACameraThatCannotSeeTheTableFromAboveIsRefused) {
   const std::string below = Write("exp_camera_below.yaml", R"(detector: {baseline: antipodal}

@@ -1,4 +1,4 @@
-// The adversarial distractors' hand-picked grasps hold (issue #10). The thin plate's pads reach
+// The adversarial distractors' hand-picked grasps hold. The thin plate's pads reach
 // only its 2-5 mm rim: with Bullet's GJK/EPA contact normal the pads rode over it and pushed it
 // into the table; the separating-axis test (WorldConfig::separating_axis_test) fixed it
 // (docs/physics.md, setting 8).

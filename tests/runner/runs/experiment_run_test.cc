@@ -75,6 +75,36 @@ TEST(ExperimentRunTest, SameOutcomesWhateverTheWorkersAndShards) {
   EXPECT_EQ(a[0].x, a[1].x);
 }
 
+// `planner: off` on a detector runs exactly the trials of the trial block set to execute as
+// predicted, and `planner: on` moves the TCP off the predicted pixel on the same trials.
+TEST(ExperimentRunTest, APlannerOverrideRunsTheTrialsOfTheTrialBlockSetByHand) {
+  const fs::path dir = Fresh("nasgrasp_run_planner_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const std::string objects = "objects:\n  - {name: mug, poses: random, count: 3}\n  - {name: banana, poses: random, count: 3}\n"
+                              "outputs: {strips: none}\n";
+  std::ofstream(dir / "by_detector.yaml") << "name: p\nseed: 2\ndetectors:\n"
+                                          << "  - {name: antipodal, baseline: antipodal, planner: off}\n"
+                                          << "  - {name: planned, baseline: antipodal, planner: on}\n" << objects;
+  std::ofstream(dir / "by_block.yaml") << "name: p\nseed: 2\ndetector: {name: antipodal, baseline: antipodal}\n"
+                                       << "trial: {finger_check: false, grasp_centre: pixel}\n" << objects;
+  RunOptions a{(dir / "a").string(), 2, false, 0, 1, false};
+  RunOptions b{(dir / "b").string(), 2, false, 0, 1, false};
+  const auto by_detector = RunExperiment(LoadExperiment((dir / "by_detector.yaml").string()), a);
+  const auto by_block = RunExperiment(LoadExperiment((dir / "by_block.yaml").string()), b);
+  ASSERT_EQ(by_detector.size(), 12u);
+  ASSERT_EQ(by_block.size(), 6u);
+  int moved = 0;
+  for (std::size_t k = 0; k < by_block.size(); ++k) {
+    const TrialRecord& off = by_detector[2 * k];
+    const TrialRecord& on = by_detector[2 * k + 1];
+    EXPECT_EQ(off.success, by_block[k].success) << k;
+    EXPECT_EQ(off.reason, by_block[k].reason) << k;
+    EXPECT_EQ(off.command.p_WT, by_block[k].command.p_WT) << k;
+    if (off.detected && on.detected && (on.command.p_WT - off.command.p_WT).norm() > 1e-4) ++moved;
+  }
+  EXPECT_GT(moved, 0);  // the planner's centring moved at least one grasp
+}
+
 TEST(ExperimentRunTest, KilledRunResumesWithEveryTrialOnce) {
   const Experiment ex = Small();
   const fs::path dir = Fresh("nasgrasp_run_killed");
