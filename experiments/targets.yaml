@@ -2,7 +2,12 @@
 # Fields: docs/experiments.md. Run: nasgrasp run experiments/targets.yaml --jobs 2
 name: targets
 seed: 1
-detector: {name: model_ii, model: ../results/models/model_ii.pt}
+# model_ii executes its grasp as predicted, as the paper's robot did (planner: off: no finger
+# check, the TCP at the grasp's own pixel); model_ii_planner is the same network with the
+# harness's planner (finger check over its ranked grasps, centring on the closing line).
+detectors:
+  - {name: model_ii,         model: ../results/models/model_ii.pt, planner: off}
+  - {name: model_ii_planner, model: ../results/models/model_ii.pt, planner: on}
 camera:
   position: [0.5, 0.0, 0.70]   # eye-to-hand, straight above the workspace
   target: [0.5, 0.0, 0.0]

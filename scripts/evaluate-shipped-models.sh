@@ -37,7 +37,7 @@ for e in compare compare_no_finger_check compare_as_predicted compare_300 target
 done
 # (results/ggcnn_released_presets.md is the three ggcnn_released* runs side by side.)
 for e in ggcnn_released_cornell_kinect ggcnn_released_oblique_d435; do cp "$OUT/$e/summary.json" results/$e.json; done
-cp "$OUT/deformables/confusion.png" docs/figures/confusion_deformables.png
+cp "$OUT/deformables/confusion_model_ii.png" docs/figures/confusion_deformables.png  # as predicted
 # 3. The gaps the issue asks about (exit 1 = not significant; reported, not fatal here).
 for pair in model_ii,antipodal model_ii,ggcnn model_ii,grconvnet model_ii,ggcnn_released; do
   for e in compare compare_no_finger_check compare_as_predicted; do

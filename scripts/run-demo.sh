@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job (`make run`): the paper's 100-trial target experiment with the shipped model II,
-# in simulation. Prints the success count out of 100 and where the report is. It shows what this
+# in simulation, its grasps executed as predicted and with the planner on the same trials.
+# Prints each success count out of 100 and where the report is. It shows what this
 # build and the shipped model do: an earlier run folder is resumed only when it was made by the
 # same build, experiment and model file (provenance.json); otherwise it is set aside and the
 # trials run afresh.

@@ -72,12 +72,17 @@ TEST(ExperimentFileTest, MalformedYamlNamesTheLine) {
 }
 
 TEST(ExperimentFileTest, ShippedExperimentsLoad) {
-  for (const char* name : {"targets", "targets_hint", "distractors", "deformables", "unseen", "compare", "ggcnn_released",
+  for (const char* name : {"targets", "targets_hint", "distractors", "deformables", "unseen", "compare", "compare_300",
+                           "ggcnn_released",
                            "ggcnn_released_cornell_kinect", "ggcnn_released_oblique_d435"}) {
     const fs::path path = fs::path(NASGRASP_SOURCE_ROOT) / "experiments" / (std::string(name) + ".yaml");
     EXPECT_EQ(ErrorOf([&] { LoadExperiment(path.string()); }), "") << name;
   }
-  EXPECT_EQ(LoadExperiment((fs::path(NASGRASP_SOURCE_ROOT) / "experiments/deformables.yaml").string()).TrialCount(), 50);
+  // 5 objects x 10 poses, model II as predicted and with the planner.
+  const Experiment soft = LoadExperiment((fs::path(NASGRASP_SOURCE_ROOT) / "experiments/deformables.yaml").string());
+  EXPECT_EQ(soft.TrialCount(), 100);
+  EXPECT_EQ(PixelGraspFor(soft, soft.detectors[0]).grasp_centre, "pixel");
+  EXPECT_FALSE(PixelGraspFor(soft, soft.detectors[0]).finger_check);
   // The example that needs no generated files (grconvnet_style.yaml names exported ones).
   const Experiment example =
       LoadExperiment((fs::path(NASGRASP_SOURCE_ROOT) / "examples" / "antipodal_python.yaml").string());
@@ -174,7 +179,8 @@ TEST(ExperimentFileTest, AFileLoadedByARelativePathReadsBackFromTheRunFolder) {
 }
 
 TEST(ExperimentFileTest, ShippedExperimentsRoundTrip) {
-  for (const char* name : {"targets", "targets_hint", "distractors", "deformables", "unseen", "compare", "ggcnn_released",
+  for (const char* name : {"targets", "targets_hint", "distractors", "deformables", "unseen", "compare", "compare_300",
+                           "ggcnn_released",
                            "ggcnn_released_cornell_kinect", "ggcnn_released_oblique_d435"}) {
     const Experiment a = LoadExperiment((fs::path(NASGRASP_SOURCE_ROOT) / "experiments" / (std::string(name) + ".yaml")).string());
     const Experiment b = LoadExperiment(Write(std::string("exp_rt_") + name + ".yaml", ResolvedYaml(a)));
