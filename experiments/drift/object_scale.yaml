@@ -23,4 +23,6 @@ objects:
   - {name: toy_block, poses: random, count: 10, x: [0.45, 0.55], y: [-0.05, 0.05], yaw: [-3.1416, 3.1416]}
   - {name: cup,       poses: random, count: 10, x: [0.45, 0.55], y: [-0.05, 0.05], yaw: [-3.1416, 3.1416]}
 outputs: {strips: none}
-sweep: {field: 'objects[*].scale', values: [0.8, 0.9, 1.0, 1.1, 1.2]}
+# Nominal first (the drift tolerance is measured from the first value), then shrinking: smaller
+# objects ask more of a grasp's centre and angle.
+sweep: {field: 'objects[*].scale', values: [1.0, 0.9, 0.8, 0.7]}

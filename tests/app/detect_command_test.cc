@@ -28,7 +28,14 @@ TEST(DetectCommandTest, RendersDetectsAndWritesGraspsOverlayAndCam) {
   ASSERT_EQ(info.exit_code, 0) << info.text;
   const auto j = nlohmann::json::parse(info.text);
   EXPECT_EQ(j["arch"], "B,H,SE,L,A,H,SE,K");
-  EXPECT_EQ(j["params"], 418593);
+  // Independent of this count: the shipped, trained model II has the same architecture, and the
+  // paper gives about 0.41 M.
+  const Output shipped = RunNasgrasp(std::string("model info --json --model ") + NASGRASP_SOURCE_ROOT +
+                                     "/results/models/model_ii.pt");
+  ASSERT_EQ(shipped.exit_code, 0) << shipped.text;
+  EXPECT_EQ(j["params"], nlohmann::json::parse(shipped.text)["params"]);
+  EXPECT_NEAR(j["params"].get<double>(), 0.41e6, 0.02e6);
+  EXPECT_EQ(j["params"], 418593);  // docs/search_space.md
   const std::string scene = (dir / "scene").string();
   ASSERT_EQ(RunNasgrasp("render --object can --object-pose 0.5,0,0 --out " + scene).exit_code, 0);
   const std::string out = (dir / "detect").string();

@@ -110,6 +110,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Fault{"sleep", "gave no reply within 10.0", 2},
                       Fault{"garbage", "the reply is not JSON: 'hello, I am not JSON'", 2},
                       Fault{"error", "the detector reported: \"no object\"", 1},
+                      // u = 700 is the `outside` quirk's (Script); v = 239 the row it leaves, the crop centre's.
                       Fault{"outside", "grasp 0 at (700.0, 239.0) px is outside the 640 x 480 image", 1}),
     [](const ::testing::TestParamInfo<Fault>& info) { return std::string(info.param.quirk); });
 

@@ -36,6 +36,8 @@ TEST(CameraPresets, NamedViewpoints) {
   EXPECT_TRUE(overhead.position.isApprox(CameraConfig::DefaultCameraPose().translation()));
   EXPECT_EQ(overhead.intrinsics.fx, 615.0);
   const CameraView kinect = CameraPresetView("cornell_kinect");
+  // The means of the table-plane fits over the 11 real Cornell samples (docs/sensor.md,
+  // "cornell_kinect": a RANSAC plane per image, heights 0.646-0.700 m, tilts 52.7-57.7 degrees).
   EXPECT_NEAR(kinect.position.z(), 0.672, 1e-9);
   EXPECT_NEAR(AxisTiltDeg(kinect), 55.2, 1e-9);
   EXPECT_EQ(kinect.intrinsics.fx, 525.0);
