@@ -198,6 +198,9 @@ struct TrialFields {
   void Serialize(Archive* a) {
     auto& s = trial->sequence;
     a->Visit("force_limit_n", &trial->robot.gripper.force_limit_n, InRange{0.0, 250.0, true, false});
+    if (Archive::kReading || trial->robot.gripper.pad_friction != GripperConfig{}.pad_friction) {  // written when used
+      a->Visit("pad_friction", &trial->robot.gripper.pad_friction, InRange{0.05, 2.0});
+    }
     a->Visit("lift_height_m", &s.lift_height_m, Positive{});
     a->Visit("hold_time_s", &s.hold_time_s, AtLeast{0.0});
     a->Visit("shake_amplitude_m", &s.shake_amplitude_m, AtLeast{0.0});

@@ -55,6 +55,9 @@ struct LookConfig {
   /// Colour sensor: per-channel gains (white balance) and Gaussian noise [8-bit levels].
   Eigen::Vector3d white_balance{1.0, 1.0, 1.0};
   double colour_noise = 0.0;
+  /// Scales the ambient, head and key lights together: a dimmer (< 1) or brighter room. The
+  /// depth image does not change.
+  double light_intensity = 1.0;
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -66,6 +69,7 @@ struct LookConfig {
     a->Require(white_balance.minCoeff() > 0.0 && white_balance.maxCoeff() <= 4.0, "white_balance",
                "each gain must be in (0, 4]");
     a->Visit("colour_noise", &colour_noise, InRange{0.0, 50.0});
+    a->Visit("light_intensity", &light_intensity, InRange{0.05, 4.0});
   }
   bool operator==(const LookConfig& o) const;
   bool IsPlain() const { return *this == LookConfig{}; }

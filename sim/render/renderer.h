@@ -41,10 +41,13 @@ struct Lighting {
   double ambient_occlusion = 0.0;  ///< strength of ApplyAmbientOcclusion after the frame (0: off)
 };
 
-/// `lighting` with the look's sRGB encoding and ambient occlusion.
+/// `lighting` with the look's sRGB encoding, ambient occlusion and light intensity.
 inline Lighting WithLook(Lighting lighting, const LookConfig& look) {
   lighting.srgb = look.srgb;
   lighting.ambient_occlusion = look.ambient_occlusion;
+  lighting.ambient *= look.light_intensity;
+  lighting.head *= look.light_intensity;
+  lighting.key *= look.light_intensity;
   return lighting;
 }
 

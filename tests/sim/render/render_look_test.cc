@@ -55,6 +55,26 @@ TEST(RenderLookTest, TheTableMaterialPutsAPatternOnTheTableAndTheDefaultLookChan
   EXPECT_FALSE(textures.IsPlain());
 }
 
+// light_intensity scales the light, not the geometry: half the light gives half the shaded red
+// (the frame is linear without sRGB) and the same depth.
+TEST(RenderLookTest, HalfTheLightHalvesTheShadingAndLeavesTheDepth) {
+  World world;
+  const BodyId id = SpawnPrimitive(&world, DefaultPrimitive("box"), 0.5, 0.0, 0.0);
+  const CameraConfig camera;
+  Renderer renderer(camera.intrinsics);
+  renderer.set_lighting(WithLook(Lighting{}, LookConfig{}));
+  const RgbdFrame full = renderer.Render(world, camera.X_WC);
+  LookConfig dim;
+  dim.light_intensity = 0.5;
+  EXPECT_FALSE(dim.IsPlain());
+  renderer.set_lighting(WithLook(Lighting{}, dim));
+  const RgbdFrame half = renderer.Render(world, camera.X_WC);
+  const double bright = RedStats(full, id.value, 320, 240, 15).first;
+  ASSERT_GT(bright, 40.0);
+  EXPECT_NEAR(RedStats(half, id.value, 320, 240, 15).first, 0.5 * bright, 1.5);
+  EXPECT_EQ(half.depth, full.depth);
+}
+
 TEST(RenderLookTest, APatternMovesWithItsBody) {
   World world;
   PrimitiveObjectSpec box = DefaultPrimitive("box");
