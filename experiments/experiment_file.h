@@ -198,9 +198,6 @@ struct TrialFields {
   void Serialize(Archive* a) {
     auto& s = trial->sequence;
     a->Visit("force_limit_n", &trial->robot.gripper.force_limit_n, InRange{0.0, 250.0, true, false});
-    if (Archive::kReading || trial->robot.gripper.pad_friction != GripperConfig{}.pad_friction) {  // written when used
-      a->Visit("pad_friction", &trial->robot.gripper.pad_friction, InRange{0.05, 2.0});
-    }
     a->Visit("lift_height_m", &s.lift_height_m, Positive{});
     a->Visit("hold_time_s", &s.hold_time_s, AtLeast{0.0});
     a->Visit("shake_amplitude_m", &s.shake_amplitude_m, AtLeast{0.0});
@@ -218,6 +215,9 @@ struct TrialFields {
     a->Visit("finger_check", &pixel_grasp->finger_check);
     a->Visit("finger_check_top_k", &pixel_grasp->finger_check_top_k, InRange{1.0, 50.0});
     a->Visit("grasp_centre", &pixel_grasp->grasp_centre, OneOfText{{"pixel", "view_middle", "closing_middle"}});
+    if (Archive::kReading || trial->robot.gripper.pad_friction != GripperConfig{}.pad_friction) {  // written when used
+      a->Visit("pad_friction", &trial->robot.gripper.pad_friction, InRange{0.05, 2.0});
+    }
   }
 };
 
