@@ -147,12 +147,7 @@ void ShellSurface(const SoftObjectSpec& s, std::vector<btScalar>* vertices,
 
 }  // namespace
 
-btSoftBody* World::FindSoftBody(BodyId id) const {
-  for (std::size_t i = 0; i < impl_->soft_body_ids.size(); ++i) {
-    if (impl_->soft_body_ids[i] == id) return impl_->soft_bodies[i].get();
-  }
-  throw std::out_of_range("no soft body with id " + std::to_string(id.value));
-}
+btSoftBody* World::FindSoftBody(BodyId id) const { return impl_->soft_bodies[SoftBodyIndex(id)].get(); }
 
 BodyId World::AddSoftObject(const std::string& name, const SoftObjectSpec& spec,
                          const Eigen::Isometry3d& X_WO) {
