@@ -8,6 +8,7 @@
 #include "app/commands.h"
 #include "app/mpi_ranks.h"
 #include "runner/runs/experiment_run.h"
+#include "runner/runs/json_file.h"
 #include "runner/runs/report.h"
 #include "runner/runs/run_identity.h"
 #include "runner/runs/sweep_check.h"
@@ -22,18 +23,6 @@ struct RunFlags {
   bool resume = false;
 };
 
-// @throws std::runtime_error naming the file when it cannot be read or is not JSON.
-nlohmann::json ReadJson(const std::string& path, const std::string& what) {
-  std::ifstream file(path);
-  if (!file) throw std::runtime_error(path + ": cannot open " + what);
-  try {
-    nlohmann::json j;
-    file >> j;
-    return j;
-  } catch (const std::exception& e) {
-    throw std::runtime_error(path + ": not valid JSON: " + e.what());
-  }
-}
 
 // `check DIR --compare A,B`: exit 1 unless A is significantly above B.
 void CompareInRun(const std::string& dir, const std::string& pair, double alpha) {
@@ -42,7 +31,7 @@ void CompareInRun(const std::string& dir, const std::string& pair, double alpha)
     throw std::invalid_argument("--compare '" + pair + "': expected two detector names, A,B");
   }
   const std::string a = pair.substr(0, comma), b = pair.substr(comma + 1);
-  const GapResult r = CompareDetectors(ReadJson(dir + "/summary.json", "(not a run folder?)"), a, b, alpha);
+  const GapResult r = CompareDetectors(ReadJsonFile(dir + "/summary.json", "(not a run folder?)"), a, b, alpha);
   for (const auto& line : r.lines) std::cout << line << "\n";
   std::cout << a << (r.significant ? " is significantly above " : " is not significantly above ") << b
             << " (one-sided Fisher exact test, alpha " << alpha << ")\n";
@@ -65,7 +54,7 @@ void RefuseUnlikeBaseline(const std::string& dir, const std::string& baseline_pa
 }
 
 void PrintSummary(const std::string& dir) {
-  const nlohmann::json s = ReadJson(dir + "/summary.json", "the run's summary");
+  const nlohmann::json s = ReadJsonFile(dir + "/summary.json", "the run's summary");
   std::printf("%s: %d/%d trials succeeded (%.1f%%, 95%% CI %.1f-%.1f%%)\n", s["name"].get<std::string>().c_str(),
               s["successes"].get<int>(), s["trials"].get<int>(), 100 * s["rate"].get<double>(),
               100 * s["ci95"][0].get<double>(), 100 * s["ci95"][1].get<double>());
@@ -196,9 +185,9 @@ void RegisterRunCommand(CLI::App* app) {
       if (r.regressed) ExitCode() = 1;
       return;
     }
-    const nlohmann::json base = ReadJson(*baseline, "baseline");
+    const nlohmann::json base = ReadJsonFile(*baseline, "baseline");
     RefuseUnlikeBaseline(*dir, *baseline, base, *allow_different);
-    const CheckResult r = CheckAgainstBaseline(ReadJson(*dir + "/summary.json", "(not a run folder?)"), base, *alpha);
+    const CheckResult r = CheckAgainstBaseline(ReadJsonFile(*dir + "/summary.json", "(not a run folder?)"), base, *alpha);
     for (const auto& line : r.lines) std::cout << line << "\n";
     std::cout << (r.regressed ? "REGRESSION: success rate dropped significantly\n" : "no significant drop\n");
     if (r.regressed) ExitCode() = 1;

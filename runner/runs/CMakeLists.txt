@@ -8,6 +8,7 @@ add_library(nasgrasp_runner_runs
   run_identity.cc
   sweep_run.cc
   sweep_check.cc
+  json_file.cc
   run_merge.cc
   run_provenance.cc
 )

@@ -1,10 +1,10 @@
 #include "runner/runs/sweep_check.h"
 
 #include <filesystem>
-#include <fstream>
 #include <stdexcept>
 
 #include "common/text_format.h"
+#include "runner/runs/json_file.h"
 #include "runner/runs/run_identity.h"
 #include "runner/runs/sweep_run.h"
 
@@ -12,16 +12,7 @@ namespace nasgrasp {
 namespace {
 
 nlohmann::json ReadSummary(const std::string& folder) {
-  const std::string path = folder + "/summary.json";
-  std::ifstream file(path);
-  if (!file) throw std::runtime_error(path + ": cannot be read (a value of the sweep that did not finish?)");
-  try {
-    nlohmann::json j;
-    file >> j;
-    return j;
-  } catch (const std::exception& e) {
-    throw std::runtime_error(path + ": not valid JSON: " + e.what());
-  }
+  return ReadJsonFile(folder + "/summary.json", "a value's summary (a value of the sweep that did not finish?)");
 }
 
 std::string Join(const std::vector<std::string>& values) {
