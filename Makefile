@@ -54,6 +54,7 @@ bench: build
 	@$(BUILD)/bench/soft_bench
 	@$(BUILD)/bench/detector_bench
 	@$(BUILD)/bench/labeller_bench
+	@$(BUILD)/bench/clutter_bench
 
 # Bring your own detector (README, "Evaluate your own detector"): export the PyTorch examples to
 # TorchScript and ONNX, run them and the Python antipodal detector through experiment files.

@@ -55,6 +55,19 @@ void RefuseUnlikeBaseline(const std::string& dir, const std::string& baseline_pa
 
 void PrintSummary(const std::string& dir) {
   const nlohmann::json s = ReadJsonFile(dir + "/summary.json", "the run's summary");
+  if (s.contains("clutter")) {  // GSR over attempts and DR over objects placed, per detector
+    std::printf("%s (clutter removal, %s):\n", s["name"].get<std::string>().c_str(),
+                s["clutter"]["scenario"].get<std::string>().c_str());
+    for (const auto& [d, c] : s["clutter"]["per_detector"].items()) {
+      const auto &g = c["gsr"], &r = c["dr"];
+      std::printf("  %-14s GSR %d/%d (%.1f%%, 95%% CI %.1f-%.1f%%)  DR %d/%d (%.1f%%)  %d rounds\n", d.c_str(),
+                  g["successes"].get<int>(), g["n"].get<int>(), 100 * g["rate"].get<double>(),
+                  100 * g["ci95"][0].get<double>(), 100 * g["ci95"][1].get<double>(), r["successes"].get<int>(),
+                  r["n"].get<int>(), 100 * r["rate"].get<double>(), c["rounds"].get<int>());
+    }
+    std::printf("report: %s/report.html\n", dir.c_str());
+    return;
+  }
   std::printf("%s: %d/%d trials succeeded (%.1f%%, 95%% CI %.1f-%.1f%%)\n", s["name"].get<std::string>().c_str(),
               s["successes"].get<int>(), s["trials"].get<int>(), 100 * s["rate"].get<double>(),
               100 * s["ci95"][0].get<double>(), 100 * s["ci95"][1].get<double>());

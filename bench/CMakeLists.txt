@@ -24,3 +24,8 @@ add_dependencies(detector_bench protocol_antipodal_server)
 add_executable(labeller_bench labeller_bench.cc)
 target_link_libraries(labeller_bench PRIVATE nasgrasp_runner)
 target_compile_options(labeller_bench PRIVATE -Wall -Wextra)
+
+add_executable(clutter_bench clutter_bench.cc)
+target_link_libraries(clutter_bench PRIVATE nasgrasp_runner)
+target_compile_definitions(clutter_bench PRIVATE NASGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(clutter_bench PRIVATE -Wall -Wextra)

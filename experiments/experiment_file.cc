@@ -1,5 +1,6 @@
 #include "experiments/experiment_file.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <random>
 #include <set>
@@ -8,6 +9,7 @@
 
 #include "common/config_fields.h"
 #include "common/seeding.h"
+#include "common/text_format.h"
 #include "objects/catalogue.h"
 
 namespace nasgrasp {
@@ -97,7 +99,10 @@ bool PossiblePose(const ObjectPose& q) {
 }
 
 void CheckObjects(const fs::path& dir, Experiment* ex, std::vector<std::string>* problems) {
-  if (ex->objects.empty()) problems->push_back("objects: missing (a list of objects with poses)");
+  if (ex->clutter && !ex->objects.empty()) {
+    problems->push_back("objects: a clutter experiment draws its objects from clutter.set; remove `objects`");
+  }
+  if (ex->objects.empty() && !ex->clutter) problems->push_back("objects: missing (a list of objects with poses)");
   for (std::size_t i = 0; i < ex->objects.size(); ++i) {
     ExperimentObject& obj = ex->objects[i];
     const std::string where = "objects[" + std::to_string(i) + "].";
@@ -123,6 +128,104 @@ void CheckObjects(const fs::path& dir, Experiment* ex, std::vector<std::string>*
       if (PossiblePose(q)) continue;
       problems->push_back(where + "poses[" + std::to_string(k) + "]: impossible pose (x, y) = (" + std::to_string(q.x) +
                           ", " + std::to_string(q.y) + "): must be on the table and 0.2 to 0.95 m from the robot base");
+    }
+  }
+}
+
+// The clutter set's names: folders become their mesh files (sorted), files are resolved
+// against the experiment's folder; absent, the catalogue's rigid targets and distractors.
+std::vector<std::string> ClutterSetNames(const fs::path& dir, const std::vector<std::string>& set,
+                                         std::vector<std::string>* problems) {
+  std::vector<std::string> names;
+  if (set.empty()) {
+    for (const auto& e : Catalogue::Default().entries()) {
+      if ((e.category == "target" || e.category == "distractor") && !e.soft) names.push_back(e.name);
+    }
+    return names;
+  }
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    const std::string path = Resolve(dir, set[i]);
+    if (!fs::is_directory(path)) {
+      names.push_back(NamesObjectFile(set[i]) ? path : set[i]);
+      continue;
+    }
+    std::vector<std::string> meshes;
+    for (const auto& entry : fs::directory_iterator(path)) {
+      if (IsMeshPath(entry.path().string())) meshes.push_back(entry.path().string());
+    }
+    std::sort(meshes.begin(), meshes.end());
+    if (meshes.empty()) problems->push_back("clutter.set[" + std::to_string(i) + "]: no .obj, .stl or .ply file in " + path);
+    names.insert(names.end(), meshes.begin(), meshes.end());
+  }
+  return names;
+}
+
+// The workspace's corners in the image, and whether they all lie in it.
+bool WorkspaceInImage(const Experiment& ex, double* extent_px) {
+  const ClutterSceneConfig& scene = ex.clutter->scene;
+  const CameraConfig camera = ex.camera.Config();
+  const double s = 0.5 * scene.workspace_m;
+  double u_lo = 1e9, u_hi = -1e9, v_lo = 1e9, v_hi = -1e9;
+  for (const double dx : {-s, s}) {
+    for (const double dy : {-s, s}) {
+      const Eigen::Vector3d p_W(scene.centre.x() + dx, scene.centre.y() + dy, 0.0);
+      const Eigen::Vector2d uv = Project(camera.intrinsics, camera.X_WC.inverse() * p_W);
+      u_lo = std::min(u_lo, uv.x()), u_hi = std::max(u_hi, uv.x());
+      v_lo = std::min(v_lo, uv.y()), v_hi = std::max(v_hi, uv.y());
+    }
+  }
+  *extent_px = std::max(u_hi - u_lo, v_hi - v_lo);
+  return u_lo >= 0 && v_lo >= 0 && u_hi <= camera.intrinsics.width - 1 && v_hi <= camera.intrinsics.height - 1;
+}
+
+// A clutter experiment: its set loads and is rigid, the workspace is on the table within reach
+// and in view, every network's crop covers it, and the objects can fit it.
+void CheckClutter(const fs::path& dir, Experiment* ex, std::vector<std::string>* problems) {
+  ExperimentClutter& c = *ex->clutter;
+  c.set = ClutterSetNames(dir, c.set, problems);
+  double smallest_m2 = 1e9;
+  for (std::size_t i = 0; i < c.set.size(); ++i) {
+    try {
+      const ObjectSpec spec = ResolveObject(c.set[i], 0.0, 0.0);
+      if (!spec.rigid) throw std::invalid_argument("'" + c.set[i] + "' is not a rigid mesh object (clutter objects are)");
+      Eigen::Vector2d lo(1e9, 1e9), hi(-1e9, -1e9);
+      for (const auto& part : spec.rigid->parts) {
+        for (const auto& v : part->vertices) lo = lo.cwiseMin(v.head<2>().cast<double>()), hi = hi.cwiseMax(v.head<2>().cast<double>());
+      }
+      smallest_m2 = std::min(smallest_m2, (hi - lo).prod());
+    } catch (const std::exception& e) {
+      problems->push_back("clutter.set[" + std::to_string(i) + "]: " + e.what());
+    }
+  }
+  const double s = 0.5 * c.scene.workspace_m, area = c.scene.workspace_m * c.scene.workspace_m;
+  const double least = c.scene.scale.size() == 2 ? c.scene.scale[0] * c.scene.scale[0] : 1.0;
+  if (!c.set.empty() && c.scene.objects * smallest_m2 * least > area) {
+    problems->push_back("clutter.objects: " + std::to_string(c.scene.objects) + " objects of at least " +
+                        FormatFixed(smallest_m2 * least, 4) + " m^2 each cannot fit a " + FormatFixed(area, 4) +
+                        " m^2 workspace");
+  }
+  bool reachable = true;
+  for (const double dx : {-s, s}) {
+    for (const double dy : {-s, s}) reachable = reachable && PossiblePose({c.scene.centre.x() + dx, c.scene.centre.y() + dy, 0.0});
+  }
+  if (!reachable) {
+    problems->push_back("clutter.centre: a corner of the workspace is off the table or out of reach (0.2 to 0.95 m "
+                        "from the robot base)");
+  }
+  double extent_px = 0.0;
+  if ((ex->camera.target - ex->camera.position).norm() >= 0.05 && !WorkspaceInImage(*ex, &extent_px)) {
+    problems->push_back("camera: does not see the whole clutter workspace");
+  }
+  for (std::size_t i = 0; i < ex->detectors.size(); ++i) {
+    const DetectorSpec& d = ex->detectors[i];
+    const std::string where = "detectors[" + std::to_string(i) + "].";
+    if (d.baseline == "hint") problems->push_back(where + "baseline: `hint` has no hand-picked grasp in clutter");
+    if (!d.baseline.empty()) continue;  // antipodal sees the whole image
+    const int crop = d.is_map_file() && d.conventions.input.crop_px > 0 ? d.conventions.input.crop_px : ex->crop_size;
+    if (crop + 1e-9 < extent_px) {
+      problems->push_back(where + "crop: " + std::to_string(crop) + " px around the workspace centre cover less than the "
+                          "workspace (" + FormatFixed(extent_px, 0) + " px): raise crop_size" +
+                          (d.is_map_file() ? " (or input: {crop_px: N})" : ""));
     }
   }
 }
@@ -171,7 +274,11 @@ void Experiment::Serialize(Archive* a) {
   a->Visit("camera", &camera);
   TrialFields fields{&trial, &pixel_grasp};
   a->Visit("trial", &fields);
-  a->Visit("objects", &objects);
+  if (Archive::kReading || !objects.empty()) a->Visit("objects", &objects);
+  if constexpr (Archive::kReading) {
+    if (a->Has("clutter")) clutter.emplace();
+  }
+  if (clutter) a->Visit("clutter", &*clutter);
   a->Visit("outputs", &outputs);
 }
 
@@ -185,6 +292,7 @@ CameraConfig ExperimentCamera::Config() const {
 }
 
 int Experiment::TrialCount() const {
+  if (clutter) return clutter->rounds * clutter->seeds * static_cast<int>(detectors.size());
   int n = 0;
   for (const auto& o : objects) n += static_cast<int>(o.poses.list.size());
   return n * static_cast<int>(detectors.size());
@@ -206,6 +314,7 @@ Experiment ExperimentFromYaml(const YAML::Node& root, const std::string& path) {
   const fs::path dir = fs::absolute(path).parent_path();
   CheckDetectors(dir, &ex, &problems);
   CheckObjects(dir, &ex, &problems);
+  if (ex.clutter) CheckClutter(dir, &ex, &problems);
   if ((ex.camera.target - ex.camera.position).norm() >= 0.05) {
     try {
       ex.camera.Config().Validate();

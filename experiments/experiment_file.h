@@ -22,6 +22,7 @@
 #include "sim/render/camera.h"
 #include "sim/render/depth_sensor.h"
 #include "sim/render/render_look.h"
+#include "sim/trial/clutter_scene.h"
 #include "sim/trial/single_trial.h"
 
 namespace nasgrasp {
@@ -221,6 +222,31 @@ struct TrialFields {
   }
 };
 
+/// `clutter:` (docs/clutter.md): a clutter-removal experiment. Rounds of the scenario replace
+/// the objects at poses; every detector faces the same rounds.
+struct ExperimentClutter {
+  ClutterSceneConfig scene;
+  /// The objects drawn from (with replacement): catalogue names, mesh files or folders of mesh
+  /// files, resolved on loading to one name or path each. Absent: the catalogue's rigid targets
+  /// and distractors.
+  std::vector<std::string> set;
+  int rounds = 100;       ///< rounds per seed
+  int seeds = 1;          ///< seeds: seed k draws its rounds from ItemSeed(experiment seed, k)
+  int max_failures = 2;   ///< consecutive failed attempts that end a round
+  /// Attempts after which a round ends regardless (a detector that keeps nudging objects).
+  int max_attempts = 15;
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    scene.Serialize(a);
+    a->Visit("set", &set);
+    a->Visit("rounds", &rounds, InRange{1.0, 100000.0});
+    a->Visit("seeds", &seeds, InRange{1.0, 100.0});
+    a->Visit("max_failures", &max_failures, InRange{1.0, 100.0});
+    a->Visit("max_attempts", &max_attempts, InRange{1.0, 99.0});
+  }
+};
+
 struct Experiment {
   std::string path;  ///< the file it was read from (not a field)
   std::string name;  ///< default: the file's stem
@@ -232,8 +258,9 @@ struct Experiment {
   std::vector<ExperimentObject> objects;
   ExperimentOutputs outputs;
   int crop_size = 224;  ///< image pixels the network sees, centred on what stands on the table
+  std::optional<ExperimentClutter> clutter;  ///< a clutter-removal experiment (then no `objects`)
 
-  /// Trials in index order: for each object, each pose, each detector.
+  /// Trials in index order: for each object, each pose, each detector (clutter: rounds).
   int TrialCount() const;
 
   template <typename Archive>

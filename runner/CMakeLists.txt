@@ -1,7 +1,8 @@
 # The experiment runner: ties the simulated robot (sim/), the catalogue (objects/) and the
-# detectors (model/) together, in rooms: trials <- runs, dataset; physics_check beside them.
+# detectors (model/) together, in rooms: trials <- clutter <- runs, dataset; physics_check beside them.
 # app/ -> runner -> sim + model.
 add_subdirectory(trials)
+add_subdirectory(clutter)
 add_subdirectory(runs)
 add_subdirectory(dataset)
 add_subdirectory(physics_check)

@@ -25,7 +25,8 @@ for m in model_ii ggcnn grconvnet; do
 done
 # 2. Robot trials (the outcomes do not depend on --jobs), then the baselines.
 for e in targets distractors deformables unseen targets_hint distractors_hint compare compare_no_finger_check \
-         compare_as_predicted compare_300 targets_realistic_look ggcnn_released ggcnn_released_cornell_kinect ggcnn_released_oblique_d435; do
+         compare_as_predicted compare_300 targets_realistic_look ggcnn_released ggcnn_released_cornell_kinect ggcnn_released_oblique_d435 \
+         clutter_pile clutter_packed; do
   $BIN run experiments/$e.yaml --out "$OUT/$e" --jobs "${JOBS:-2}"
 done
 for e in targets distractors deformables unseen; do cp "$OUT/$e/summary.json" results/${e}_model_ii.json; done
@@ -38,6 +39,8 @@ done
 # (results/ggcnn_released_presets.md is the three ggcnn_released* runs side by side.)
 for e in ggcnn_released_cornell_kinect ggcnn_released_oblique_d435; do cp "$OUT/$e/summary.json" results/$e.json; done
 cp "$OUT/deformables/confusion_model_ii.png" docs/figures/confusion_deformables.png  # as predicted
+# Clutter removal: GSR over attempts, DR over objects placed (docs/clutter.md).
+for e in clutter_pile clutter_packed; do cp "$OUT/$e/summary.json" results/$e.json; done
 # 3. The gaps the issue asks about (exit 1 = not significant; reported, not fatal here).
 for pair in model_ii,antipodal model_ii,ggcnn model_ii,grconvnet model_ii,ggcnn_released; do
   for e in compare compare_no_finger_check compare_as_predicted; do
@@ -50,4 +53,8 @@ for pair in model_ii,antipodal model_ii,ggcnn model_ii,grconvnet model_ii,ggcnn_
             model_ii_planner,model_ii; do
   echo "== compare_300: $pair"
   $BIN check "$OUT/compare_300" --compare $pair || true
+done
+for e in clutter_pile clutter_packed; do
+  echo "== $e: model_ii,antipodal (GSR)"
+  $BIN check "$OUT/$e" --compare model_ii,antipodal || true
 done

@@ -13,68 +13,14 @@
 #include "common/file_lock.h"
 #include "common/progress_line.h"
 #include "common/text_format.h"
+#include "runner/runs/clutter_run.h"
 #include "runner/runs/report.h"
+#include "runner/runs/run_folder.h"
 #include "runner/runs/run_provenance.h"
 
 namespace nasgrasp {
 namespace fs = std::filesystem;
 namespace {
-
-void AppendLog(const fs::path& dir, const std::string& line) {
-  const std::string path = (dir / "log.txt").string();
-  std::FILE* file = std::fopen(path.c_str(), "a");
-  if (file == nullptr) throw std::runtime_error(path + ": cannot open");
-  try {
-    AppendDurably(file, line + "\n", path);
-  } catch (...) {
-    std::fclose(file);
-    throw;
-  }
-  std::fclose(file);
-}
-
-// Refuses a folder that holds another experiment's trials; records this experiment otherwise.
-void CheckAndRecordExperiment(const Experiment& experiment, const fs::path& dir, bool have_trials) {
-  const fs::path resolved_path = dir / "experiment.yaml";
-  if (have_trials && fs::exists(resolved_path)) {
-    Experiment before;
-    try {
-      before = LoadExperiment(resolved_path.string());
-    } catch (const std::exception& e) {
-      throw std::runtime_error(dir.string() + " holds trials of an experiment that no longer loads: " + e.what());
-    }
-    const auto differences = ExperimentDifferences(before, experiment);
-    if (!differences.empty()) {
-      std::string message = dir.string() + " holds results of a different experiment; these fields differ (" +
-                            resolved_path.string() + " -> " + experiment.path + "):";
-      for (const auto& d : differences) message += "\n  " + d;
-      throw std::runtime_error(message + "\nuse another --out, or the same experiment to resume");
-    }
-  }
-  WriteFileAtomically(resolved_path.string(), ResolvedYaml(experiment));
-}
-
-// Refuses to resume trials made by another build, other detector files or another shard;
-// records this run's provenance otherwise.
-void CheckAndRecordProvenance(const Experiment& experiment, const RunOptions& options, int shard_trials,
-                              const fs::path& dir, bool have_trials) {
-  const RunProvenance now = CurrentProvenance(experiment, options.shard, options.shards, shard_trials);
-  const fs::path path = dir / "provenance.json";
-  if (have_trials) {
-    if (!fs::exists(path)) {
-      throw std::runtime_error(dir.string() + " holds trials without " + path.filename().string() +
-                               " (from a build that did not record one): its build is unknown; use another --out");
-    }
-    const auto differences = ProvenanceDifferences(ReadProvenance(path.string()), now);
-    if (!differences.empty()) {
-      std::string message = dir.string() + " holds trials made by another build, detector file or shard (" +
-                            path.string() + " -> now):";
-      for (const auto& d : differences) message += "\n  " + d;
-      throw std::runtime_error(message + "\nuse another --out (or delete the folder) to run them again");
-    }
-  }
-  WriteFileAtomically(path.string(), ProvenanceJson(now));
-}
 
 std::vector<TrialSpec> TrialsToDo(const Experiment& experiment, const RunOptions& options,
                                   const std::vector<TrialRecord>& existing, int* shard_total) {
@@ -88,13 +34,6 @@ std::vector<TrialSpec> TrialsToDo(const Experiment& experiment, const RunOptions
     if (!done.count(t.index)) todo.push_back(t);
   }
   return todo;
-}
-
-void CheckOptions(const RunOptions& options) {
-  if (options.jobs < 1) throw std::invalid_argument("--jobs must be >= 1");
-  if (options.shards < 1 || options.shard < 0 || options.shard >= options.shards) {
-    throw std::invalid_argument("--shard must be I/N with 0 <= I < N");
-  }
 }
 
 // The trials of `todo` on `jobs` worker processes; returns false when a worker died.
@@ -155,6 +94,7 @@ std::vector<TrialRecord> ReadRunTrials(const std::string& dir) {
 }
 
 std::vector<TrialRecord> RunExperiment(const Experiment& experiment, const RunOptions& options) {
+  if (experiment.clutter) return RunClutterExperiment(experiment, options);
   CheckOptions(options);
   CheckDetectorsLoad(experiment.detectors, experiment.crop_size, experiment.trial.robot.gripper.stroke_m);
   const fs::path dir = options.out_dir;

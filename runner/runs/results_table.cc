@@ -34,8 +34,15 @@ std::string Rows(const fs::path& file) {
     std::string rows;
     for (const auto& [unused, d] : order) {
       const nlohmann::json& c = summary["per_detector"][d];
+      // A clutter run's successes are over attempts (GSR); its DR is over the objects placed.
+      std::string dr;
+      if (summary.contains("clutter")) {
+        const nlohmann::json& r = summary["clutter"].at("per_detector").at(d).at("dr");
+        dr = " attempts (DR " + std::to_string(r.at("successes").get<int>()) + "/" + std::to_string(r.at("n").get<int>()) +
+             " objects)";
+      }
       rows += "| `" + file.filename().string() + "` | " + summary.at("name").get<std::string>() + " | " + d + " | " +
-              std::to_string(c.at("successes").get<int>()) + "/" + std::to_string(c.at("trials").get<int>()) + " | " +
+              std::to_string(c.at("successes").get<int>()) + "/" + std::to_string(c.at("trials").get<int>()) + dr + " | " +
               FormatFixed(100 * c.at("ci95")[0].get<double>(), 1) + "-" +
               FormatFixed(100 * c.at("ci95")[1].get<double>(), 1) + " % | " + Failures(c.at("failures")) + " |\n";
     }

@@ -191,7 +191,7 @@ Detection CommandDetector::Detect(const RgbdFrame& frame, const CameraConfig& ca
     cv::cvtColor(FrameRgb(frame), bgr, cv::COLOR_RGB2BGR);
     WriteOrThrow(rgb_path, bgr, {cv::IMWRITE_PNG_COMPRESSION, 1});
   });
-  const Point2 c = ObjectCentre(frame, camera);
+  const Point2 c = CropCentre(frame, camera);
   d.crop = CropAround(frame.width, frame.height, c.u, c.v, config_.crop_size);
   WriteOrThrow(depth_path, FrameDepth(frame));
   {

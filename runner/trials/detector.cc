@@ -26,7 +26,7 @@ class NetworkDetector : public Detector {
   Detection Detect(const RgbdFrame& frame, const CameraConfig& camera, bool want_cam) override {
     Detection d;
     const auto t0 = Clock::now();
-    const Point2 c = ObjectCentre(frame, camera);
+    const Point2 c = CropCentre(frame, camera);
     d.crop = CropAround(frame.width, frame.height, c.u, c.v, crop_size_);
     const CropDetection found = DetectInCrop(*network_, FrameRgb(frame), FrameDepth(frame), d.crop, pre_, post_);
     d.grasps = found.grasps;
@@ -66,7 +66,7 @@ class ExportedMapDetector : public Detector {
   Detection Detect(const RgbdFrame& frame, const CameraConfig& camera, bool) override {
     Detection d;
     const auto t0 = Clock::now();
-    const Point2 c = ObjectCentre(frame, camera);
+    const Point2 c = CropCentre(frame, camera);
     d.crop = CropAround(frame.width, frame.height, c.u, c.v, crop_size_);
     d.grasps = DetectWithExportedNetwork(*network_, conventions_, FrameRgb(frame), FrameDepth(frame), d.crop).grasps;
     d.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -105,6 +105,12 @@ cv::Mat FrameRgb(const RgbdFrame& frame) {
 
 cv::Mat FrameDepth(const RgbdFrame& frame) {
   return cv::Mat(frame.height, frame.width, CV_32FC1, const_cast<float*>(frame.depth.data()));
+}
+
+Point2 Detector::CropCentre(const RgbdFrame& frame, const CameraConfig& camera) const {
+  if (!crop_centre_W_) return ObjectCentre(frame, camera);
+  const Eigen::Vector2d uv = Project(camera.intrinsics, camera.X_WC.inverse() * *crop_centre_W_);
+  return {uv.x(), uv.y()};
 }
 
 Point2 ObjectCentre(const RgbdFrame& frame, const CameraConfig& camera, double height_m) {

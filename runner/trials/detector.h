@@ -7,6 +7,7 @@
 #include <opencv2/core.hpp>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,16 @@ class Detector {
   virtual ~Detector() = default;
   /// @throws std::runtime_error / std::invalid_argument on a detector failure.
   virtual Detection Detect(const RgbdFrame& frame, const CameraConfig& camera, bool want_cam) = 0;
+  /// Networks crop around this point of W (a clutter workspace's centre) instead of around
+  /// what stands on the table (ObjectCentre).
+  void set_crop_centre_W(const Eigen::Vector3d& p_W) { crop_centre_W_ = p_W; }
+
+ protected:
+  /// The image point a network's crop is centred on.
+  Point2 CropCentre(const RgbdFrame& frame, const CameraConfig& camera) const;
+
+ private:
+  std::optional<Eigen::Vector3d> crop_centre_W_;
 };
 
 class ExportedNetwork;

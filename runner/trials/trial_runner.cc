@@ -62,16 +62,15 @@ void WriteStrip(const std::string& path, const RgbdFrame& frame, const Detection
   WriteAtomically(path, [&](const std::string& tmp) { return cv::imwrite(tmp, strip); });
 }
 
-// The mask values of the robot's bodies: every body of a trial's world but the table and the object.
-std::set<int> RobotMaskIds(const World& world, const PlacedObject& placed) {
+}  // namespace
+
+std::set<int> RobotMaskIds(const World& world, const std::vector<BodyId>& objects) {
   std::set<int> robot;
   for (const BodyInfo& body : world.bodies()) robot.insert(body.id.value);
   robot.erase(world.table().value);
-  for (const BodyId id : placed.body_ids) robot.erase(id.value);
+  for (const BodyId id : objects) robot.erase(id.value);
   return robot;
 }
-
-}  // namespace
 
 std::vector<TrialSpec> PlanTrials(const Experiment& experiment) {
   std::vector<TrialSpec> plan;
@@ -100,6 +99,11 @@ TrialWorker::TrialWorker(const Experiment& experiment) : experiment_(experiment)
   renderer_->set_lighting(WithLook(lighting, experiment.camera.look));
   for (const auto& d : experiment.detectors) {
     detectors_.push_back(d.baseline == "hint" ? nullptr : MakeDetector(d, experiment.crop_size, experiment.trial.robot.gripper.stroke_m));
+    // In clutter a network sees the whole workspace: its crop is centred on the workspace.
+    if (experiment.clutter && detectors_.back()) {
+      const Eigen::Vector2d& c = experiment.clutter->scene.centre;
+      detectors_.back()->set_crop_centre_W(Eigen::Vector3d(c.x(), c.y(), 0.0));
+    }
   }
   for (const auto& o : experiment.objects) objects_.push_back(ResolveObject(o.name, o.scale, o.mass_kg));
 }
@@ -109,22 +113,25 @@ TrialWorker::~TrialWorker() = default;
 std::optional<GraspCommand> TrialWorker::ChooseGrasp(const TrialSpec& spec, const ObjectSpec& object,
                                                     const TrialScene& scene, const RgbdFrame& frame, bool want_cam,
                                                     Detection* detection, TrialRecord* r) {
-  const double stroke_m = experiment_.trial.robot.gripper.stroke_m;
-  Detector* detector = detectors_[spec.detector].get();
-  if (detector == nullptr) {  // hint: the catalogue's hand-picked grasp (an upper bound)
+  if (detectors_[spec.detector] == nullptr) {  // hint: the catalogue's hand-picked grasp (an upper bound)
     r->grasp.quality = std::numeric_limits<double>::quiet_NaN();  // no score to calibrate
-    if (object.grasp_hint) return HintedGrasp(*object.grasp_hint, scene.X_WO_rest, stroke_m);
+    if (object.grasp_hint) return HintedGrasp(*object.grasp_hint, scene.X_WO_rest, experiment_.trial.robot.gripper.stroke_m);
     r->detail = "the object has no hand-picked grasp";
     return std::nullopt;
   }
+  return DetectGrasp(spec.detector, frame, want_cam, detection, r);
+}
+
+std::optional<GraspCommand> TrialWorker::DetectGrasp(int d, const RgbdFrame& frame, bool want_cam, Detection* detection,
+                                                    TrialRecord* r) {
   try {
-    *detection = detector->Detect(frame, camera_, want_cam);
+    *detection = detectors_[d]->Detect(frame, camera_, want_cam);
     r->detect_s = detection->seconds;
     if (detection->grasps.empty()) {
       r->detail = "the detector found no grasp";
       return std::nullopt;
     }
-    const PixelGraspConfig planning = PixelGraspFor(experiment_, experiment_.detectors[spec.detector]);
+    const PixelGraspConfig planning = PixelGraspFor(experiment_, experiment_.detectors[d]);
     const PixelGraspPlan plan = ChooseRankedGrasp(camera_, frame, detection->grasps, planning,
                                                   GripperPlanning{experiment_.trial.robot.gripper, experiment_.trial.sequence});
     r->grasp = detection->grasps[plan.rank];
@@ -138,6 +145,15 @@ std::optional<GraspCommand> TrialWorker::ChooseGrasp(const TrialSpec& spec, cons
     r->detail = std::string("detector failed: ") + e.what();
     return std::nullopt;
   }
+}
+
+void TrialWorker::See(const World& world, const Appearance& appearance, const std::set<int>& robot_ids,
+                      std::uint64_t seed, RgbdFrame* frame) {
+  renderer_->RenderInto(world, camera_.X_WC, frame, appearance);
+  ApplyColourSensor(experiment_.camera.look, ItemSeed(seed, 0, 2), &frame->rgb);
+  ApplyDepthSensor(experiment_.camera.noise, ItemSeed(seed, 0, 1), appearance.TransparentMaskIds(), frame,
+                   camera_.intrinsics.fx);
+  if (experiment_.camera.self_filter) ApplySelfFilter(robot_ids, frame);
 }
 
 TrialRecord TrialWorker::Run(const TrialSpec& spec, const std::string& strip_dir) {
@@ -180,11 +196,7 @@ TrialRecord TrialWorker::Run(const TrialSpec& spec, const std::string& strip_dir
   appearance.room = experiment_.camera.room;
   if (scene.placed.transparent) appearance.transparent.insert(scene.placed.body_ids.begin(), scene.placed.body_ids.end());
   AddLookMaterials(experiment_.camera.look, *scene.world, scene.placed, object_spec, &appearance);
-  renderer_->RenderInto(*scene.world, camera_.X_WC, &frame, appearance);
-  ApplyColourSensor(experiment_.camera.look, ItemSeed(spec.seed, 0, 2), &frame.rgb);
-  ApplyDepthSensor(experiment_.camera.noise, ItemSeed(spec.seed, 0, 1), appearance.TransparentMaskIds(), &frame,
-                   camera_.intrinsics.fx);
-  if (experiment_.camera.self_filter) ApplySelfFilter(RobotMaskIds(*scene.world, scene.placed), &frame);
+  See(*scene.world, appearance, RobotMaskIds(*scene.world, scene.placed.body_ids), spec.seed, &frame);
   const bool want_cam = experiment_.outputs.strips != "none" && !strip_dir.empty();
   const auto command = ChooseGrasp(spec, object_spec, scene, frame, want_cam, &detection, &r);
   if (!command) {

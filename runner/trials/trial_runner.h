@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,9 @@ struct TrialSpec {
   std::uint64_t seed = 0;                  ///< from (experiment seed, index)
 };
 
+/// The mask values of the robot's bodies: every body of `world` but the table and `objects`.
+std::set<int> RobotMaskIds(const World& world, const std::vector<BodyId>& objects);
+
 /// Every trial in index order: for each object, each pose, each detector.
 std::vector<TrialSpec> PlanTrials(const Experiment& experiment);
 
@@ -36,6 +40,19 @@ class TrialWorker {
   /// cannot be written (a full disk). `strip_dir`: the folder for the trial's image strip ("" = none); written when the
   /// experiment's outputs ask for it.
   TrialRecord Run(const TrialSpec& spec, const std::string& strip_dir);
+
+  /// The experiment's camera frame of `world`: rendered, colour and depth noise drawn from
+  /// `seed`, and (camera.self_filter) the pixels of `robot_ids` without depth.
+  void See(const World& world, const Appearance& appearance, const std::set<int>& robot_ids, std::uint64_t seed,
+           RgbdFrame* frame);
+  /// Detector `d`'s best grasp in `frame`, planned into a command (the experiment's planning or
+  /// the detector's `planner:`): nothing, with the reason in r->detail, when there is none.
+  /// Fills r->grasp and r->detect_s. Not for `hint`. @throws what Run throws.
+  std::optional<GraspCommand> DetectGrasp(int d, const RgbdFrame& frame, bool want_cam, Detection* detection,
+                                          TrialRecord* r);
+  const CameraConfig& camera() const { return camera_; }
+  /// Detector `d` (null for `hint`).
+  Detector* detector(int d) { return detectors_[d].get(); }
 
  private:
   /// The grasp to execute: the detector's best (or the hand-picked one for `hint`); nothing, with

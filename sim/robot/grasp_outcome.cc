@@ -8,7 +8,7 @@
 namespace nasgrasp {
 namespace {
 
-constexpr std::array<std::pair<FailureReason, const char*>, 9> kNames{{
+constexpr std::array<std::pair<FailureReason, const char*>, 10> kNames{{
     {FailureReason::kNone, "none"},
     {FailureReason::kUnreachable, "unreachable"},
     {FailureReason::kCollision, "collision"},
@@ -18,6 +18,7 @@ constexpr std::array<std::pair<FailureReason, const char*>, 9> kNames{{
     {FailureReason::kUnstable, "unstable"},
     {FailureReason::kDamaged, "damaged"},
     {FailureReason::kNoGrasp, "no_grasp"},
+    {FailureReason::kDoubleLift, "double_lift"},
 }};
 
 }  // namespace

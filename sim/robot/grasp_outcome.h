@@ -16,6 +16,7 @@ enum class FailureReason {
   kUnstable,     ///< the simulation went numerically wrong (NaN, exploding velocity)
   kDamaged,      ///< a deformable object was squeezed past its damage threshold
   kNoGrasp,      ///< the detector found no grasp (or failed), so nothing was executed
+  kDoubleLift,   ///< clutter: more than one object was lifted and held at once
 };
 
 /// Every name, in the order of the enum ("none" first).

@@ -1,6 +1,7 @@
-# A trial's scene and its run: objects placed, the grasp sequence executed and judged, the
+# A trial's scene and its run: objects placed (one, or clutter), the grasp sequence executed and judged, the
 # gantry labeller, the settle and squeeze checks. Depends on robot, render and physics.
 add_library(nasgrasp_sim_trial
+  clutter_scene.cc
   gripper_labeller.cc
   scene_object.cc
   settle_check.cc

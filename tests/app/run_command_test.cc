@@ -125,6 +125,50 @@ TEST(RunCommandTest, MpiRanksGiveTheSameRowsAsOneProcess) {
   EXPECT_EQ(rows(dir / "one" / "trials.csv"), rows(dir / "two" / "trials.csv"));
 }
 
+// A file's rows with the columns that are wall times removed (named by the header).
+std::vector<std::string> RowsWithoutTimes(const fs::path& csv) {
+  std::ifstream file(csv);
+  std::vector<std::string> out;
+  std::string line;
+  std::vector<bool> keep;
+  while (std::getline(file, line)) {
+    std::vector<std::string> f;
+    std::stringstream in(line);
+    std::string x;
+    while (std::getline(in, x, ',')) f.push_back(x);
+    if (keep.empty()) {
+      for (const auto& name : f) keep.push_back(name != "detect_s" && name != "trial_s" && name != "round_s");
+    }
+    std::string joined;
+    for (std::size_t i = 0; i < f.size(); ++i) joined += (i < keep.size() && !keep[i]) ? "," : f[i] + ",";
+    out.push_back(joined);
+  }
+  return out;
+}
+
+TEST(RunCommandTest, ClutterRunsPrintGsrAndDrAndMpiRanksGiveTheSameRounds) {
+  const fs::path dir = fs::temp_directory_path() / "nasgrasp_cli_clutter";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "clutter.yaml") << "name: clutter_cli\nseed: 4\ndetector: {baseline: antipodal}\n"
+                                         "clutter: {scenario: packed, objects: 3, set: [toy_block, can], rounds: 3}\n"
+                                         "outputs: {strips: none}\n";
+  const auto one = RunNasgrasp("run " + (dir / "clutter.yaml").string() + " --out " + (dir / "one").string());
+  ASSERT_EQ(one.exit_code, 0) << one.text;
+  EXPECT_THAT(one.text, HasSubstr("clutter_cli (clutter removal, packed):"));
+  EXPECT_THAT(one.text, ::testing::ContainsRegex("antipodal +GSR [0-9]+/[0-9]+ .* DR [0-9]+/[0-9]+ .* 3 rounds"));
+  const auto gate = RunNasgrasp("check " + (dir / "one").string() + " --baseline " + (dir / "one" / "summary.json").string());
+  EXPECT_EQ(gate.exit_code, 0) << gate.text;
+  if (std::system("command -v mpirun > /dev/null 2>&1") != 0) GTEST_SKIP() << "no mpirun";
+  const std::string mpirun = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 " +
+                             std::string(NASGRASP_BINARY_DIR) + "/nasgrasp run " + (dir / "clutter.yaml").string() +
+                             " --out " + (dir / "two").string() + " > " + (dir / "mpi.log").string() + " 2>&1";
+  ASSERT_EQ(std::system(mpirun.c_str()), 0);
+  EXPECT_EQ(RowsWithoutTimes(dir / "one" / "rounds.csv"), RowsWithoutTimes(dir / "two" / "rounds.csv"));
+  EXPECT_EQ(RowsWithoutTimes(dir / "one" / "attempts.csv"), RowsWithoutTimes(dir / "two" / "attempts.csv"));
+  EXPECT_EQ(RowsWithoutTimes(dir / "one" / "rounds.csv").size(), 4u);  // the header and 3 rounds
+}
+
 TEST(RunCommandTest, BadExperimentIsRejectedBeforeAnyTrial) {
   const fs::path dir = fs::temp_directory_path() / "nasgrasp_cli_bad";
   fs::remove_all(dir);

@@ -1,1 +1,2 @@
 nasgrasp_add_test(experiment_file_test SOURCES experiment_file_test.cc LIBS nasgrasp_experiments)
+nasgrasp_add_test(experiment_clutter_test SOURCES experiment_clutter_test.cc LIBS nasgrasp_experiments)

@@ -4,3 +4,4 @@ nasgrasp_add_test(run_identity_test SOURCES run_identity_test.cc LIBS nasgrasp_r
 nasgrasp_add_test(results_table_test SOURCES results_table_test.cc LIBS nasgrasp_runner)
 nasgrasp_add_test(calibration_report_test SOURCES calibration_report_test.cc LIBS nasgrasp_runner)
 nasgrasp_add_test(sweep_run_test SOURCES sweep_run_test.cc LIBS nasgrasp_runner TIMEOUT 300)
+nasgrasp_add_test(clutter_run_test SOURCES clutter_run_test.cc LIBS nasgrasp_runner TIMEOUT 300)

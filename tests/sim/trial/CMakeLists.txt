@@ -1,1 +1,2 @@
 nasgrasp_add_test(gripper_labeller_test SOURCES gripper_labeller_test.cc LIBS nasgrasp_sim)
+nasgrasp_add_test(clutter_scene_test SOURCES clutter_scene_test.cc LIBS nasgrasp_sim)

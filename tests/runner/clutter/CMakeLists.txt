@@ -1,0 +1,2 @@
+nasgrasp_add_test(clutter_record_test SOURCES clutter_record_test.cc LIBS nasgrasp_runner)
+nasgrasp_add_test(clutter_round_test SOURCES clutter_round_test.cc LIBS nasgrasp_runner TIMEOUT 300)
