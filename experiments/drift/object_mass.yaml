@@ -24,6 +24,6 @@ objects:
   - {name: cup,       poses: random, count: 10, x: [0.45, 0.55], y: [-0.05, 0.05], yaw: [-3.1416, 3.1416]}
 outputs: {strips: none}
 # Nominal first (0: each object's own mass; the drift tolerance is measured from the first
-# value), then heavier: 0.6, 1.0 and 1.5 kg ask more of the grip's friction, and far more of an
-# off-centre grasp's resistance to turning.
-sweep: {field: 'objects[*].mass_kg', values: [0.0, 0.6, 1.0, 1.5]}
+# value), then heavier: 1, 2 and 4 kg ask more of the grip's friction (at 4 kg the weight, 39 N,
+# nears a pad's 40 N limit), and far more of an off-centre grasp's resistance to turning.
+sweep: {field: 'objects[*].mass_kg', values: [0.0, 1.0, 2.0, 4.0]}
