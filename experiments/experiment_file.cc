@@ -291,6 +291,17 @@ CameraConfig ExperimentCamera::Config() const {
   return config;
 }
 
+Eigen::Isometry3d ExperimentCamera::TrueX_WC() const {
+  Eigen::Isometry3d X_WC = Config().X_WC;
+  const Eigen::Vector3d r = pose_error_deg * (M_PI / 180.0);
+  X_WC.linear() = X_WC.linear() * (Eigen::AngleAxisd(r.x(), Eigen::Vector3d::UnitX()) *
+                                   Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY()) *
+                                   Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()))
+                                      .toRotationMatrix();
+  X_WC.translation() += pose_error_m;
+  return X_WC;
+}
+
 int Experiment::TrialCount() const {
   if (clutter) return clutter->rounds * clutter->seeds * static_cast<int>(detectors.size());
   int n = 0;

@@ -137,6 +137,11 @@ struct ExperimentCamera {
   bool shadows = false;  ///< shadows from the key light (sim/render/renderer.h, Lighting::shadows)
   LookConfig look;       ///< textures, highlights, sRGB, ambient occlusion, colour noise (sim/render/render_look.h)
   bool self_filter = false;  ///< the robot's pixels return no depth (sim/render/depth_sensor.h, ApplySelfFilter)
+  /// An extrinsic calibration error: the camera that takes the frames stands `pose_error_m` [m,
+  /// in W] from the pose above and is turned by `pose_error_deg` [deg, about its own X, Y, Z, in
+  /// that order], while the detectors and the planner go on believing the pose above.
+  Eigen::Vector3d pose_error_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d pose_error_deg = Eigen::Vector3d::Zero();
 
   static constexpr double kMinHeightM = 0.10;  ///< lowest camera position above the table [m]
   /// Largest angle between the optical axis and straight down; the oblique preset is 35 [deg].
@@ -148,8 +153,11 @@ struct ExperimentCamera {
     return std::acos(std::clamp(-axis.z() / axis.norm(), -1.0, 1.0)) * 180.0 / M_PI;
   }
 
-  /// Intrinsics and X_WC (image up along +X of W when looking straight down, else along +Z).
+  /// Intrinsics and X_WC (image up along +X of W when looking straight down, else along +Z):
+  /// the pose the detectors and the planner believe.
   CameraConfig Config() const;
+  /// Where the camera that renders the frames really is: Config()'s X_WC with the pose error.
+  Eigen::Isometry3d TrueX_WC() const;
   /// Position, target and intrinsics from the named preset (sim/render/camera.h), `preset` kept.
   /// @throws std::invalid_argument for an unknown name.
   void ApplyPreset(const std::string& name) {
@@ -186,6 +194,10 @@ struct ExperimentCamera {
     if (Archive::kReading || shadows) a->Visit("shadows", &shadows);
     if (Archive::kReading || !look.IsPlain()) a->Visit("look", &look);  // written only when used
     if (Archive::kReading || self_filter) a->Visit("self_filter", &self_filter);
+    if (Archive::kReading || !pose_error_m.isZero()) a->Visit("pose_error_m", &pose_error_m);  // written when used
+    if (Archive::kReading || !pose_error_deg.isZero()) a->Visit("pose_error_deg", &pose_error_deg);
+    a->Require(pose_error_m.norm() <= 0.2, "pose_error_m", "at most 0.2 m");
+    a->Require(pose_error_deg.cwiseAbs().maxCoeff() <= 30.0, "pose_error_deg", "at most 30 degrees about each axis");
   }
 };
 

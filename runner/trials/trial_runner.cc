@@ -92,7 +92,8 @@ std::vector<TrialSpec> PlanTrials(const Experiment& experiment) {
   return plan;
 }
 
-TrialWorker::TrialWorker(const Experiment& experiment) : experiment_(experiment), camera_(experiment.camera.Config()) {
+TrialWorker::TrialWorker(const Experiment& experiment)
+    : experiment_(experiment), camera_(experiment.camera.Config()), X_WC_true_(experiment.camera.TrueX_WC()) {
   renderer_ = std::make_unique<Renderer>(camera_.intrinsics);
   Lighting lighting;
   lighting.shadows = experiment.camera.shadows;
@@ -149,7 +150,7 @@ std::optional<GraspCommand> TrialWorker::DetectGrasp(int d, const RgbdFrame& fra
 
 void TrialWorker::See(const World& world, const Appearance& appearance, const std::set<int>& robot_ids,
                       std::uint64_t seed, RgbdFrame* frame) {
-  renderer_->RenderInto(world, camera_.X_WC, frame, appearance);
+  renderer_->RenderInto(world, X_WC_true_, frame, appearance);  // the believed pose is camera_'s
   ApplyColourSensor(experiment_.camera.look, ItemSeed(seed, 0, 2), &frame->rgb);
   ApplyDepthSensor(experiment_.camera.noise, ItemSeed(seed, 0, 1), appearance.TransparentMaskIds(), frame,
                    camera_.intrinsics.fx);

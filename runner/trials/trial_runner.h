@@ -62,7 +62,8 @@ class TrialWorker {
                                           TrialRecord* r);
 
   const Experiment& experiment_;
-  CameraConfig camera_;  ///< the experiment's camera, its pose resolved
+  CameraConfig camera_;  ///< the experiment's camera, its pose resolved: what detection and planning believe
+  Eigen::Isometry3d X_WC_true_;  ///< where the frames are rendered from (camera.pose_error_*)
   std::unique_ptr<Renderer> renderer_;
   std::vector<std::unique_ptr<Detector>> detectors_;  ///< null for `hint`
   /// The experiment's objects, resolved once by objects/ (catalogue entry, primitive or mesh

@@ -103,6 +103,27 @@ TEST(ClutterRunTest, SummaryCountsGsrAndDrFromTheRounds) {
   EXPECT_NO_THROW(CompareDetectors(s, "antipodal", "as_predicted"));
 }
 
+TEST(ClutterRunTest, AnUnfinishedRoundsAttemptsAreNotRead) {
+  const fs::path dir = Fresh("nasgrasp_clutter_unfinished");
+  fs::create_directories(dir / "parts");
+  ClutterRoundRecord done;
+  done.index = 0;
+  done.detector = "antipodal";
+  done.ended = "cleared";
+  ClutterAttemptRecord a;
+  a.round = 0;
+  ClutterAttemptRecord b = a;
+  b.round = 1;  // its round has no row yet: killed before it finished
+  WriteRoundsCsv((dir / "rounds.csv").string(), {done});
+  WriteAttemptsCsv((dir / "parts" / "s0_w0_attempts.csv").string(), {a, b});
+  const ClutterRun run = ReadClutterRun(dir.string());
+  ASSERT_EQ(run.rounds.size(), 1u);
+  ASSERT_EQ(run.attempts.size(), 1u);
+  EXPECT_EQ(run.attempts[0].round, 0);
+  EXPECT_TRUE(IsClutterRunFolder(dir.string()));
+  EXPECT_FALSE(IsClutterRunFolder((dir / "parts").string()));
+}
+
 TEST(ClutterRunTest, KilledRunResumesWithEveryRoundOnce) {
   const Experiment ex = SmallClutter();
   const fs::path dir = Fresh("nasgrasp_clutter_killed");
@@ -132,8 +153,10 @@ TEST(ClutterRunTest, KilledRunResumesWithEveryRoundOnce) {
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
   }
-  const std::size_t partial = ReadClutterRun(dir.string()).rounds.size();
+  const ClutterRun killed = ReadClutterRun(dir.string());
+  const std::size_t partial = killed.rounds.size();
   ASSERT_LT(partial, 6u) << "the kill came after the run had finished: nothing was left to resume";
+  for (const auto& a : killed.attempts) EXPECT_LT(a.round, 6);
   const auto resumed = RunExperiment(ex, RunOptions{dir.string(), 2, true, 0, 1, false});
   const ClutterRun run = ReadClutterRun(dir.string());
   ASSERT_EQ(run.rounds.size(), 6u);

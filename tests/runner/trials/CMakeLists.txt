@@ -1,2 +1,3 @@
 nasgrasp_add_test(pixel_grasp_command_test SOURCES pixel_grasp_command_test.cc LIBS nasgrasp_runner)
 nasgrasp_add_test(command_detector_test SOURCES command_detector_test.cc LIBS nasgrasp_runner)
+nasgrasp_add_test(trial_runner_test SOURCES trial_runner_test.cc LIBS nasgrasp_runner)

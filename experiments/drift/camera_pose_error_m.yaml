@@ -1,0 +1,28 @@
+# Drift source, swept over the 100 target trials (experiments/targets.yaml's poses) for every
+# detector: Camera calibration, position: the camera that takes the frames stands this far along
+# +X of W from where the robot believes it is (nominal 0).
+# Run: nasgrasp run experiments/drift/camera_pose_error_m.yaml --jobs 2 (docs/experiments.md, "Sweeps").
+name: drift_camera_pose_error_m
+seed: 1
+detectors:
+  - {name: model_ii,  model: ../../results/models/model_ii.pt}
+  - {name: ggcnn,     model: ../../results/models/ggcnn.pt}
+  - {name: grconvnet, model: ../../results/models/grconvnet.pt}
+  - {name: ggcnn_released, torchscript: ../../results/models/ggcnn_cornell_released/ggcnn_cornell.pt, preset: ggcnn}
+  - {name: antipodal, baseline: antipodal}
+camera: {position: [0.5, 0.0, 0.70], target: [0.5, 0.0, 0.0], noise: {enabled: true}}
+trial: {force_limit_n: 40, lift_height_m: 0.20, hold_time_s: 1.0}
+objects:
+  - {name: carton,    poses: random, count: 10, x: [0.45, 0.55], y: [-0.05, 0.05], yaw: [-3.1416, 3.1416]}
+  - {name: can,       poses: random, count: 10, x: [0.45, 0.55], y: [-0.05, 0.05], yaw: [-3.1416, 3.1416]}
+  - {name: bottle,    poses: random, count: 10, x: [0.45, 0.55], y: [-0.05, 0.05], yaw: [-3.1416, 3.1416]}
+  - {name: mug,       poses: random, count: 10, x: [0.45, 0.55], y: [-0.05, 0.05], yaw: [-3.1416, 3.1416]}
+  - {name: banana,    poses: random, count: 10, x: [0.45, 0.55], y: [-0.05, 0.05], yaw: [-3.1416, 3.1416]}
+  - {name: hammer,    poses: random, count: 10, x: [0.45, 0.55], y: [-0.05, 0.05], yaw: [-3.1416, 3.1416]}
+  - {name: ball,      poses: random, count: 10, x: [0.45, 0.55], y: [-0.05, 0.05], yaw: [-3.1416, 3.1416]}
+  - {name: remote,    poses: random, count: 10, x: [0.45, 0.55], y: [-0.05, 0.05], yaw: [-3.1416, 3.1416]}
+  - {name: toy_block, poses: random, count: 10, x: [0.45, 0.55], y: [-0.05, 0.05], yaw: [-3.1416, 3.1416]}
+  - {name: cup,       poses: random, count: 10, x: [0.45, 0.55], y: [-0.05, 0.05], yaw: [-3.1416, 3.1416]}
+outputs: {strips: none}
+# Nominal first, then 5, 10 and 20 mm: what a hand-eye calibration of a few millimetres costs.
+sweep: {field: camera.pose_error_m, values: [[0.0, 0.0, 0.0], [0.005, 0.0, 0.0], [0.01, 0.0, 0.0], [0.02, 0.0, 0.0]]}
