@@ -163,15 +163,7 @@ void WriteClutterOutputs(const std::string& dir_text, const ClutterRun& run, con
          << FormatFixed(c["mean_round_s"].get<double>(), 2) << "</td></tr>\n";
   }
   html << "</table>\n" << FailureStripsHtml(run, dir);
-  if (fs::is_directory(dir / "strips")) {
-    std::vector<std::string> strips;
-    for (const auto& e : fs::directory_iterator(dir / "strips")) strips.push_back(e.path().filename().string());
-    std::sort(strips.begin(), strips.end());
-    html << "<h2>Rounds (one frame per attempt, the executed grasp drawn)</h2>\n";
-    for (std::size_t i = 0; i < strips.size() && static_cast<int>(i) < max_strips; ++i) {
-      html << "<p><img src=\"strips/" << strips[i] << "\" loading=\"lazy\"></p>\n";
-    }
-  }
+  html << StripsHtml(dir.string(), "Rounds (one frame per attempt, the executed grasp drawn)", max_strips);
   html << "<p>Files: rounds.csv, attempts.csv, summary.json, experiment.yaml, log.txt.</p></body></html>\n";
   WriteFileAtomically((dir / "report.html").string(), html.str());
 }

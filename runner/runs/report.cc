@@ -254,17 +254,23 @@ void WriteRunOutputs(const std::string& dir_text, const std::vector<TrialRecord>
     if (!file.empty()) diagrams.push_back(file);
   }
   html << CalibrationHtml(summary, diagrams);
-  if (fs::is_directory(dir / "strips")) {
-    std::vector<std::string> strips;
-    for (const auto& e : fs::directory_iterator(dir / "strips")) strips.push_back(e.path().filename().string());
-    std::sort(strips.begin(), strips.end());
-    html << "<h2>Trials (RGB | depth | predicted grasp | CAM)</h2>\n";
-    for (std::size_t i = 0; i < strips.size() && static_cast<int>(i) < max_strips; ++i) {
-      html << "<p><img src=\"strips/" << strips[i] << "\" loading=\"lazy\"></p>\n";
-    }
-  }
+  html << StripsHtml(dir.string(), "Trials (RGB | depth | predicted grasp | CAM)", max_strips);
   html << "<p>Files: trials.csv, summary.json, experiment.yaml, log.txt.</p></body></html>\n";
   WriteFileAtomically((dir / "report.html").string(), html.str());
+}
+
+std::string StripsHtml(const std::string& dir, const std::string& title, int max_strips) {
+  const fs::path folder = fs::path(dir) / "strips";
+  if (!fs::is_directory(folder)) return "";
+  std::vector<std::string> strips;
+  for (const auto& e : fs::directory_iterator(folder)) strips.push_back(e.path().filename().string());
+  std::sort(strips.begin(), strips.end());
+  std::ostringstream html;
+  html << "<h2>" << title << "</h2>\n";
+  for (std::size_t i = 0; i < strips.size() && static_cast<int>(i) < max_strips; ++i) {
+    html << "<p><img src=\"strips/" << strips[i] << "\" loading=\"lazy\"></p>\n";
+  }
+  return html.str();
 }
 
 CheckResult CheckAgainstBaseline(const nlohmann::json& summary, const nlohmann::json& baseline, double alpha) {

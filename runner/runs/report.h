@@ -21,6 +21,10 @@ nlohmann::json Summarize(const std::vector<TrialRecord>& records, const std::str
 void WriteRunOutputs(const std::string& dir, const std::vector<TrialRecord>& records, const std::string& name,
                      int max_strips = 200);
 
+/// The <h2> `title` and the first `max_strips` images of <dir>/strips/ in name order, for a
+/// report.html in `dir` ("" without strips).
+std::string StripsHtml(const std::string& dir, const std::string& title, int max_strips);
+
 struct CheckResult {
   bool regressed = false;
   std::vector<std::string> lines;  ///< what to print

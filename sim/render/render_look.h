@@ -58,6 +58,11 @@ struct LookConfig {
   /// Scales the ambient, head and key lights together: a dimmer (< 1) or brighter room. The
   /// depth image does not change.
   double light_intensity = 1.0;
+  /// The key light turned about the vertical by this [deg]: a lamp or window elsewhere around the
+  /// workspace. The unshadowed key light, given in the camera frame, turns about the optical
+  /// axis (the vertical for the overhead camera); with shadows it turns about Z of W. The depth
+  /// image does not change.
+  double key_light_turn_deg = 0.0;
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -70,6 +75,9 @@ struct LookConfig {
                "each gain must be in (0, 4]");
     a->Visit("colour_noise", &colour_noise, InRange{0.0, 50.0});
     a->Visit("light_intensity", &light_intensity, InRange{0.05, 4.0});
+    if (Archive::kReading || key_light_turn_deg != 0.0) {  // written when used: older runs compare equal
+      a->Visit("key_light_turn_deg", &key_light_turn_deg, InRange{-180.0, 180.0});
+    }
   }
   bool operator==(const LookConfig& o) const;
   bool IsPlain() const { return *this == LookConfig{}; }

@@ -41,13 +41,16 @@ struct Lighting {
   double ambient_occlusion = 0.0;  ///< strength of ApplyAmbientOcclusion after the frame (0: off)
 };
 
-/// `lighting` with the look's sRGB encoding, ambient occlusion and light intensity.
+/// `lighting` with the look's sRGB encoding, ambient occlusion, light intensity and key light turn.
 inline Lighting WithLook(Lighting lighting, const LookConfig& look) {
   lighting.srgb = look.srgb;
   lighting.ambient_occlusion = look.ambient_occlusion;
   lighting.ambient *= look.light_intensity;
   lighting.head *= look.light_intensity;
   lighting.key *= look.light_intensity;
+  const Eigen::AngleAxisd turn(look.key_light_turn_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ());
+  lighting.key_direction_C = turn * lighting.key_direction_C;
+  lighting.key_direction_W = turn * lighting.key_direction_W;
   return lighting;
 }
 

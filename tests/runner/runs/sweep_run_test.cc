@@ -202,7 +202,7 @@ TEST(SweepTest, TheShippedDriftSweepsLoadAtEveryValue) {
     }
     ++files;
   }
-  EXPECT_EQ(files, 10);  // grip force, pad friction, depth noise, camera range and pose x 2, object scale and mass, light x 2
+  EXPECT_EQ(files, 11);  // grip force, pad friction, depth noise, camera range and pose x 2, object scale and mass, light x 3
 }
 
 }  // namespace

@@ -75,6 +75,31 @@ TEST(RenderLookTest, HalfTheLightHalvesTheShadingAndLeavesTheDepth) {
   EXPECT_EQ(half.depth, full.depth);
 }
 
+// key_light_turn_deg moves the key light around the vertical: on a ball seen from above, the
+// lit side changes from the image's left (the key light's default, -X of C) to its right, and
+// the depth does not change; no turn is the default frame, byte for byte.
+TEST(RenderLookTest, TurningTheKeyLightMovesTheLitSideAndLeavesTheDepth) {
+  World world;
+  const BodyId id = SpawnPrimitive(&world, DefaultPrimitive("sphere"), 0.5, 0.0, 0.0);
+  const CameraConfig camera;
+  Renderer renderer(camera.intrinsics);
+  renderer.set_lighting(WithLook(Lighting{}, LookConfig{}));
+  const RgbdFrame plain = renderer.Render(world, camera.X_WC);
+  LookConfig turned;
+  turned.key_light_turn_deg = 0.0;
+  EXPECT_TRUE(turned.IsPlain());
+  turned.key_light_turn_deg = 180.0;
+  EXPECT_FALSE(turned.IsPlain());
+  renderer.set_lighting(WithLook(Lighting{}, turned));
+  const RgbdFrame opposite = renderer.Render(world, camera.X_WC);
+  const Eigen::Vector2d c = Project(camera.intrinsics, camera.X_WC.inverse() * Eigen::Vector3d(0.5, 0.0, 0.03));
+  const int u = static_cast<int>(std::round(c.x())), v = static_cast<int>(std::round(c.y()));
+  const double left = RedStats(plain, id.value, u - 20, v, 8).first, right = RedStats(plain, id.value, u + 20, v, 8).first;
+  EXPECT_GT(left, right + 3.0);
+  EXPECT_GT(RedStats(opposite, id.value, u + 20, v, 8).first, RedStats(opposite, id.value, u - 20, v, 8).first + 3.0);
+  EXPECT_EQ(opposite.depth, plain.depth);
+}
+
 TEST(RenderLookTest, APatternMovesWithItsBody) {
   World world;
   PrimitiveObjectSpec box = DefaultPrimitive("box");
