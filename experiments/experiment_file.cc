@@ -204,6 +204,12 @@ void CheckClutter(const fs::path& dir, Experiment* ex, std::vector<std::string>*
                         FormatFixed(smallest_m2 * least, 4) + " m^2 each cannot fit a " + FormatFixed(area, 4) +
                         " m^2 workspace");
   }
+  // An attempt's index is round x 100 + step in an int (runner/clutter/clutter_record.h).
+  const long long all_rounds = static_cast<long long>(c.rounds) * c.seeds * static_cast<long long>(ex->detectors.size());
+  if (all_rounds > 20000000LL) {
+    problems->push_back("clutter.rounds: " + std::to_string(all_rounds) +
+                        " rounds in all (rounds x seeds x detectors); at most 20000000");
+  }
   bool reachable = true;
   for (const double dx : {-s, s}) {
     for (const double dy : {-s, s}) reachable = reachable && PossiblePose({c.scene.centre.x() + dx, c.scene.centre.y() + dy, 0.0});

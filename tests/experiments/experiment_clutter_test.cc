@@ -79,6 +79,11 @@ TEST(ExperimentClutterTest, ImpossibleClutterIsRefusedNamingTheField) {
   const std::string crowded = Write("clutter_crowded.yaml", std::string("crop_size: 288\n") + kDetectors +
                                                                 "clutter: {workspace_m: 0.12, objects: 20, set: [carton]}\n");
   EXPECT_THAT(ErrorOf([&] { LoadExperiment(crowded); }), HasSubstr("clutter.objects: 20 objects of at least"));
+  const std::string endless = Write("clutter_endless.yaml",
+                                    "detectors:\n  - {baseline: antipodal}\n  - {name: b, baseline: antipodal}\n"
+                                    "  - {name: c, baseline: antipodal}\n"
+                                    "clutter: {rounds: 100000, seeds: 100, set: [carton]}\n");
+  EXPECT_THAT(ErrorOf([&] { LoadExperiment(endless); }), HasSubstr("clutter.rounds: 30000000 rounds in all"));
   const std::string small_crop = Write("clutter_crop.yaml", "detectors:\n  - {model: " NASGRASP_SOURCE_ROOT
                                                             "/results/models/model_ii.pt}\nclutter: {}\n");
   EXPECT_THAT(ErrorOf([&] { LoadExperiment(small_crop); }),
