@@ -1,5 +1,6 @@
 add_executable(nasgrasp
   main.cc
+  jemalloc_conf.cc
   mpi_ranks.cc
   arg_parsing.cc
   dataset_command.cc

@@ -12,11 +12,6 @@
 #include "sim/render/render_look.h"
 #include "sim/physics/world.h"
 
-// Read by jemalloc (linked into the binary) at start-up: never return freed pages to the OS.
-// Measured: a GG-CNN training step 12 s with glibc's allocator, 2 s with this.
-extern "C" const char* malloc_conf;
-const char* malloc_conf = "dirty_decay_ms:-1,muzzy_decay_ms:-1";
-
 int main(int argc, char** argv) {
   nasgrasp::KeepFreedMemory();
   nasgrasp::app::StartMpi(&argc, &argv);

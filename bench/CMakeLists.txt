@@ -29,3 +29,11 @@ add_executable(clutter_bench clutter_bench.cc)
 target_link_libraries(clutter_bench PRIVATE nasgrasp_runner)
 target_compile_definitions(clutter_bench PRIVATE NASGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(clutter_bench PRIVATE -Wall -Wextra)
+
+# The trainer's allocator set-up (app/CMakeLists.txt): without it a step is several times slower.
+add_executable(trainer_bench trainer_bench.cc ${PROJECT_SOURCE_DIR}/app/jemalloc_conf.cc)
+target_link_libraries(trainer_bench PRIVATE nasgrasp_model)
+if(NOT NASGRASP_SANITIZE)
+  target_link_libraries(trainer_bench PRIVATE ${JEMALLOC_LIBRARY})
+endif()
+target_compile_options(trainer_bench PRIVATE -Wall -Wextra)

@@ -93,6 +93,26 @@ struct SearchedNet : GraspNetworkImpl {
   std::vector<std::string> layer_names;
 };
 
+// The four 2x2 heads of GG-CNN and GR-ConvNet (quality, cos, sin, width). With `fused`, one
+// convolution with the four kernels stacked: the same maps in one pass over the features instead
+// of four (a one-channel convolution at 225x225 costs about as much as a four-channel one here).
+GraspMaps HeadMaps(const torch::Tensor& y, std::vector<nn::Conv2d>& heads, bool fused) {
+  if (!fused) return {torch::sigmoid(heads[0](y)), heads[1](y), heads[2](y), heads[3](y)};
+  std::vector<torch::Tensor> weights, biases;
+  for (const auto& head : heads) {
+    weights.push_back(head->weight);
+    biases.push_back(head->bias);
+  }
+  const torch::Tensor maps =
+      F::conv2d(y, torch::cat(weights, 0), F::Conv2dFuncOptions().bias(torch::cat(biases, 0))).contiguous();
+  return {torch::sigmoid(maps.slice(1, 0, 1)), maps.slice(1, 1, 2), maps.slice(1, 2, 3), maps.slice(1, 3, 4)};
+}
+
+// The layout the convolutions run in (GraspNetworkImpl::channels_last).
+torch::Tensor InLayout(const torch::Tensor& x, bool channels_last) {
+  return channels_last ? x.contiguous(at::MemoryFormat::ChannelsLast) : x;
+}
+
 // Up-sampling by `factor` then a convolution with the kernel and channels of the transposed
 // convolution it replaces: the same parameter count, and fast on this build of LibTorch, whose
 // ConvTranspose2d takes seconds per image on the CPU. Even kernels pad asymmetrically.
@@ -128,14 +148,14 @@ struct GgCnn : GraspNetworkImpl {
   }
   GraspMaps forward(torch::Tensor x) override {
     const auto h = x.size(2), w = x.size(3);
-    const auto x1 = torch::relu(c1(x));
+    const auto x1 = torch::relu(c1(InLayout(x, channels_last)));
     const auto x2 = torch::relu(c2(x1));
     auto y = torch::relu(c3(x2));
     y = torch::relu(u1(y, x2.size(2), x2.size(3)));
     y = torch::relu(u2(y, x1.size(2), x1.size(3)));
     y = torch::relu(u3(y, h, w));
     y = torch::constant_pad_nd(y, {0, 1, 0, 1});  // the 2x2 heads keep the size
-    return {torch::sigmoid(heads[0](y)), heads[1](y), heads[2](y), heads[3](y)};
+    return HeadMaps(y, heads, channels_last);
   }
   nn::Conv2d c1{nullptr}, c2{nullptr}, c3{nullptr};
   UpConv u1{nullptr}, u2{nullptr}, u3{nullptr};
@@ -180,7 +200,7 @@ struct GrConvNet : GraspNetworkImpl {
   }
   GraspMaps forward(torch::Tensor x) override {
     const auto h = x.size(2), w = x.size(3);
-    const auto x1 = torch::relu(b1(c1(x)));
+    const auto x1 = torch::relu(b1(c1(InLayout(x, channels_last))));
     const auto x2 = torch::relu(b2(c2(x1)));
     auto y = torch::relu(b3(c3(x2)));
     for (auto& block : res) y = block(y);
@@ -188,7 +208,7 @@ struct GrConvNet : GraspNetworkImpl {
     y = torch::relu(ub2(u2(y, h, w)));
     y = u3(y, h, w);
     y = torch::constant_pad_nd(y, {0, 1, 0, 1});
-    return {torch::sigmoid(heads[0](y)), heads[1](y), heads[2](y), heads[3](y)};
+    return HeadMaps(y, heads, channels_last);
   }
   nn::Conv2d c1{nullptr};
   nn::BatchNorm2d b1{nullptr};

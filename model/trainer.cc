@@ -268,17 +268,7 @@ double TrainEpoch(const TrainConfig& config, int epoch, const std::vector<GraspS
       inputs.push_back(ex.input);
       targets.push_back(ex.target);
     }
-    const torch::Tensor x = torch::stack(inputs), y = torch::stack(targets);  // [B,C,S,S], [B,4,S,S]
-    const GraspMaps maps = network.forward(x);
-    const torch::Tensor loss = torch::smooth_l1_loss(maps.quality, y.slice(1, 0, 1)) +
-                               torch::smooth_l1_loss(maps.cos2, y.slice(1, 1, 2)) +
-                               torch::smooth_l1_loss(maps.sin2, y.slice(1, 2, 3)) +
-                               torch::smooth_l1_loss(maps.width, y.slice(1, 3, 4));
-    optimizer.zero_grad();
-    loss.backward();
-    optimizer.step();
-    const double value = loss.item<double>();
-    if (!std::isfinite(value)) throw std::runtime_error("training diverged: loss is " + std::to_string(value));
+    const double value = OptimiserStep(network, optimizer, torch::stack(inputs), torch::stack(targets));
     loss_sum += value;
     ++batches;
     if (batches % kReleaseEverySteps == 0) ReleaseFreedMemory();
@@ -300,6 +290,21 @@ double TrainEpoch(const TrainConfig& config, int epoch, const std::vector<GraspS
 }
 
 }  // namespace
+
+double OptimiserStep(GraspNetworkImpl& network, torch::optim::Adam& optimizer, const torch::Tensor& x,
+                     const torch::Tensor& y) {
+  const GraspMaps maps = network.forward(x);
+  const torch::Tensor loss = torch::smooth_l1_loss(maps.quality, y.slice(1, 0, 1)) +
+                             torch::smooth_l1_loss(maps.cos2, y.slice(1, 1, 2)) +
+                             torch::smooth_l1_loss(maps.sin2, y.slice(1, 2, 3)) +
+                             torch::smooth_l1_loss(maps.width, y.slice(1, 3, 4));
+  optimizer.zero_grad();
+  loss.backward();
+  optimizer.step();
+  const double value = loss.item<double>();
+  if (!std::isfinite(value)) throw std::runtime_error("training diverged: loss is " + std::to_string(value));
+  return value;
+}
 
 TrainResult Train(const TrainConfig& config) {
   config.arch.Validate();

@@ -4,6 +4,8 @@
 // resolved config, the log, a loss-curve PNG, a checkpoint per epoch (for --resume) and the best
 // model by validation accuracy. Deterministic in the seed: a resumed run continues exactly.
 
+#include <torch/torch.h>
+
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -53,6 +55,11 @@ struct TrainResult {
 
 /// @throws std::runtime_error / std::invalid_argument for bad data, config or run folder.
 TrainResult Train(const TrainConfig& config);
+
+/// One step of the trainer's optimisation on a batch: inputs x [B,C,S,S], targets y [B,4,S,S]
+/// (quality, cos, sin, width). Returns the loss. @throws std::runtime_error when it is not finite.
+double OptimiserStep(GraspNetworkImpl& network, torch::optim::Adam& optimizer, const torch::Tensor& x,
+                     const torch::Tensor& y);
 
 /// Loads refs[i] for every i in `indices`, in order.
 std::vector<GraspSample> LoadSamples(const std::vector<GraspSampleRef>& refs, const std::vector<int>& indices);

@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # Trains model II, GG-CNN and GR-ConvNet on the 5,000-scene sim_v10 set, two seeds each, with
 # the budget and recipe of scripts/train-shipped-models.sh (24 epochs, object-wise split, fold 0
-# validates, the best epoch by its accuracy kept). Two trainings run at a time, one thread each.
+# validates, the best epoch by its accuracy kept). LANES=1 (the default) runs them one after the
+# other at two LibTorch threads (model II: 1.02 steps/s, about 5 min an epoch). LANES=2 runs two
+# at a time at one thread each, for machines with 32 GB or more: a model II run peaks at 12-13 GB
+# resident (7 GB of it data), and two of them were killed for memory on a 24 GB machine.
 # Resumable: every epoch is checkpointed, so rerunning this same command after a kill (or the end
 # of a session) continues each run where it stopped and skips the finished ones. Each run's log
 # is RUNS/NAME.log, its progress line in it. Run from the repository root after `make build`.
@@ -13,6 +16,7 @@ DATA=${DATA:-/var/tmp/nasgrasp/sim_v10}
 RUNS=${RUNS:-/var/tmp/nasgrasp/train_v10}
 SCENES=${SCENES:-5000}
 EPOCHS=${EPOCHS:-24}
+LANES=${LANES:-1}
 
 # Epochs finished by a run folder (0 when it has none).
 epochs_done() {
@@ -37,7 +41,7 @@ if [ "$scenes" -lt "$SCENES" ]; then
 fi
 
 COMMON=(--depth-scaling support --data "sim:$DATA" --epochs "$EPOCHS" --batch 16 --lr 1e-3
-        --split object:5:0 --threads 1)
+        --split object:5:0 --threads $((3 - LANES)))
 mkdir -p "$RUNS"
 
 # train NAME ARGS...: one run, resumed where it stopped, skipped when finished.
@@ -52,13 +56,25 @@ train() {
   "$BIN" train "$@" "${COMMON[@]}" --out "$out" --resume >> "$out.log" 2>&1
 }
 
-lane() {
-  local seed=$1
-  train "model_ii_s$seed" --arch B,H,SE,L,A,H,SE,K --seed "$seed"
-  train "ggcnn_s$seed" --arch ggcnn --input depth --seed "$seed"
-  train "grconvnet_s$seed" --arch grconvnet --network-size 112 --seed "$seed"
+# run_one NET SEED: one network at one seed.
+run_one() {
+  case $1 in
+    model_ii) train "model_ii_s$2" --arch B,H,SE,L,A,H,SE,K --seed "$2" ;;
+    ggcnn) train "ggcnn_s$2" --arch ggcnn --input depth --seed "$2" ;;
+    grconvnet) train "grconvnet_s$2" --arch grconvnet --network-size 112 --seed "$2" ;;
+  esac
 }
 
-lane 0 &
-lane 1 &
-wait
+NETS=(model_ii ggcnn grconvnet)
+if [ "$LANES" = 1 ]; then
+  # Both seeds of a network before the next network: its spread is known first.
+  for net in "${NETS[@]}"; do
+    run_one "$net" 0
+    run_one "$net" 1
+  done
+else
+  for seed in 0 1; do
+    (for net in "${NETS[@]}"; do run_one "$net" "$seed"; done) &
+  done
+  wait
+fi

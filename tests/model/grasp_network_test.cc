@@ -110,6 +110,48 @@ TEST(GraspNetworkTest, FlopsMatchAHandCountOfGgCnn) {
   }())));
 }
 
+// The channels-last layout with fused heads is a speed-up only: the same maps as the plain layout
+// in evaluation mode (float, as inference runs), and the same gradients in training mode (in
+// double, where float's rounding over batch norm's sums, about 1e-3 of the largest gradient,
+// cannot hide a real difference), for the two networks that use it.
+TEST(GraspNetworkTest, ChannelsLastGivesThePlainLayoutsMapsAndGradients) {
+  for (const char* arch : {"ggcnn", "grconvnet"}) {
+    ArchSpec spec;
+    spec.arch = arch;
+    spec.input_size = 64;
+    torch::manual_seed(3);
+    auto net = BuildNetwork(spec);
+    const torch::Tensor x = torch::rand({2, 4, 64, 64});
+    std::vector<GraspMaps> maps;
+    net->eval();
+    for (bool channels_last : {false, true}) {
+      net->channels_last = channels_last;
+      torch::NoGradGuard no_grad;
+      maps.push_back(net->forward(x));
+    }
+    EXPECT_TRUE(torch::allclose(maps[0].quality, maps[1].quality, 1e-5, 1e-6)) << arch;
+    EXPECT_TRUE(torch::allclose(maps[0].cos2, maps[1].cos2, 1e-5, 1e-6)) << arch;
+    EXPECT_TRUE(torch::allclose(maps[0].sin2, maps[1].sin2, 1e-5, 1e-6)) << arch;
+    EXPECT_TRUE(torch::allclose(maps[0].width, maps[1].width, 1e-5, 1e-6)) << arch;
+    EXPECT_EQ(maps[1].quality.sizes(), (std::vector<int64_t>{2, 1, 64, 64})) << arch;
+
+    net->to(torch::kFloat64);
+    net->train();
+    std::vector<std::vector<torch::Tensor>> grads(2);
+    for (bool channels_last : {false, true}) {
+      net->channels_last = channels_last;
+      net->zero_grad();
+      const GraspMaps m = net->forward(x.to(torch::kFloat64));
+      (m.quality.sum() + m.cos2.square().sum() + m.sin2.sum() + m.width.abs().sum()).backward();
+      for (const auto& p : net->parameters()) grads[channels_last].push_back(p.grad().clone());
+    }
+    ASSERT_EQ(grads[0].size(), grads[1].size());
+    for (std::size_t i = 0; i < grads[0].size(); ++i) {
+      EXPECT_TRUE(torch::allclose(grads[0][i], grads[1][i], 1e-9, 1e-9)) << arch << " parameter " << i;
+    }
+  }
+}
+
 TEST(GraspNetworkTest, InputModesAndRscVariantsBuild) {
   for (const char* input : {"rgbd", "depth", "rgb"}) {
     ArchSpec spec;
