@@ -10,6 +10,7 @@ add_library(nasgrasp_common
   file_lock.cc
   memory_tuning.cc
   progress_line.cc
+  rank_correlation.cc
   sha256.cc
   source_root.cc
   statistics.cc

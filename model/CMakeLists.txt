@@ -23,6 +23,7 @@ add_library(nasgrasp_model
   support_surface.cc
   trainer.cc
   training_example.cc
+  zero_cost.cc
 )
 target_include_directories(nasgrasp_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nasgrasp_model PUBLIC nasgrasp_common ${TORCH_LIBRARIES} ${OpenCV_LIBS} PRIVATE nlohmann_json::nlohmann_json)
