@@ -291,13 +291,14 @@ double TrainEpoch(const TrainConfig& config, int epoch, const std::vector<GraspS
 
 }  // namespace
 
+torch::Tensor GraspLoss(const GraspMaps& maps, const torch::Tensor& y) {
+  return torch::smooth_l1_loss(maps.quality, y.slice(1, 0, 1)) + torch::smooth_l1_loss(maps.cos2, y.slice(1, 1, 2)) +
+         torch::smooth_l1_loss(maps.sin2, y.slice(1, 2, 3)) + torch::smooth_l1_loss(maps.width, y.slice(1, 3, 4));
+}
+
 double OptimiserStep(GraspNetworkImpl& network, torch::optim::Adam& optimizer, const torch::Tensor& x,
                      const torch::Tensor& y) {
-  const GraspMaps maps = network.forward(x);
-  const torch::Tensor loss = torch::smooth_l1_loss(maps.quality, y.slice(1, 0, 1)) +
-                             torch::smooth_l1_loss(maps.cos2, y.slice(1, 1, 2)) +
-                             torch::smooth_l1_loss(maps.sin2, y.slice(1, 2, 3)) +
-                             torch::smooth_l1_loss(maps.width, y.slice(1, 3, 4));
+  const torch::Tensor loss = GraspLoss(network.forward(x), y);
   optimizer.zero_grad();
   loss.backward();
   optimizer.step();

@@ -56,6 +56,10 @@ struct TrainResult {
 /// @throws std::runtime_error / std::invalid_argument for bad data, config or run folder.
 TrainResult Train(const TrainConfig& config);
 
+/// The training loss: Smooth L1 on each of the four maps against targets y [B,4,S,S] (quality,
+/// cos, sin, width), summed.
+torch::Tensor GraspLoss(const GraspMaps& maps, const torch::Tensor& y);
+
 /// One step of the trainer's optimisation on a batch: inputs x [B,C,S,S], targets y [B,4,S,S]
 /// (quality, cos, sin, width). Returns the loss. @throws std::runtime_error when it is not finite.
 double OptimiserStep(GraspNetworkImpl& network, torch::optim::Adam& optimizer, const torch::Tensor& x,

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "model/flops.h"
+#include "model/trainer.h"
 
 namespace nasgrasp {
 namespace {
@@ -19,12 +20,7 @@ std::shared_ptr<GraspNetworkImpl> Fresh(const ArchSpec& spec, std::uint64_t seed
 double GradNorm(const ArchSpec& spec, std::uint64_t seed, const torch::Tensor& x, const torch::Tensor& y) {
   auto network = Fresh(spec, seed);
   network->train();
-  const GraspMaps maps = network->forward(x);
-  const torch::Tensor loss = torch::smooth_l1_loss(maps.quality, y.slice(1, 0, 1)) +
-                             torch::smooth_l1_loss(maps.cos2, y.slice(1, 1, 2)) +
-                             torch::smooth_l1_loss(maps.sin2, y.slice(1, 2, 3)) +
-                             torch::smooth_l1_loss(maps.width, y.slice(1, 3, 4));
-  loss.backward();
+  GraspLoss(network->forward(x), y).backward();
   double sum = 0.0;
   for (const auto& p : network->parameters()) {
     if (p.grad().defined()) sum += p.grad().norm().item<double>();
