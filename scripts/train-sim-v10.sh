@@ -21,7 +21,7 @@ LANES=${LANES:-1}
 # Epochs finished by a run folder (0 when it has none).
 epochs_done() {
   [ -f "$1/state.json" ] || { echo 0; return; }
-  /usr/bin/python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["epoch"] + 1)' "$1/state.json"
+  /usr/bin/python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["epoch"])' "$1/state.json"
 }
 
 if [ "${1:-}" = "--status" ]; then
