@@ -1,6 +1,7 @@
 #include "model/zero_cost.h"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
