@@ -12,6 +12,7 @@ add_executable(nasgrasp
   object_flags.cc
   objects_command.cc
   physics_check_command.cc
+  proxy_study_command.cc
   render_command.cc
   results_command.cc
   run_command.cc

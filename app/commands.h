@@ -20,6 +20,7 @@ void RegisterTrainCommand(CLI::App* app);
 void RegisterEvalCommand(CLI::App* app);
 void RegisterRunCommand(CLI::App* app);
 void RegisterSearchCommand(CLI::App* app);
+void RegisterProxyStudyCommand(CLI::App* app);
 void RegisterPhysicsCheckCommand(CLI::App* app);
 void RegisterResultsCommand(CLI::App* app);
 

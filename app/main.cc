@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   nasgrasp::app::RegisterEvalCommand(&app);
   nasgrasp::app::RegisterRunCommand(&app);
   nasgrasp::app::RegisterSearchCommand(&app);
+  nasgrasp::app::RegisterProxyStudyCommand(&app);
   nasgrasp::app::RegisterPhysicsCheckCommand(&app);
   nasgrasp::app::RegisterResultsCommand(&app);
   int code = 0;

@@ -69,22 +69,13 @@ std::vector<GraspSample> Samples(const std::string& data, int n) {
   return samples;
 }
 
-struct Batch {
-  torch::Tensor x, y;
-};
-
-// Batch `b` as the trainer makes it: augmented examples, one seed per example.
-Batch MakeBatch(const std::vector<GraspSample>& samples, const ArchSpec& spec, int b) {
+// Batch `b` as the trainer makes it: augmented examples, one stream per example.
+TrainingBatch MakeBatch(const std::vector<GraspSample>& samples, const ArchSpec& spec, int b) {
   ExampleConfig view;
   view.augment.enabled = true;
-  std::vector<torch::Tensor> inputs, targets;
-  for (int k = 0; k < kBatch; ++k) {
-    std::mt19937_64 rng(b * kBatch + k);
-    const TrainingExample ex = MakeExample(samples[(b * kBatch + k) % samples.size()], spec, view, &rng);
-    inputs.push_back(ex.input);
-    targets.push_back(ex.target);
-  }
-  return {torch::stack(inputs), torch::stack(targets)};
+  std::vector<int> indices;
+  for (int k = 0; k < kBatch; ++k) indices.push_back((b * kBatch + k) % samples.size());
+  return MakeTrainingBatch(samples, indices, spec, view, b);
 }
 
 double ExampleRate(const std::vector<GraspSample>& samples, const ArchSpec& spec, int steps) {
@@ -101,11 +92,11 @@ double StepRate(const ArchSpec& spec, bool channels_last, const std::vector<Gras
   network->channels_last = channels_last;
   network->train();
   torch::optim::Adam optimizer(network->parameters(), torch::optim::AdamOptions(1e-3));
-  const Batch warm_up = MakeBatch(samples, spec, 0);
+  const TrainingBatch warm_up = MakeBatch(samples, spec, 0);
   OptimiserStep(*network, optimizer, warm_up.x, warm_up.y);
   const auto t0 = Clock::now();
   for (int b = 1; b <= steps; ++b) {
-    const Batch batch = MakeBatch(samples, spec, b);
+    const TrainingBatch batch = MakeBatch(samples, spec, b);
     OptimiserStep(*network, optimizer, batch.x, batch.y);
   }
   const double rate = steps / Seconds(t0);

@@ -107,6 +107,25 @@ double FisherLowerTail(int k1, int n1, int k2, int n2) {
   return std::min(1.0, p);
 }
 
+double FisherUpperTail(int k1, int n1, int k2, int n2) {
+  // k1 or more successes in sample 1 is (n1 - k1) or fewer failures there.
+  return FisherLowerTail(n1 - k1, n1, n2 - k2, n2);
+}
+
+std::vector<double> HolmAdjust(const std::vector<double>& p) {
+  const std::size_t m = p.size();
+  std::vector<std::size_t> order(m);
+  for (std::size_t i = 0; i < m; ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return p[a] < p[b]; });
+  std::vector<double> adjusted(m);
+  double running = 0.0;  // adjusted p-values never fall along the sorted order
+  for (std::size_t j = 0; j < m; ++j) {
+    running = std::max(running, std::min(1.0, (m - j) * p[order[j]]));
+    adjusted[order[j]] = running;
+  }
+  return adjusted;
+}
+
 double DetectableDrop(int n1, int k2, int n2, double alpha, double power) {
   // The test flags k1 <= k_max (its p-value grows with k1); P(k1 <= k_max) falls as p1 grows.
   int k_max = -1;

@@ -1,7 +1,7 @@
 #pragma once
 // Small statistics for comparing runs: mean and sample standard deviation, the paired t-test and
 // the Student t distribution it needs, and for success counts the Wilson interval and the
-// one-sided Fisher exact test.
+// one-sided Fisher exact test (either tail), and Holm's correction for many tests.
 
 #include <vector>
 
@@ -36,6 +36,14 @@ Wilson WilsonInterval(int k, int n, double z = 1.96);
 /// One-sided Fisher exact test: the probability of seeing k1 or fewer successes in n1 trials when
 /// both samples (k1 of n1, k2 of n2) share one success rate. Small = sample 1 is worse.
 double FisherLowerTail(int k1, int n1, int k2, int n2);
+
+/// The other tail: the probability of k1 or more successes in n1 trials under the same null.
+/// Small = sample 1 is better.
+double FisherUpperTail(int k1, int n1, int k2, int n2);
+
+/// Holm's step-down adjustment of p-values for a family of tests, in the input's order: the
+/// family-wise error stays at alpha when every adjusted p below alpha is called significant.
+std::vector<double> HolmAdjust(const std::vector<double>& p);
 
 /// The smallest drop in success rate that FisherLowerTail, at `alpha`, detects with probability
 /// `power` in a run of n1 trials, against a baseline of k2 successes in n2 trials: the run's true

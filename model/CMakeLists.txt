@@ -2,6 +2,7 @@
 add_library(nasgrasp_model
   antipodal_detector.cc
   architecture_search.cc
+  search_effectiveness.cc
   attention.cc
   cam.cc
   cells.cc
@@ -19,6 +20,8 @@ add_library(nasgrasp_model
   memory_release.cc
   model_file.cc
   preprocess.cc
+  proxy_study.cc
+  proxy_validation.cc
   rsc_block.cc
   support_surface.cc
   trainer.cc

@@ -15,6 +15,7 @@
 #include "model/evaluation.h"
 #include "model/grasp_network.h"
 #include "model/line_plot.h"
+#include "model/search_effectiveness.h"
 #include "model/trainer.h"
 #include "common/atomic_file.h"
 #include "common/progress_line.h"
@@ -29,8 +30,6 @@ namespace {
 constexpr int kNormalPositions[] = {0, 1, 4, 5};
 constexpr int kAttentionPositions[] = {2, 6};
 constexpr int kReductionPositions[] = {3, 7};
-
-std::vector<std::string> Cells(const std::string& genome) { return ParseGenome(genome); }
 
 nlohmann::json CandidateJson(const Candidate& c) {
   return {{"stage", c.stage}, {"index", c.index}, {"genome", c.genome}, {"params", c.params},
@@ -227,38 +226,6 @@ std::vector<Candidate> Best(std::vector<Candidate> candidates, int k) {
   return candidates;
 }
 
-// Each cell's share among the top K and, for scale, among all candidates of the stage: uniform
-// sampling does not draw every cell equally often in 100 candidates.
-void WriteEffectiveness(const fs::path& dir, const std::vector<Candidate>& top, const std::vector<Candidate>& all,
-                        const CellPools& full) {
-  const auto eff = Effectiveness(top), drawn = Effectiveness(all);
-  const char* types[8] = {"normal", "normal", "attention", "reduction", "normal", "normal", "attention", "reduction"};
-  std::ofstream md(dir / "effectiveness.md"), csv(dir / "effectiveness.csv");
-  md << "Effectiveness probabilities: each cell's share at each position among the top " << top.size()
-     << " candidates (paper table 2), in brackets its share among all " << all.size() << ".\n\n| position | type |";
-  csv << "position,type,cell,probability,share_all\n";
-  std::vector<std::string> all_cells = full.normal;
-  all_cells.insert(all_cells.end(), full.attention.begin(), full.attention.end());
-  all_cells.insert(all_cells.end(), full.reduction.begin(), full.reduction.end());
-  md << " cells (probability) |\n|---|---|---|\n";
-  for (int p = 0; p < 8; ++p) {
-    std::vector<std::pair<double, std::string>> ranked;
-    for (const auto& [cell, share] : eff[p]) ranked.push_back({share, cell});
-    std::sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) {
-      return a.first != b.first ? a.first > b.first : a.second < b.second;
-    });
-    md << "| " << p + 1 << " | " << types[p] << " |";
-    for (const auto& [share, cell] : ranked) {
-      const double base = drawn[p].count(cell) ? drawn[p].at(cell) : 0.0;
-      char text[64];
-      std::snprintf(text, sizeof(text), " %s %.2f (%.2f)", cell.c_str(), share, base);
-      md << text;
-      csv << p + 1 << "," << types[p] << "," << cell << "," << share << "," << base << "\n";
-    }
-    md << " |\n";
-  }
-}
-
 }  // namespace
 
 CellPools CellPools::Full() {
@@ -280,15 +247,6 @@ std::string SampleGenome(const CellPools& pools, std::mt19937_64* rng) {
     genome += (p ? "," : "") + pick(attention ? pools.attention : reduction ? pools.reduction : pools.normal);
   }
   return genome;
-}
-
-std::vector<std::map<std::string, double>> Effectiveness(const std::vector<Candidate>& top) {
-  std::vector<std::map<std::string, double>> eff(8);
-  for (const auto& c : top) {
-    const auto cells = Cells(c.genome);
-    for (int p = 0; p < 8; ++p) eff[p][cells[p]] += 1.0 / top.size();
-  }
-  return eff;
 }
 
 CellPools PrunedPools(const std::vector<Candidate>& top, const SearchConfig& config) {
@@ -463,7 +421,7 @@ SearchResult RunSearch(const SearchConfig& config) {
     if (second > 0) RunStage(config, 2, second, result.pruned, dir);
     return result;
   }
-  WriteEffectiveness(dir, top, stage1, full);
+  WriteEffectiveness(dir.string(), TestEffectiveness(top, stage1, full));
   WriteFileAtomically((dir / "pruned_space.json").string(),
                       nlohmann::json{{"normal", result.pruned.normal},
                                      {"attention", result.pruned.attention},

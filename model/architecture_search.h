@@ -69,9 +69,6 @@ struct Candidate {
   double seconds = 0.0;
 };
 
-/// Effectiveness: for each position (0..7), each cell's share among `top`.
-std::vector<std::map<std::string, double>> Effectiveness(const std::vector<Candidate>& top);
-
 /// The pruned space: per type, the cells most frequent among `top` over that type's positions.
 CellPools PrunedPools(const std::vector<Candidate>& top, const SearchConfig& config);
 
@@ -81,7 +78,8 @@ struct SearchResult {
   std::vector<Candidate> final;       ///< retrained in full, best first (the reference has stage 0)
 };
 
-/// Runs (or resumes) the search and writes into out_dir: search_log.jsonl, effectiveness.md/.csv,
+/// Runs (or resumes) the search and writes into out_dir: search_log.jsonl, effectiveness.md/.csv
+/// (model/search_effectiveness.h),
 /// pruned_space.json, final.md/.csv, accuracy_vs_params.png.
 SearchResult RunSearch(const SearchConfig& config);
 

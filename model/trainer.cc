@@ -55,7 +55,7 @@ GraspSample PreCrop(const GraspSample& s, int side) {
 }
 
 nlohmann::json ConfigJson(const TrainConfig& c) {
-  return {{"arch", c.arch.Serialize()},
+  nlohmann::json j{{"arch", c.arch.Serialize()},
           {"data", c.data},
           {"split", {{"mode", c.split.mode}, {"folds", c.split.folds}, {"fold", c.split.fold}, {"seed", c.split.seed}}},
           {"train_fraction", c.train_fraction},
@@ -74,6 +74,9 @@ nlohmann::json ConfigJson(const TrainConfig& c) {
           {"eval_crop", c.eval.crop},
           {"val_limit", c.val_limit},
           {"init_model", c.init_model}};
+  // Absent when it follows `seed`: run folders made before the field existed still resume.
+  if (c.subset_seed >= 0) j["subset_seed"] = c.subset_seed;
+  return j;
 }
 
 void WriteLog(const fs::path& dir, const std::vector<EpochRecord>& history) {
@@ -144,7 +147,8 @@ TrainingData LoadTrainingData(const TrainConfig& config) {
   const Split split = MakeSplit(refs, config.split);
   std::vector<int> train_indices = split.train;
   if (config.train_fraction < 1.0) {
-    std::mt19937_64 rng(ItemSeed(config.seed, 0, kSubsetSalt));
+    const std::uint64_t subset_seed = config.subset_seed >= 0 ? config.subset_seed : config.seed;
+    std::mt19937_64 rng(ItemSeed(subset_seed, 0, kSubsetSalt));
     std::shuffle(train_indices.begin(), train_indices.end(), rng);
     train_indices.resize(std::max<std::size_t>(1, std::lround(train_indices.size() * config.train_fraction)));
     std::sort(train_indices.begin(), train_indices.end());
@@ -261,14 +265,11 @@ double TrainEpoch(const TrainConfig& config, int epoch, const std::vector<GraspS
   int batches = 0;
   ProgressLine line(steps_per_epoch, config.progress);
   for (int b = 0; b < steps_per_epoch; ++b) {
-    std::vector<torch::Tensor> inputs, targets;
-    for (int k = b * config.batch; k < std::min<int>((b + 1) * config.batch, order.size()); ++k) {
-      std::mt19937_64 rng(ItemSeed(ItemSeed(config.seed, epoch, kAugmentSalt), order[k]));
-      const TrainingExample ex = MakeExample(train[order[k]], config.arch, view, &rng);
-      inputs.push_back(ex.input);
-      targets.push_back(ex.target);
-    }
-    const double value = OptimiserStep(network, optimizer, torch::stack(inputs), torch::stack(targets));
+    const std::vector<int> indices(order.begin() + b * config.batch,
+                                   order.begin() + std::min<std::size_t>((b + 1) * config.batch, order.size()));
+    const TrainingBatch batch =
+        MakeTrainingBatch(train, indices, config.arch, view, ItemSeed(config.seed, epoch, kAugmentSalt));
+    const double value = OptimiserStep(network, optimizer, batch.x, batch.y);
     loss_sum += value;
     ++batches;
     if (batches % kReleaseEverySteps == 0) ReleaseFreedMemory();

@@ -22,6 +22,9 @@ struct TrainConfig {
   std::vector<std::string> data;  ///< dataset specs (cornell:DIR, jacquard:DIR, sim:DIR)
   SplitSpec split;                ///< its test fold is the validation set
   double train_fraction = 1.0;    ///< a random fraction of the training split (search proxy)
+  /// The stream that draws that fraction; -1: `seed`'s. A proxy study sets one for every
+  /// architecture, so that they all train on the same images.
+  std::int64_t subset_seed = -1;
   int epochs = 10;
   int batch = 16;
   double lr = 1e-3;

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/seeding.h"
+
 namespace nasgrasp {
 
 Point2 GroundTruthCentre(const GraspSample& sample) {
@@ -140,6 +142,19 @@ TrainingExample MakeExample(const GraspSample& sample, const ArchSpec& spec, con
   }
   example.target = DrawTargets(example.positives, example.failures, n, config.width_scale_px, config.labels);
   return example;
+}
+
+TrainingBatch MakeTrainingBatch(const std::vector<GraspSample>& samples, const std::vector<int>& indices,
+                                const ArchSpec& spec, const ExampleConfig& view, std::uint64_t augment_seed) {
+  if (indices.empty()) throw std::invalid_argument("a training batch needs at least one sample");
+  std::vector<torch::Tensor> inputs, targets;
+  for (int i : indices) {
+    std::mt19937_64 rng(ItemSeed(augment_seed, i));
+    const TrainingExample ex = MakeExample(samples.at(i), spec, view, &rng);
+    inputs.push_back(ex.input);
+    targets.push_back(ex.target);
+  }
+  return {torch::stack(inputs), torch::stack(targets)};
 }
 
 }  // namespace nasgrasp

@@ -53,6 +53,17 @@ Point2 GroundTruthCentre(const GraspSample& sample);
 TrainingExample MakeExample(const GraspSample& sample, const ArchSpec& spec, const ExampleConfig& config,
                             std::mt19937_64* rng);
 
+struct TrainingBatch {
+  torch::Tensor x;  ///< [B, C, n, n]
+  torch::Tensor y;  ///< [B, 4, n, n]
+};
+
+/// The examples of samples[i] for i in `indices`, stacked in that order. Example i's view is drawn
+/// from its own stream, ItemSeed(augment_seed, i), so it does not depend on the batch it falls in.
+/// @throws std::invalid_argument for no indices, or as MakeExample.
+TrainingBatch MakeTrainingBatch(const std::vector<GraspSample>& samples, const std::vector<int>& indices,
+                                const ArchSpec& spec, const ExampleConfig& view, std::uint64_t augment_seed);
+
 /// The view transform used by MakeExample without augmentation: image -> network pixels.
 cv::Mat ViewTransform(Point2 centre, double crop_size, int network_size, double rotation_rad);
 

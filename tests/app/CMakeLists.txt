@@ -27,3 +27,7 @@ add_dependencies(regress_test nasgrasp)
 nasgrasp_add_test(commands_test SOURCES commands_test.cc LIBS nlohmann_json::nlohmann_json ${OpenCV_LIBS} TIMEOUT 600)
 target_include_directories(commands_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 add_dependencies(commands_test nasgrasp)
+nasgrasp_add_test(proxy_study_command_test SOURCES proxy_study_command_test.cc
+  LIBS nlohmann_json::nlohmann_json ${OpenCV_LIBS} TIMEOUT 600)
+target_include_directories(proxy_study_command_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+add_dependencies(proxy_study_command_test nasgrasp)

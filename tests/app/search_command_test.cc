@@ -22,6 +22,7 @@
 #include <set>
 #include <sstream>
 #include <thread>
+#include <tuple>
 
 #include "tests/support/test_support.h"
 
@@ -139,34 +140,60 @@ TEST_F(SearchCommandTest, WritesLogTablesPrunedSpaceFinalistAndPlot) {
   EXPECT_EQ(keys, (std::set<std::pair<int, int>>{{1, 0}, {1, 1}, {1, 2}, {1, 3}, {2, 0}, {2, 1}}));
   EXPECT_FALSE(fs::exists(out / "parts")) << "the worker parts are merged into the log";
 
-  // The effectiveness table is each cell's share at each position among the top 3 of stage one.
+  // The effectiveness table is each cell's share at each position among the top 3 of stage one,
+  // for every cell of the position's pool (8 normal, 6 attention, 8 reduction: 60 rows), and the
+  // probability of that count or more when the top 3 are any 3 of the 4, counted here over the
+  // 4 subsets rather than from the hypergeometric formula.
   const auto top = TopK(log, 3);
+  std::vector<nlohmann::json> stage1;
+  for (const auto& c : log) {
+    if (c["stage"] == 1) stage1.push_back(c);
+  }
   std::map<std::pair<int, std::string>, double> expected;
   for (const auto& c : top) {
     const auto cells = Cells(c["genome"]);
     for (int p = 0; p < 8; ++p) expected[{p + 1, cells[p]}] += 1.0 / 3.0;
   }
+  auto subset_p = [&](int position, const std::string& cell, int top_count) {
+    int as_many = 0;
+    for (std::size_t left_out = 0; left_out < stage1.size(); ++left_out) {
+      int n = 0;
+      for (std::size_t i = 0; i < stage1.size(); ++i) n += i != left_out && Cells(stage1[i]["genome"])[position - 1] == cell;
+      as_many += n >= top_count;
+    }
+    return as_many / 4.0;
+  };
   std::ifstream csv(out / "effectiveness.csv");
   std::string line;
   std::getline(csv, line);
-  EXPECT_EQ(line, "position,type,cell,probability,share_all");
+  EXPECT_EQ(line, "position,type,cell,probability,share_all,top_count,all_count,p,p_holm,effective");
   std::map<std::pair<int, std::string>, double> table;
+  double min_p = 1.0, min_p_holm = 1.0;
   while (std::getline(csv, line)) {
+    std::vector<std::string> f;
     std::stringstream s(line);
-    std::string position, type, cell, probability;
-    std::getline(s, position, ',');
-    std::getline(s, type, ',');
-    std::getline(s, cell, ',');
-    std::getline(s, probability, ',');
-    EXPECT_EQ(type, TypeOf(std::stoi(position) - 1)) << line;
-    table[{std::stoi(position), cell}] = std::stod(probability);
+    for (std::string x; std::getline(s, x, ',');) f.push_back(x);
+    ASSERT_EQ(f.size(), 10u) << line;
+    const int position = std::stoi(f[0]);
+    EXPECT_EQ(f[1], TypeOf(position - 1)) << line;
+    table[{position, f[2]}] = std::stod(f[3]);
+    const double p = std::stod(f[7]), p_holm = std::stod(f[8]);
+    EXPECT_NEAR(p, subset_p(position, f[2], std::stoi(f[5])), 1e-4) << line;
+    EXPECT_GE(p_holm, p - 1e-9) << line;
+    if (p < min_p) std::tie(min_p, min_p_holm) = std::make_pair(p, p_holm);
+    EXPECT_EQ(f[9], "0") << "nothing is significant among 4 candidates: " << line;
   }
-  ASSERT_EQ(table.size(), expected.size());
-  for (const auto& [key, share] : expected) EXPECT_NEAR(table[key], share, 1e-4) << key.first << " " << key.second;
+  EXPECT_EQ(table.size(), 60u);
+  EXPECT_NEAR(min_p_holm, std::min(1.0, 60 * min_p), 1e-4) << "Holm multiplies the smallest p by the 60 tests";
+  for (const auto& [key, share] : table) {
+    const double want = expected.count(key) ? expected.at(key) : 0.0;
+    EXPECT_NEAR(share, want, 1e-4) << key.first << " " << key.second;
+  }
   std::ifstream md_file(out / "effectiveness.md");
   const std::string md((std::istreambuf_iterator<char>(md_file)), std::istreambuf_iterator<char>());
   EXPECT_THAT(md, HasSubstr("among the top 3 candidates"));
   EXPECT_THAT(md, HasSubstr("among all 4"));
+  EXPECT_THAT(md, HasSubstr("Holm: adjusted over all 60 tests"));
 
   // The pruned space: the 4 normal, 3 attention and 4 reduction cells most frequent among the top 3
   // over their type's positions (a kept cell is never rarer than a dropped one: ties may go either

@@ -1,4 +1,5 @@
-// DetectableDrop against an independent exact computation and against simulated runs.
+// DetectableDrop against an independent exact computation and against simulated runs; the
+// Fisher tails and Holm's adjustment against hand counts.
 
 #include <gtest/gtest.h>
 
@@ -53,6 +54,29 @@ TEST(WilsonTest, ClosedFormsAtTheEndsAndTheMiddle) {
   EXPECT_NEAR(WilsonInterval(5, 10).high, 0.5 + half, 1e-12);
   EXPECT_DOUBLE_EQ(WilsonInterval(0, 0).low, 0.0);  // no trials: nothing known
   EXPECT_DOUBLE_EQ(WilsonInterval(0, 0).high, 1.0);
+}
+
+// Three of six items drawn: with all 3 successes drawn, 1 way in C(6,3) = 20; with 2 of the 3,
+// 9 + 1 ways of 20 reach 2 or more.
+TEST(FisherTest, UpperTailCountsTheDrawsAsExtremeOrMore) {
+  EXPECT_NEAR(FisherUpperTail(3, 3, 0, 3), 1.0 / 20, 1e-12);
+  EXPECT_NEAR(FisherUpperTail(2, 3, 1, 3), 10.0 / 20, 1e-12);
+  EXPECT_NEAR(FisherUpperTail(0, 3, 3, 3), 1.0, 1e-12);
+  // The two tails of one table overlap by exactly the table's own probability, 9/20.
+  EXPECT_NEAR(FisherUpperTail(2, 3, 1, 3) + FisherLowerTail(2, 3, 1, 3), 1.0 + 9.0 / 20, 1e-12);
+}
+
+// By hand, m = 4: sorted 0.01, 0.03, 0.04, 0.5 are multiplied by 4, 3, 2, 1 (0.04, 0.09, 0.08,
+// 0.5) and made non-decreasing (0.08 -> 0.09); returned in the input's order.
+TEST(HolmTest, StepsDownAndKeepsTheOrder) {
+  const auto adjusted = HolmAdjust({0.01, 0.04, 0.03, 0.5});
+  ASSERT_EQ(adjusted.size(), 4u);
+  EXPECT_NEAR(adjusted[0], 0.04, 1e-12);
+  EXPECT_NEAR(adjusted[1], 0.09, 1e-12);
+  EXPECT_NEAR(adjusted[2], 0.09, 1e-12);
+  EXPECT_NEAR(adjusted[3], 0.5, 1e-12);
+  EXPECT_DOUBLE_EQ(HolmAdjust({0.6, 0.7})[1], 1.0);  // capped at 1
+  EXPECT_TRUE(HolmAdjust({}).empty());
 }
 
 }  // namespace

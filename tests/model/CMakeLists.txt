@@ -8,3 +8,4 @@ nasgrasp_add_test(architecture_search_test SOURCES architecture_search_test.cc L
 nasgrasp_add_test(support_surface_test SOURCES support_surface_test.cc LIBS nasgrasp_model)
 nasgrasp_add_test(exported_network_test SOURCES exported_network_test.cc LIBS nasgrasp_model nlohmann_json::nlohmann_json)
 nasgrasp_add_test(zero_cost_test SOURCES zero_cost_test.cc LIBS nasgrasp_model TIMEOUT 300)
+nasgrasp_add_test(proxy_validation_test SOURCES proxy_validation_test.cc LIBS nasgrasp_model)
