@@ -28,6 +28,7 @@ void RegisterProxyStudyCommand(CLI::App* app) {
   cmd->add_option("--split", f->split, "MODE:FOLDS:FOLD; its fold validates")->capture_default_str();
   cmd->add_option("--archs", c.archs, "Uniformly drawn architectures, after the reference genome")->capture_default_str();
   cmd->add_option("--reference-genome", c.reference_genome, "Architecture 0")->capture_default_str();
+  cmd->add_option("--genome", c.genomes, "Architectures 1.. before the uniform draws (repeat; ablations)");
   cmd->add_option("--budget", f->budgets,
                   "NAME:fraction=F,epochs=E,size=S[,decay][,archs=N][,seeds=K][,seed_archs=M] (repeat)")
       ->required();

@@ -1,5 +1,6 @@
 # The detector library: LibTorch only (never Bullet or EGL).
 add_library(nasgrasp_model
+  ablation_table.cc
   antipodal_detector.cc
   architecture_search.cc
   search_effectiveness.cc

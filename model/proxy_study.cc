@@ -15,6 +15,8 @@
 #include <tuple>
 
 #include "model/architecture_search.h"
+#include "model/grasp_network.h"
+#include "model/ablation_table.h"
 #include "model/proxy_validation.h"
 #include "model/trainer.h"
 #include "model/zero_cost.h"
@@ -44,7 +46,7 @@ std::string BudgetName(const ProxyStudyConfig& config, const Job& job) {
 // Zero-cost scores of every architecture first (seconds each), then each budget's first seed in
 // the given order, then the further seeds.
 std::vector<Job> Jobs(const ProxyStudyConfig& config) {
-  const int archs = config.archs + 1;
+  const int archs = config.archs + 1 + static_cast<int>(config.genomes.size());
   std::vector<Job> jobs;
   for (int a = 0; a < archs; ++a) jobs.push_back({a, -1, 0});
   auto archs_of = [&](const ProxyBudget& b, int n) { return n > 0 ? std::min(n, archs) : archs; };
@@ -61,8 +63,10 @@ std::vector<Job> Jobs(const ProxyStudyConfig& config) {
   return jobs;
 }
 
+// Common to every architecture at one replicate (the same shuffles and views): differences
+// between architectures are then the architectures', and an ablation's pairs are paired.
 std::uint64_t TrainingSeed(const ProxyStudyConfig& config, const Job& job) {
-  return ItemSeed(config.seed, job.arch, kTrainingSalt + job.replicate);
+  return ItemSeed(config.seed, 0, kTrainingSalt + job.replicate);
 }
 
 nlohmann::json RecordJson(const StudyRecord& r) {
@@ -206,7 +210,8 @@ nlohmann::json StudySettings(const ProxyStudyConfig& config) {
   for (const auto& b : config.budgets) budgets[b.name] = b.Serialize();
   return {{"data", config.data},
           {"split", config.split.mode + ":" + std::to_string(config.split.folds) + ":" + std::to_string(config.split.fold)},
-          {"archs", config.archs}, {"reference_genome", config.reference_genome}, {"budgets", budgets},
+          {"archs", config.archs}, {"reference_genome", config.reference_genome}, {"genomes", config.genomes},
+          {"budgets", budgets},
           {"reference", config.reference}, {"val_limit", config.val_limit}, {"batch", config.batch},
           {"lr", config.lr}, {"zero_cost_batch", config.zero_cost_batch}, {"seed", config.seed}};
 }
@@ -219,9 +224,11 @@ void CheckSettings(const ProxyStudyConfig& config, const fs::path& dir) {
   if (!ReadRecords(dir).empty()) {
     if (!config.resume) throw std::runtime_error(dir.string() + " holds a proxy study: use --resume or another --out");
     const nlohmann::json old = nlohmann::json::parse(ReadWholeFile(path.string()));
-    for (const char* key : {"data", "split", "reference_genome", "val_limit", "batch", "lr", "zero_cost_batch", "seed"}) {
-      if (old.at(key) != now.at(key)) {
-        throw std::runtime_error(path.string() + ": the study was made with another " + key + " (" + old.at(key).dump() +
+    for (const char* key :
+         {"data", "split", "reference_genome", "genomes", "val_limit", "batch", "lr", "zero_cost_batch", "seed"}) {
+      const nlohmann::json before = old.value(key, nlohmann::json::array());  // genomes: absent means none
+      if (before != now.at(key)) {
+        throw std::runtime_error(path.string() + ": the study was made with another " + key + " (" + before.dump() +
                                  ", now " + now.at(key).dump() + ")");
       }
     }
@@ -338,14 +345,25 @@ void ProxyStudyConfig::Validate() const {
     if (!names.insert(b.name).second) throw std::invalid_argument("budget " + b.name + " is given twice");
   }
   if (!names.count(reference)) throw std::invalid_argument("--reference " + reference + " names no --budget");
-  if (archs < 1) throw std::invalid_argument("--archs must be >= 1");
+  if (archs < 0 || archs + static_cast<int>(genomes.size()) < 1) throw std::invalid_argument("a study needs --archs >= 1 or a --genome");
+  for (const auto& g : genomes) {
+    ArchSpec spec;
+    spec.arch = g;
+    try {
+      spec.Validate();
+    } catch (const std::exception& e) {
+      throw std::invalid_argument("--genome " + g + ": " + e.what());
+    }
+  }
   if (zero_cost_batch < 2) throw std::invalid_argument("--zero-cost-batch must be >= 2");
   if (out_dir.empty()) throw std::invalid_argument("a proxy study needs an output folder");
 }
 
 std::string StudyGenome(const ProxyStudyConfig& config, int a) {
   if (a == 0) return config.reference_genome;
-  std::mt19937_64 rng(ItemSeed(config.seed, a, kGenomeSalt));
+  const int given = static_cast<int>(config.genomes.size());
+  if (a <= given) return config.genomes[a - 1];
+  std::mt19937_64 rng(ItemSeed(config.seed, a - given, kGenomeSalt));
   return SampleGenome(CellPools::Full(), &rng);
 }
 
@@ -373,6 +391,7 @@ std::vector<StudyRecord> RunProxyStudy(const ProxyStudyConfig& config) {
   WriteFileAtomically((dir / "study_log.jsonl").string(), text);
   fs::remove_all(dir / "parts");
   WriteProxyValidation(dir.string(), records, config.reference);
+  WriteAblations(dir.string(), records, config.reference, static_cast<int>(config.genomes.size()));
   return records;
 }
 

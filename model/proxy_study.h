@@ -38,8 +38,9 @@ struct ProxyBudget {
 struct ProxyStudyConfig {
   std::vector<std::string> data;
   SplitSpec split;                ///< its test fold validates
-  int archs = 30;                 ///< uniform draws, after the reference genome
+  int archs = 30;                 ///< uniform draws, after the reference genome and `genomes`
   std::string reference_genome = "B,H,SE,L,A,H,SE,K";
+  std::vector<std::string> genomes;  ///< given architectures 1..n (ablations: model II with a cell swapped)
   std::vector<ProxyBudget> budgets;
   std::string reference = "reference";  ///< the budget whose ranking is the truth
   int val_limit = 300;            ///< validation images (the first of the fold)
@@ -53,11 +54,13 @@ struct ProxyStudyConfig {
   bool progress = true;
   int rank = 0, ranks = 1;        ///< MPI: rank r runs the jobs with index % ranks == r
   std::function<void()> barrier;
-  /// @throws std::invalid_argument for no budgets, duplicate names or a missing reference.
+  /// @throws std::invalid_argument for no budgets, duplicate names, a missing reference or a bad
+  /// genome.
   void Validate() const;
 };
 
-/// Architecture a of the study: the reference genome for a = 0, then uniform draws.
+/// Architecture a of the study: the reference genome for a = 0, then `genomes`, then uniform
+/// draws (the k-th draw is the same whatever the number of given genomes).
 std::string StudyGenome(const ProxyStudyConfig& config, int a);
 
 /// A line of the log: one architecture trained at one budget and seed, or scored untrained

@@ -170,5 +170,29 @@ TEST_F(ProxyStudyCommandTest, RefusesAChangedBudgetAFullFolderAndBadBudgets) {
   EXPECT_FALSE(fs::exists(Root() / "bad" / "study_log.jsonl"));
 }
 
+TEST_F(ProxyStudyCommandTest, GivenGenomesComeFirstAndGetTheAblationTable) {
+  const fs::path out = Root() / "ablation";
+  const std::string args = "proxy-study --data sim:" + Dataset().string() +
+                           " --split image:3:0 --archs 0 --genome A,H,SE,L,A,H,SE,K --genome B,H,CBAM,L,A,H,SE,K"
+                           " --budget reference:fraction=1,epochs=1,size=32,seeds=2 --val-limit 4 --batch 4"
+                           " --zero-cost-batch 3 --seed 3 --out " + out.string();
+  const CommandOutput run = RunNasgrasp(args);
+  ASSERT_EQ(run.exit_code, 0) << run.text;
+  const auto log = ReadLog(out);
+  EXPECT_EQ(log.size(), 9u) << "3 zero-cost scores and 3 architectures at 2 seeds";
+  EXPECT_EQ(log.at(Key{1, "reference", 1})["genome"], "A,H,SE,L,A,H,SE,K");
+  EXPECT_EQ(log.at(Key{2, "reference", 0})["genome"], "B,H,CBAM,L,A,H,SE,K");
+  std::ifstream csv(out / "ablations.csv");
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(csv, line);) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[1].substr(0, 22), "\"A,H,SE,L,A,H,SE,K\",2,");
+  EXPECT_EQ(lines[2].substr(0, 24), "\"B,H,CBAM,L,A,H,SE,K\",2,");
+
+  const CommandOutput bad = RunNasgrasp(args + "_bad --genome B,H");
+  EXPECT_EQ(bad.exit_code, 2) << bad.text;
+  EXPECT_THAT(bad.text, HasSubstr("--genome B,H: "));
+}
+
 }  // namespace
 }  // namespace nasgrasp

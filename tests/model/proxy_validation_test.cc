@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "model/ablation_table.h"
 #include "model/proxy_validation.h"
 #include "tests/support/test_support.h"
 
@@ -121,6 +122,33 @@ TEST(ProxyBudgetTest, ReadsBackWhatItWritesAndNamesBadFields) {
   EXPECT_THAT(ErrorOf([] { ProxyBudget::Parse("ref:size=100"); }), HasSubstr("size must be a multiple of 8"));
   EXPECT_THAT(ErrorOf([] { ProxyBudget::Parse("fraction=1"); }), HasSubstr("expected NAME:"));
   EXPECT_THAT(ErrorOf([] { ProxyBudget::Parse("zero_cost:epochs=1"); }), HasSubstr("reserved"));
+}
+
+// Model II at four seeds; variant 1 gains 0.10, 0.10, 0.10 and 0.12 (mean 0.105, sd 0.01: t =
+// 0.105 / (0.01 / 2) = 21 with 3 dof); variant 2 swings +-0.05 around it (t = 0); variant 3 ran
+// one seed only.
+TEST(AblationTest, PairsEachVariantWithTheReferenceBySeed) {
+  std::vector<StudyRecord> records;
+  const double base[4] = {0.5, 0.6, 0.7, 0.8};
+  for (int r = 0; r < 4; ++r) {
+    records.push_back(Trained(0, "reference", base[r], 100, r));
+    records.push_back(Trained(1, "reference", base[r] + (r == 3 ? 0.12 : 0.10), 100, r));
+    records.push_back(Trained(2, "reference", base[r] + (r % 2 ? -0.05 : 0.05), 100, r));
+    records.push_back(Trained(2, "short", 0.0, 10, r));  // another budget: not an ablation
+  }
+  records.push_back(Trained(3, "reference", 0.9, 100, 0));
+  const auto rows = Ablations(records, "reference", 3);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0].pairs, 4);
+  EXPECT_NEAR(rows[0].difference, 0.105, 1e-12);
+  EXPECT_NEAR(rows[0].t, 21.0, 1e-9);
+  EXPECT_LT(rows[0].p, 0.001);
+  EXPECT_NEAR(rows[0].reference_mean, 0.65, 1e-12);
+  EXPECT_NEAR(rows[1].difference, 0.0, 1e-12);
+  EXPECT_NEAR(rows[1].p, 1.0, 1e-9);
+  EXPECT_EQ(rows[2].pairs, 1);
+  EXPECT_DOUBLE_EQ(rows[2].p, 1.0) << "one pair gives no test";
+  EXPECT_NEAR(rows[0].p_holm, std::min(1.0, 3 * rows[0].p), 1e-12);
 }
 
 }  // namespace
