@@ -55,6 +55,7 @@ bench: build
 	@$(BUILD)/bench/detector_bench
 	@$(BUILD)/bench/labeller_bench
 	@$(BUILD)/bench/clutter_bench
+	@$(BUILD)/bench/sweep_bench
 	@$(BUILD)/bench/trainer_bench
 
 # Bring your own detector (README, "Evaluate your own detector"): export the PyTorch examples to

@@ -1,13 +1,13 @@
 // `nasgrasp proxy-study`: does a cheap proxy rank architectures as the reference budget does
 // (model/proxy_study.h, model/proxy_validation.h)?
 
-#include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "app/commands.h"
 #include "app/mpi_ranks.h"
+#include "common/atomic_file.h"
 #include "model/proxy_study.h"
-#include "model/proxy_validation.h"
 
 namespace nasgrasp::app {
 namespace {
@@ -54,14 +54,14 @@ void RegisterProxyStudyCommand(CLI::App* app) {
     const auto records = RunProxyStudy(f->config);
     if (mpi.rank != 0) return;
     std::cout << records.size() << " jobs in " << f->config.out_dir << "/study_log.jsonl\n";
-    const ProxyValidation v = ValidateProxies(records, f->config.reference);
-    for (const auto& r : v.rows) {
-      std::printf("%-16s n %3d  Spearman %5.2f [%5.2f, %5.2f]  Kendall %5.2f  top 20%% %.2f  %6.0f s/arch\n",
-                  r.proxy.c_str(), r.n, r.spearman, r.spearman_low, r.spearman_high, r.kendall, r.top_overlap,
-                  r.seconds);
+    // The table as written, so that what the terminal shows is what the folder holds.
+    const std::string table = f->config.out_dir + "/proxy_validation.md";
+    if (std::filesystem::exists(table)) {
+      std::cout << ReadWholeFile(table) << "tables: " << table << "; plot: proxy_vs_reference.png\n";
+    } else {
+      std::cout << "no proxy table yet: the reference budget " << f->config.reference
+                << " needs records of at least 3 architectures\n";
     }
-    std::cout << "chosen: " << v.chosen << (v.chosen_meets_target ? "" : " (below the 0.7 target)") << "\n"
-              << "tables: " << f->config.out_dir << "/proxy_validation.md; plot: proxy_vs_reference.png\n";
   });
 }
 

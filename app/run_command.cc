@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 
 #include "app/commands.h"
@@ -91,6 +92,24 @@ void PrintSweep(const std::string& dir) {
   std::printf("table: %s/sweep.csv, plot: %s/sweep.png\n", dir.c_str(), dir.c_str());
 }
 
+// Under mpirun: each rank runs its share as a shard in TOP/ranks/rankN, then rank 0 merges them
+// into TOP (the folder a single process would have written).
+void RunOnRanks(const MpiRanks& mpi, RunOptions options, const std::function<void(const RunOptions&)>& run,
+                const std::function<void(const std::vector<std::string>&, const std::string&)>& merge) {
+  const std::string top = options.out_dir;
+  auto rank_dir = [&](int r) { return top + "/ranks/rank" + std::to_string(r); };
+  options.shard = mpi.rank;
+  options.shards = mpi.size;
+  options.out_dir = rank_dir(mpi.rank);
+  options.progress = mpi.rank == 0;
+  run(options);
+  MpiBarrier();
+  if (mpi.rank != 0) return;
+  std::vector<std::string> dirs;
+  for (int r = 0; r < mpi.size; ++r) dirs.push_back(rank_dir(r));
+  merge(dirs, top);
+}
+
 void Run(const RunFlags& f) {
   const std::optional<Sweep> sweep = ReadSweep(f.experiment);
   const Experiment experiment = sweep ? SweptExperiment(f.experiment, *sweep, 0) : LoadExperiment(f.experiment);
@@ -109,27 +128,28 @@ void Run(const RunFlags& f) {
     }
   }
   const MpiRanks& mpi = CurrentMpiRanks();
-  if (sweep) {
-    if (mpi.active()) throw std::invalid_argument("a sweep runs with --jobs or --shard, not under mpirun");
-    RunSweep(f.experiment, *sweep, options);
-    PrintSweep(options.out_dir);
+  if (mpi.active()) {
+    if (!f.shard.empty()) throw std::invalid_argument("--shard cannot be combined with mpirun");
+    RunOnRanks(mpi, options, [&](const RunOptions& o) {
+      if (sweep) {
+        RunSweep(f.experiment, *sweep, o);
+      } else {
+        RunExperiment(experiment, o);
+      }
+    }, [&](const std::vector<std::string>& dirs, const std::string& top) {
+      if (sweep) {
+        MergeSweeps(dirs, top);
+        PrintSweep(top);
+      } else {
+        MergeRuns(dirs, top);
+        PrintSummary(top);
+      }
+    });
     return;
   }
-  if (mpi.active()) {
-    // Each rank runs its share as a shard in its own folder; rank 0 merges them.
-    if (!f.shard.empty()) throw std::invalid_argument("--shard cannot be combined with mpirun");
-    const std::string top = options.out_dir;
-    options.shard = mpi.rank;
-    options.shards = mpi.size;
-    options.out_dir = top + "/ranks/rank" + std::to_string(mpi.rank);
-    options.progress = mpi.rank == 0;
-    RunExperiment(experiment, options);
-    MpiBarrier();
-    if (mpi.rank != 0) return;
-    std::vector<std::string> dirs;
-    for (int r = 0; r < mpi.size; ++r) dirs.push_back(top + "/ranks/rank" + std::to_string(r));
-    MergeRuns(dirs, top);
-    PrintSummary(top);
+  if (sweep) {
+    RunSweep(f.experiment, *sweep, options);
+    PrintSweep(options.out_dir);
     return;
   }
   RunExperiment(experiment, options);

@@ -37,3 +37,8 @@ if(NOT NASGRASP_SANITIZE)
   target_link_libraries(trainer_bench PRIVATE ${JEMALLOC_LIBRARY})
 endif()
 target_compile_options(trainer_bench PRIVATE -Wall -Wextra)
+
+add_executable(sweep_bench sweep_bench.cc)
+target_link_libraries(sweep_bench PRIVATE nasgrasp_runner)
+target_compile_definitions(sweep_bench PRIVATE NASGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(sweep_bench PRIVATE -Wall -Wextra)

@@ -3,12 +3,14 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace nasgrasp {
 namespace fs = std::filesystem;
@@ -90,6 +92,27 @@ void ForEachCompleteLine(const std::string& path, const std::function<void(const
     const std::string line = text.substr(start, end - start);
     start = end + 1;
     if (!line.empty()) f(line, line_number);
+  }
+}
+
+void ForEachLogRecord(const std::string& dir, const std::string& log_name, const std::function<void(const std::string&)>& f) {
+  namespace fs = std::filesystem;
+  auto read = [&](const fs::path& path) {
+    ForEachCompleteLine(path.string(), [&](const std::string& line, int number) {
+      try {
+        f(line);
+      } catch (const std::exception& e) {
+        throw std::runtime_error(path.string() + ":" + std::to_string(number) + ": malformed record: " + e.what());
+      }
+    });
+  };
+  const fs::path root(dir);
+  if (fs::exists(root / log_name)) read(root / log_name);
+  if (fs::is_directory(root / "parts")) {
+    std::vector<fs::path> parts;
+    for (const auto& e : fs::directory_iterator(root / "parts")) parts.push_back(e.path());
+    std::sort(parts.begin(), parts.end());  // one order whatever the file system lists
+    for (const auto& p : parts) read(p);
   }
 }
 

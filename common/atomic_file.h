@@ -31,4 +31,9 @@ std::string ReadWholeFile(const std::string& path);
 /// empty lines are skipped. Calls f(line, line_number) for each, numbers from 1.
 void ForEachCompleteLine(const std::string& path, const std::function<void(const std::string&, int)>& f);
 
+/// The complete lines of a resumable job's log: `dir/log_name` (written by one process), then
+/// every file of `dir/parts/` (one per MPI rank). Calls f(line) for each; whatever f throws is
+/// rethrown as std::runtime_error naming the file and line ("FILE:LINE: malformed record: ...").
+void ForEachLogRecord(const std::string& dir, const std::string& log_name, const std::function<void(const std::string&)>& f);
+
 }  // namespace nasgrasp

@@ -56,20 +56,10 @@ Candidate CandidateFrom(const nlohmann::json& j) {
 // Complete lines of the log and of unmerged worker parts, keyed by (stage, index).
 std::map<std::pair<int, int>, Candidate> ReadCandidates(const fs::path& dir) {
   std::map<std::pair<int, int>, Candidate> out;
-  auto read = [&](const fs::path& path) {
-    ForEachCompleteLine(path.string(), [&](const std::string& line, int line_number) {
-      try {
-        const Candidate c = CandidateFrom(nlohmann::json::parse(line));
-        out.emplace(std::make_pair(c.stage, c.index), c);
-      } catch (const std::exception& e) {
-        throw std::runtime_error(path.string() + ":" + std::to_string(line_number) + ": malformed log line: " + e.what());
-      }
-    });
-  };
-  if (fs::exists(dir / "search_log.jsonl")) read(dir / "search_log.jsonl");
-  if (fs::is_directory(dir / "parts")) {
-    for (const auto& e : fs::directory_iterator(dir / "parts")) read(e.path());
-  }
+  ForEachLogRecord(dir.string(), "search_log.jsonl", [&](const std::string& line) {
+    const Candidate c = CandidateFrom(nlohmann::json::parse(line));
+    out.emplace(std::make_pair(c.stage, c.index), c);
+  });
   return out;
 }
 

@@ -108,20 +108,10 @@ using Key = std::tuple<int, std::string, int>;
 
 std::map<Key, StudyRecord> ReadRecords(const fs::path& dir) {
   std::map<Key, StudyRecord> out;
-  auto read = [&](const fs::path& path) {
-    ForEachCompleteLine(path.string(), [&](const std::string& line, int number) {
-      try {
-        const StudyRecord r = RecordFrom(nlohmann::json::parse(line));
-        out.emplace(Key{r.arch, r.budget, r.replicate}, r);
-      } catch (const std::exception& e) {
-        throw std::runtime_error(path.string() + ":" + std::to_string(number) + ": malformed record: " + e.what());
-      }
-    });
-  };
-  if (fs::exists(dir / "study_log.jsonl")) read(dir / "study_log.jsonl");
-  if (fs::is_directory(dir / "parts")) {
-    for (const auto& e : fs::directory_iterator(dir / "parts")) read(e.path());
-  }
+  ForEachLogRecord(dir.string(), "study_log.jsonl", [&](const std::string& line) {
+    const StudyRecord r = RecordFrom(nlohmann::json::parse(line));
+    out.emplace(Key{r.arch, r.budget, r.replicate}, r);
+  });
   return out;
 }
 

@@ -113,7 +113,7 @@ ProxyValidation ValidateProxies(const std::vector<StudyRecord>& records, const s
 }
 
 void WriteProxyValidation(const std::string& dir, const std::vector<StudyRecord>& records, const std::string& reference) {
-  const auto scores = CollectScores(records, reference);
+  const auto scores = CollectScores(records, reference);  // for the plot; ValidateProxies ranks them
   if (!scores.count(reference) || scores.at(reference).value.size() < 3) return;
   const ProxyValidation v = ValidateProxies(records, reference);
   std::ostringstream md, csv;

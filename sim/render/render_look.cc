@@ -23,6 +23,40 @@ LookConfig RealisticLook() {
   return look;
 }
 
+Eigen::Vector3d TurnHue(const Eigen::Vector3d& rgb, double degrees) {
+  const double v = rgb.maxCoeff(), chroma = v - rgb.minCoeff();
+  if (chroma <= 0.0) return rgb;
+  // HSV hue in sextants [0, 6), from the largest channel.
+  double h;
+  if (v == rgb.x()) {
+    h = std::fmod((rgb.y() - rgb.z()) / chroma + 6.0, 6.0);
+  } else if (v == rgb.y()) {
+    h = (rgb.z() - rgb.x()) / chroma + 2.0;
+  } else {
+    h = (rgb.x() - rgb.y()) / chroma + 4.0;
+  }
+  h = std::fmod(h + degrees / 60.0 + 12.0, 6.0);
+  const double x = chroma * (1.0 - std::abs(std::fmod(h, 2.0) - 1.0)), m = v - chroma;
+  static const int kOrder[6][3] = {{0, 1, 2}, {1, 0, 2}, {2, 0, 1}, {2, 1, 0}, {1, 2, 0}, {0, 2, 1}};
+  const double parts[3] = {chroma, x, 0.0};  // the largest, the middle and the smallest channel
+  const int* order = kOrder[static_cast<int>(h)];
+  return Eigen::Vector3d(parts[order[0]] + m, parts[order[1]] + m, parts[order[2]] + m);
+}
+
+void DriftObjectSurface(const LookConfig& look, Eigen::Vector4f* rgba, Material* material) {
+  const Eigen::Vector3d colour = TurnHue(rgba->head<3>().cast<double>(), look.object_hue_turn_deg);
+  rgba->head<3>() = colour.cast<float>();
+  material->second = TurnHue(material->second, look.object_hue_turn_deg);
+  if (look.object_print_contrast > 0.0) {
+    if (material->pattern == Material::Pattern::kPlain) material->pattern = Material::Pattern::kStripes;
+    material->second = colour * (1.0 - look.object_print_contrast);
+  }
+  // The share of light reflected specularly in an energy-normalised Blinn-Phong lobe, whose peak
+  // is (e + 8) / 8 times that share (5x at the default exponent 32): a gloss of 1 turns the
+  // light's reflection into a highlight that saturates the sensor.
+  material->specular = std::max(material->specular, look.object_gloss * (material->shininess + 8.0) / 8.0);
+}
+
 DrawnLook DrawLook(std::uint64_t seed, int object_count) {
   std::mt19937_64 rng(seed);
   auto u = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };

@@ -63,6 +63,22 @@ struct LookConfig {
   /// axis (the vertical for the overhead camera); with shadows it turns about Z of W. The depth
   /// image does not change.
   double key_light_turn_deg = 0.0;
+  /// Drift of the objects' own surfaces, all off (0) by default: their catalogue colours, and
+  /// their materials when `textures` is on.
+  /// - object_hue_turn_deg: every object's colour (and its pattern's second colour) turned this
+  ///   far round the hue circle, its saturation and value kept: the same part made in another
+  ///   colour. A grey object does not change.
+  /// - object_print_contrast: every object carries a print (its catalogue pattern with
+  ///   `textures`, else stripes across it, 2 cm apart) whose ink darkens its colour by this
+  ///   fraction (1: black ink): a new decal or label.
+  /// - object_gloss: the share of light every object reflects specularly (a coated, polished or
+  ///   wet surface), as the weight of an energy-normalised Blinn-Phong highlight: (e + 8) / 8
+  ///   times the share at exponent e, and never below the object's own. At 1 a surface facing
+  ///   the camera saturates; with camera.noise.highlight_hole_probability those saturated
+  ///   highlights also return no depth, as a stereo sensor's.
+  double object_hue_turn_deg = 0.0;
+  double object_print_contrast = 0.0;
+  double object_gloss = 0.0;
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -78,6 +94,17 @@ struct LookConfig {
     if (Archive::kReading || key_light_turn_deg != 0.0) {  // written when used: older runs compare equal
       a->Visit("key_light_turn_deg", &key_light_turn_deg, InRange{-180.0, 180.0});
     }
+    if (Archive::kReading || object_hue_turn_deg != 0.0) {
+      a->Visit("object_hue_turn_deg", &object_hue_turn_deg, InRange{-180.0, 180.0});
+    }
+    if (Archive::kReading || object_print_contrast != 0.0) {
+      a->Visit("object_print_contrast", &object_print_contrast, InRange{0.0, 1.0});
+    }
+    if (Archive::kReading || object_gloss != 0.0) a->Visit("object_gloss", &object_gloss, InRange{0.0, 1.0});
+  }
+  /// Whether any object_* drift is on.
+  bool DriftsObjects() const {
+    return object_hue_turn_deg != 0.0 || object_print_contrast > 0.0 || object_gloss > 0.0;
   }
   bool operator==(const LookConfig& o) const;
   bool IsPlain() const { return *this == LookConfig{}; }
@@ -86,6 +113,13 @@ struct LookConfig {
 /// The look `nasgrasp render --look realistic` and the README's strips use: textures, sRGB,
 /// ambient occlusion 0.35, colour noise 2 levels.
 LookConfig RealisticLook();
+
+/// `rgb` (each in [0, 1]) turned `degrees` round the HSV hue circle, saturation and value kept.
+Eigen::Vector3d TurnHue(const Eigen::Vector3d& rgb, double degrees);
+
+/// An object's colour and material under the look's object_* drift: `rgba` hue-turned, and
+/// `material` (the object's own, or a plain one) given the print and the gloss.
+void DriftObjectSurface(const LookConfig& look, Eigen::Vector4f* rgba, Material* material);
 
 /// The appearance distribution the dataset generator draws from (`dataset generate --textures`),
 /// one draw per scene, from `seed` only: the table's material (wood, cloth, paper, checks, noise

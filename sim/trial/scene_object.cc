@@ -11,6 +11,14 @@ namespace nasgrasp {
 
 namespace {
 
+// The colour a body is drawn with when nothing overrides it (Renderer::Gl::DrawBodies): its first
+// visual's.
+Eigen::Vector4f BodyColour(const World& world, BodyId id) {
+  const BodyInfo* body = world.FindBody(id);
+  if (body == nullptr || body->visuals.empty()) return Eigen::Vector4f(0.9f, 0.8f, 0.3f, 1.0f);
+  return body->visuals[0].rgba;
+}
+
 // The damage criteria of a soft object, checked every step after the pads close.
 std::function<std::optional<std::string>(const GripState&)> SoftDamageCheck(
     World* world, BodyId id, const SoftObjectSpec& soft) {
@@ -105,9 +113,20 @@ WorldConfig WorldConfigFor(const ObjectSpec& spec, WorldConfig base) {
 
 void AddLookMaterials(const LookConfig& look, const World& world, const PlacedObject& placed, const ObjectSpec& spec,
                       Appearance* appearance) {
-  if (!look.textures) return;
-  appearance->materials[world.table()] = look.table;
-  for (const BodyId id : placed.body_ids) appearance->materials[id] = spec.material.value_or(Material{});
+  if (!look.textures && !look.DriftsObjects()) return;
+  if (look.textures) appearance->materials[world.table()] = look.table;
+  for (const BodyId id : placed.body_ids) {
+    Material material = look.textures ? spec.material.value_or(Material{}) : Material{};
+    if (look.DriftsObjects()) {
+      Eigen::Vector4f rgba = BodyColour(world, id);
+      DriftObjectSurface(look, &rgba, &material);
+      appearance->colors[id] = rgba;
+    }
+    // A plain material shades as the plain program does; leaving it out keeps the cheaper one.
+    if (look.textures || material.pattern != Material::Pattern::kPlain || material.specular > 0.0) {
+      appearance->materials[id] = material;
+    }
+  }
 }
 
 PlacedObject PlaceObject(World* world, const ObjectSpec& spec, double x, double y, double yaw) {

@@ -53,7 +53,8 @@ WorldConfig WorldConfigFor(const ObjectSpec& spec, WorldConfig base);
 PlacedObject PlaceObject(World* world, const ObjectSpec& spec, double x, double y, double yaw);
 
 /// With look.textures: `placed`'s bodies drawn with spec's material (plain without one) and the
-/// table with look.table; nothing otherwise.
+/// table with look.table. With the look's object_* drift: `placed`'s bodies recoloured and given
+/// the print and gloss (DriftObjectSurface). Nothing otherwise.
 void AddLookMaterials(const LookConfig& look, const World& world, const PlacedObject& placed, const ObjectSpec& spec,
                       Appearance* appearance);
 

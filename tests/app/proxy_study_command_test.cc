@@ -39,9 +39,7 @@ const fs::path& Dataset() {
     const fs::path d = Root() / "ds";
     fs::remove_all(Root());
     fs::create_directories(Root());
-    const CommandOutput out = RunNasgrasp("dataset generate --out " + d.string() +
-                                          " --scenes 6 --seed 5 --candidates 12 --jobs 2");
-    EXPECT_EQ(out.exit_code, 0) << out.text;
+    EXPECT_EQ(nasgrasp::testing::GenerateTinyDataset(d.string()), "");
     return d;
   }();
   return dir;
@@ -83,7 +81,7 @@ TEST_F(ProxyStudyCommandTest, RunsEveryJobWritesTheTablesAndIsIndependentOfWorke
   const CommandOutput run = RunNasgrasp(StudyArgs(two) + " --workers 2");
   ASSERT_EQ(run.exit_code, 0) << run.text;
   EXPECT_THAT(run.text, HasSubstr("11 jobs in"));
-  EXPECT_THAT(run.text, HasSubstr("chosen: "));
+  EXPECT_THAT(run.text, HasSubstr("Chosen: **"));  // proxy_validation.md, as written
 
   // 3 zero-cost scores, 3 + 3 trainings at the first seed, the reference's second seed for 2.
   const auto log = ReadLog(two);

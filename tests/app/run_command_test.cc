@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -167,6 +169,37 @@ TEST(RunCommandTest, ClutterRunsPrintGsrAndDrAndMpiRanksGiveTheSameRounds) {
   EXPECT_EQ(RowsWithoutTimes(dir / "one" / "rounds.csv"), RowsWithoutTimes(dir / "two" / "rounds.csv"));
   EXPECT_EQ(RowsWithoutTimes(dir / "one" / "attempts.csv"), RowsWithoutTimes(dir / "two" / "attempts.csv"));
   EXPECT_EQ(RowsWithoutTimes(dir / "one" / "rounds.csv").size(), 4u);  // the header and 3 rounds
+}
+
+std::string ReadText(const fs::path& path) {
+  std::ifstream file(path);
+  std::stringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+// A sweep under mpirun: each rank a shard of every value, rank 0 merging them value by value, so
+// the folder holds the trials, table and plot one process writes.
+TEST(RunCommandTest, ASweepUnderMpirunGivesTheTrialsOfOneProcess) {
+  if (std::system("command -v mpirun > /dev/null 2>&1") != 0) GTEST_SKIP() << "no mpirun";
+  const fs::path dir = fs::temp_directory_path() / ("nasgrasp_cli_mpi_sweep_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "sweep.yaml") << "name: mpi_sweep\nseed: 4\ndetectors:\n  - {baseline: hint}\n  - {baseline: antipodal}\n"
+                                    << "objects:\n  - {name: box, poses: random, count: 3}\noutputs: {strips: none}\n"
+                                    << "sweep: {field: trial.force_limit_n, values: [40, 2]}\n";
+  const auto one = RunNasgrasp("--quiet run " + (dir / "sweep.yaml").string() + " --out " + (dir / "one").string());
+  ASSERT_EQ(one.exit_code, 0) << one.text;
+  const std::string mpirun = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 " +
+                             std::string(NASGRASP_BINARY_DIR) + "/nasgrasp run " + (dir / "sweep.yaml").string() +
+                             " --out " + (dir / "two").string() + " > " + (dir / "mpi.log").string() + " 2>&1";
+  ASSERT_EQ(std::system(mpirun.c_str()), 0) << ReadText(dir / "mpi.log");
+  const auto rows = RowsWithoutTimes(dir / "one" / "trials.csv");
+  EXPECT_EQ(rows.size(), 1u + 2 * 2 * 3);  // the header, 2 values x 2 detectors x 3 poses
+  EXPECT_EQ(RowsWithoutTimes(dir / "two" / "trials.csv"), rows);
+  EXPECT_EQ(ReadText(dir / "two" / "sweep.csv"), ReadText(dir / "one" / "sweep.csv"));
+  EXPECT_TRUE(fs::exists(dir / "two" / "sweep.png"));
+  fs::remove_all(dir);
 }
 
 TEST(RunCommandTest, BadExperimentIsRejectedBeforeAnyTrial) {

@@ -40,15 +40,12 @@ const fs::path& Root() {
   return root;
 }
 
-// Six generated scenes with few candidates each: enough for a 3-fold image split.
 const fs::path& Dataset() {
   static const fs::path dir = [] {
     const fs::path d = Root() / "ds";
     fs::remove_all(Root());
     fs::create_directories(Root());
-    const CommandOutput out = RunNasgrasp("dataset generate --out " + d.string() +
-                                          " --scenes 6 --seed 5 --candidates 12 --jobs 2");
-    EXPECT_EQ(out.exit_code, 0) << out.text;
+    EXPECT_EQ(nasgrasp::testing::GenerateTinyDataset(d.string()), "");
     return d;
   }();
   return dir;

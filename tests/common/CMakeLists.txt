@@ -3,3 +3,4 @@ nasgrasp_add_test(statistics_test SOURCES statistics_test.cc LIBS nasgrasp_commo
 nasgrasp_add_test(seeding_test SOURCES seeding_test.cc LIBS nasgrasp_common)
 nasgrasp_add_test(calibration_test SOURCES calibration_test.cc LIBS nasgrasp_common)
 nasgrasp_add_test(rank_correlation_test SOURCES rank_correlation_test.cc LIBS nasgrasp_common)
+nasgrasp_add_test(atomic_file_test SOURCES atomic_file_test.cc LIBS nasgrasp_common)

@@ -68,4 +68,11 @@ inline std::string ExportExampleNetworks(const std::string& dir) {
   return out.exit_code == 0 ? "" : out.text;
 }
 
+/// `nasgrasp dataset generate` of six scenes with few candidates each (seed 5) into `dir`, freshly:
+/// enough for a 3-fold image split. The command's output when it fails, else "".
+inline std::string GenerateTinyDataset(const std::string& dir) {
+  const CommandOutput out = RunNasgrasp("dataset generate --out " + dir + " --scenes 6 --seed 5 --candidates 12 --jobs 2");
+  return out.exit_code == 0 ? "" : out.text;
+}
+
 }  // namespace nasgrasp::testing

@@ -202,7 +202,9 @@ TEST(SweepTest, TheShippedDriftSweepsLoadAtEveryValue) {
     }
     ++files;
   }
-  EXPECT_EQ(files, 11);  // grip force, pad friction, depth noise, camera range and pose x 2, object scale and mass, light x 3
+  // grip force, pad friction, depth noise, camera range and pose x 2, object scale, mass, colour,
+  // print and gloss, light x 3
+  EXPECT_EQ(files, 14);
 }
 
 }  // namespace

@@ -220,5 +220,61 @@ TEST(RenderLookTest, TheLookReadsBackWhatItWritesAndNamesABadField) {
   EXPECT_NE(problems[1].find("camera.look.white_balance"), std::string::npos) << problems[1];
 }
 
+// Hue turns worked by hand in HSV: pure red turned 120 degrees is pure green, -120 pure blue,
+// 60 yellow; (0.8, 0.4, 0.2) sits at 20 degrees and 180 more give its complement (0.2, 0.6, 0.8);
+// a grey has no hue and stays.
+TEST(RenderLookTest, HueTurnsKeepSaturationAndValue) {
+  const auto near = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return (a - b).norm() < 1e-12; };
+  EXPECT_TRUE(near(TurnHue({1, 0, 0}, 120.0), {0, 1, 0}));
+  EXPECT_TRUE(near(TurnHue({1, 0, 0}, -120.0), {0, 0, 1}));
+  EXPECT_TRUE(near(TurnHue({1, 0, 0}, 60.0), {1, 1, 0}));
+  EXPECT_TRUE(near(TurnHue({0.8, 0.4, 0.2}, 180.0), {0.2, 0.6, 0.8}));
+  EXPECT_TRUE(near(TurnHue({0.8, 0.4, 0.2}, 0.0), {0.8, 0.4, 0.2}));
+  EXPECT_TRUE(near(TurnHue({0.8, 0.4, 0.2}, 90.0), TurnHue(TurnHue({0.8, 0.4, 0.2}, 45.0), 45.0)));
+  EXPECT_TRUE(near(TurnHue({0.5, 0.5, 0.5}, 77.0), {0.5, 0.5, 0.5}));
+}
+
+// The object drift: off, a surface is left as it was; the print darkens the second colour by the
+// contrast over the hue-turned colour, on a plain surface as stripes and on a patterned one in its
+// own pattern; the gloss is the normalised lobe's weight, (e + 8) / 8 times the share (5 x 0.4 at
+// the default exponent 32, 3 x 0.4 at 16), and never lowers an object's own highlights.
+TEST(RenderLookTest, ObjectDriftRecoloursPrintsAndGlosses) {
+  LookConfig look;
+  EXPECT_FALSE(look.DriftsObjects());
+  Eigen::Vector4f rgba(0.8f, 0.4f, 0.2f, 1.0f);
+  Material plain;
+  DriftObjectSurface(look, &rgba, &plain);
+  EXPECT_EQ(plain.pattern, Material::Pattern::kPlain);
+  EXPECT_EQ(plain.specular, 0.0);
+  EXPECT_TRUE(rgba.isApprox(Eigen::Vector4f(0.8f, 0.4f, 0.2f, 1.0f)));
+  look.object_hue_turn_deg = 180.0;
+  look.object_print_contrast = 0.75;
+  look.object_gloss = 0.4;
+  EXPECT_TRUE(look.DriftsObjects());
+  DriftObjectSurface(look, &rgba, &plain);
+  EXPECT_TRUE(rgba.head<3>().isApprox(Eigen::Vector3f(0.2f, 0.6f, 0.8f), 1e-6f));
+  EXPECT_EQ(plain.pattern, Material::Pattern::kStripes);
+  EXPECT_TRUE(plain.second.isApprox(Eigen::Vector3d(0.05, 0.15, 0.2), 1e-6));
+  EXPECT_DOUBLE_EQ(plain.specular, 2.0);
+  Material wood{Material::Pattern::kWood, {0.1, 0.1, 0.1}, 0.02, 0.9, 16.0};
+  DriftObjectSurface(look, &rgba, &wood);
+  EXPECT_EQ(wood.pattern, Material::Pattern::kWood);
+  EXPECT_DOUBLE_EQ(wood.specular, 1.2);
+  Material shiny{Material::Pattern::kPlain, {0.1, 0.1, 0.1}, 0.02, 0.9, 32.0};
+  look.object_gloss = 0.1;
+  DriftObjectSurface(look, &rgba, &shiny);
+  EXPECT_EQ(shiny.specular, 0.9);
+  // Read back as written; left out of the file when off, so older experiments compare equal.
+  LookConfig back;
+  std::vector<std::string> problems;
+  ReadFields(WriteFields(look), &back, &problems);
+  EXPECT_TRUE(problems.empty());
+  EXPECT_TRUE(back == look);
+  EXPECT_FALSE(WriteFields(LookConfig{})["object_gloss"]);
+  ReadFields(YAML::Load("{object_gloss: 1.5}"), &back, &problems, "camera.look.");
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems[0].find("camera.look.object_gloss"), std::string::npos) << problems[0];
+}
+
 }  // namespace
 }  // namespace nasgrasp

@@ -1,2 +1,3 @@
 nasgrasp_add_test(gripper_labeller_test SOURCES gripper_labeller_test.cc LIBS nasgrasp_sim)
 nasgrasp_add_test(clutter_scene_test SOURCES clutter_scene_test.cc LIBS nasgrasp_sim)
+nasgrasp_add_test(object_drift_look_test SOURCES object_drift_look_test.cc LIBS nasgrasp_sim)
