@@ -105,7 +105,7 @@ std::string ToleranceCsv(const Sweep& sweep, const std::map<std::string, std::ve
 std::vector<std::string> SweepValueFolders(const std::string& out_dir, const Sweep& sweep) {
   std::vector<std::string> dirs;
   for (std::size_t k = 0; k < sweep.values.size(); ++k) {
-    char name[16];
+    char name[24];  // room for any size_t: no truncation warning
     std::snprintf(name, sizeof(name), "%02zu", k);
     dirs.push_back((fs::path(out_dir) / "values" / name).string());
   }

@@ -12,10 +12,10 @@ namespace nasgrasp {
 namespace {
 
 // The colour a body is drawn with when nothing overrides it (Renderer::Gl::DrawBodies): its first
-// visual's.
+// visual's. Every placed object has one (a soft body's carries its colour).
 Eigen::Vector4f BodyColour(const World& world, BodyId id) {
   const BodyInfo* body = world.FindBody(id);
-  if (body == nullptr || body->visuals.empty()) return Eigen::Vector4f(0.9f, 0.8f, 0.3f, 1.0f);
+  if (body == nullptr || body->visuals.empty()) throw std::logic_error("AddLookMaterials: an object body without a visual");
   return body->visuals[0].rgba;
 }
 
