@@ -48,8 +48,8 @@ MUTANTS = [
      "merge accepts a missing shard"),
     ("runner/runs/run_merge.cc", "if (!fresh) problems.push_back(", "if (false) problems.push_back(",
      "run_merge_test", "RunMerge", "merge accepts a duplicated shard"),
-    ("runner/runs/run_merge.cc", "if (static_cast<int>(s.trials.size()) != p.shard_trials) {",
-     "if (static_cast<int>(s.trials.size()) > p.shard_trials) {", "run_merge_test", "RunMerge",
+    ("runner/runs/run_merge.cc", "if (s.items() != p.shard_trials) {",
+     "if (s.items() > p.shard_trials) {", "run_merge_test", "RunMerge",
      "merge accepts an unfinished shard"),
     ("experiments/experiment_file.cc",
      "std::vector<std::string> ExperimentDifferences(const Experiment& a, const Experiment& b) { return DiffFields(a, b); }",
@@ -162,6 +162,11 @@ def main():
     log = os.path.join(tree, "mutants.log")
     start = time.time()
     todo = [m for m in chosen if m not in done]
+    # Every original must still be in the tree, once, before an hour of builds starts.
+    stale = [f"#{n} ({MUTANTS[n - 1][0]}: {open(os.path.join(tree, MUTANTS[n - 1][0])).read().count(MUTANTS[n - 1][1])} times)"
+             for n in todo if open(os.path.join(tree, MUTANTS[n - 1][0])).read().count(MUTANTS[n - 1][1]) != 1]
+    if stale:
+        sys.exit("mutants: the original code of these is not in the tree once (update them): " + ", ".join(stale))
     for count, number in enumerate(todo, 1):
         path, before, after, targets, tests, what = MUTANTS[number - 1]
         source = os.path.join(tree, path)
