@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdio>
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -33,6 +34,23 @@ TEST(GraspCommandTest, CentredGraspSucceedsWithAllKeys) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   EXPECT_GT(j["lift_height_m"].get<double>(), 0.15);
+}
+
+// --lift and --hold set the sequence's lift and hold; --shake shakes the held box, which moves
+// where it ends and, at 40 N, does not lose it.
+TEST(GraspCommandTest, LiftHoldAndShakeChangeTheSequence) {
+  const auto base = RunJson(kBox + "0.5,0,0.025,0,0.08");
+  const auto short_hold = RunJson(kBox + "0.5,0,0.025,0,0.08 --lift 0.1 --hold 0.5");
+  EXPECT_EQ(short_hold["outcome"], "success");
+  EXPECT_NEAR(short_hold["lift_height_m"].get<double>(), 0.1, 0.01);
+  EXPECT_NE(short_hold["detail"].get<std::string>().find("held for 0.50 s"), std::string::npos) << short_hold["detail"];
+  // Half a second less holding and 10 cm less lift.
+  EXPECT_LT(short_hold["sim_time_s"].get<double>(), base["sim_time_s"].get<double>() - 0.5);
+  const auto shaken = RunJson(kBox + "0.5,0,0.025,0,0.08 --shake 0.03");
+  EXPECT_EQ(shaken["outcome"], "success");
+  const double moved = std::hypot(shaken["object_final_xyz_m"][0].get<double>() - base["object_final_xyz_m"][0].get<double>(),
+                                  shaken["object_final_xyz_m"][1].get<double>() - base["object_final_xyz_m"][1].get<double>());
+  EXPECT_GT(moved, 5e-4);
 }
 
 TEST(GraspCommandTest, OffsetGraspMisses) {
