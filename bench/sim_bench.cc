@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_median.h"
 #include "common/memory_tuning.h"
 #include "sim/trial/single_trial.h"
 
@@ -17,11 +18,6 @@ namespace nasgrasp {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
 
 // Runs `work` `repeats` times; returns the median of (units of work) / second.
 double MedianRate(int repeats, const std::function<double()>& work) {
@@ -32,7 +28,7 @@ double MedianRate(int repeats, const std::function<double()>& work) {
     const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     rates.push_back(units / seconds);
   }
-  return Median(rates);
+  return bench::Median(rates);
 }
 
 double BareArmSteps() {

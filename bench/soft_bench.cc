@@ -11,6 +11,7 @@
 #include <functional>
 #include <vector>
 
+#include "bench/bench_median.h"
 #include "objects/catalogue.h"
 #include "common/memory_tuning.h"
 #include "common/seeding.h"
@@ -30,8 +31,7 @@ double MedianStepRate(int repeats, const std::function<int()>& work) {
     const int steps = work();
     rates.push_back(steps / std::chrono::duration<double>(Clock::now() - t0).count());
   }
-  std::sort(rates.begin(), rates.end());
-  return rates[rates.size() / 2];
+  return bench::Median(rates);
 }
 
 int ArmBesideBox(int substeps) {
@@ -51,11 +51,6 @@ int ArmBesideBox(int substeps) {
 
 double Uniform01(std::uint64_t* state) {
   return static_cast<double>(SplitMix64Next(state) >> 11) * 0x1.0p-53;
-}
-
-double Median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  return values[values.size() / 2];
 }
 
 // Hand-picked grasps on the experiments' five deformables at `poses` poses each, drawn from a
@@ -83,7 +78,7 @@ double DeformableTrials(int poses, double wake_distance_m, const char* label,
       outcomes->push_back(std::string(name) + " " + ReasonName(trial.grasp.reason));
     }
   }
-  const double median = Median(seconds);
+  const double median = bench::Median(seconds);
   std::printf("%-44s %10.2f %10s   (%d/%zu held)\n", label, median, "", successes, seconds.size());
   return median;
 }

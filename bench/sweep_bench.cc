@@ -15,6 +15,7 @@
 #include <unistd.h>
 #include <vector>
 
+#include "bench/bench_median.h"
 #include "common/memory_tuning.h"
 #include "runner/runs/sweep_run.h"
 #include "sim/robot/grasp_outcome.h"
@@ -25,11 +26,6 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 double Seconds(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
 
 // Three rigid targets at `poses` random poses each, the heuristic and the hand-picked grasps, the
 // grip force swept over three values.
@@ -88,7 +84,7 @@ int main(int argc, char** argv) {
     separate.push_back(Seconds(t0));
   }
   fs::remove_all(root);
-  const double base = Median(separate), cost = Median(swept);
+  const double base = nasgrasp::bench::Median(separate), cost = nasgrasp::bench::Median(swept);
   const int trials = static_cast<int>(sweep.values.size()) * 3 * poses * 2;
   std::printf("%-52s %8s %10s %10s\n", "case (one core, median of repeats)", "trials", "s", "vs base");
   std::printf("%-52s %8d %10.2f %10.2f\n", "baseline: one experiment per value, run one by one", trials, base, 1.0);
