@@ -20,6 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using nasgrasp::testing::RunNasgrasp;
+using nasgrasp::testing::RunNasgraspUnderMpirun;
 
 // A fresh temporary folder holding exp.yaml: `count` random poses of `object` for the antipodal
 // baseline.
@@ -103,10 +104,8 @@ TEST(RunCommandTest, MpiRanksGiveTheSameRowsAsOneProcess) {
   if (std::system("command -v mpirun > /dev/null 2>&1") != 0) GTEST_SKIP() << "no mpirun";
   const fs::path dir = ExperimentFolder("nasgrasp_cli_mpi", "mpi", 9, 3, "none");
   ASSERT_EQ(RunNasgrasp("run " + (dir / "exp.yaml").string() + " --out " + (dir / "one").string()).exit_code, 0);
-  const std::string mpirun = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 " +
-                             std::string(NASGRASP_BINARY_DIR) + "/nasgrasp run " + (dir / "exp.yaml").string() +
-                             " --out " + (dir / "two").string() + " > " + (dir / "mpi.log").string() + " 2>&1";
-  ASSERT_EQ(std::system(mpirun.c_str()), 0);
+  const auto mpi = RunNasgraspUnderMpirun(2, "run " + (dir / "exp.yaml").string() + " --out " + (dir / "two").string());
+  ASSERT_EQ(mpi.exit_code, 0) << mpi.text;
   auto rows = [](const fs::path& csv) {
     std::ifstream file(csv);
     std::vector<std::string> out;
@@ -162,10 +161,8 @@ TEST(RunCommandTest, ClutterRunsPrintGsrAndDrAndMpiRanksGiveTheSameRounds) {
   const auto gate = RunNasgrasp("check " + (dir / "one").string() + " --baseline " + (dir / "one" / "summary.json").string());
   EXPECT_EQ(gate.exit_code, 0) << gate.text;
   if (std::system("command -v mpirun > /dev/null 2>&1") != 0) GTEST_SKIP() << "no mpirun";
-  const std::string mpirun = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 " +
-                             std::string(NASGRASP_BINARY_DIR) + "/nasgrasp run " + (dir / "clutter.yaml").string() +
-                             " --out " + (dir / "two").string() + " > " + (dir / "mpi.log").string() + " 2>&1";
-  ASSERT_EQ(std::system(mpirun.c_str()), 0);
+  const auto mpi = RunNasgraspUnderMpirun(2, "run " + (dir / "clutter.yaml").string() + " --out " + (dir / "two").string());
+  ASSERT_EQ(mpi.exit_code, 0) << mpi.text;
   EXPECT_EQ(RowsWithoutTimes(dir / "one" / "rounds.csv"), RowsWithoutTimes(dir / "two" / "rounds.csv"));
   EXPECT_EQ(RowsWithoutTimes(dir / "one" / "attempts.csv"), RowsWithoutTimes(dir / "two" / "attempts.csv"));
   EXPECT_EQ(RowsWithoutTimes(dir / "one" / "rounds.csv").size(), 4u);  // the header and 3 rounds
@@ -190,10 +187,8 @@ TEST(RunCommandTest, ASweepUnderMpirunGivesTheTrialsOfOneProcess) {
                                     << "sweep: {field: trial.force_limit_n, values: [40, 2]}\n";
   const auto one = RunNasgrasp("--quiet run " + (dir / "sweep.yaml").string() + " --out " + (dir / "one").string());
   ASSERT_EQ(one.exit_code, 0) << one.text;
-  const std::string mpirun = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 " +
-                             std::string(NASGRASP_BINARY_DIR) + "/nasgrasp run " + (dir / "sweep.yaml").string() +
-                             " --out " + (dir / "two").string() + " > " + (dir / "mpi.log").string() + " 2>&1";
-  ASSERT_EQ(std::system(mpirun.c_str()), 0) << ReadText(dir / "mpi.log");
+  const auto mpi = RunNasgraspUnderMpirun(2, "run " + (dir / "sweep.yaml").string() + " --out " + (dir / "two").string());
+  ASSERT_EQ(mpi.exit_code, 0) << mpi.text;
   const auto rows = RowsWithoutTimes(dir / "one" / "trials.csv");
   EXPECT_EQ(rows.size(), 1u + 2 * 2 * 3);  // the header, 2 values x 2 detectors x 3 poses
   EXPECT_EQ(RowsWithoutTimes(dir / "two" / "trials.csv"), rows);

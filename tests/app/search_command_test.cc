@@ -309,8 +309,7 @@ TEST_F(SearchCommandTest, MpiRanksGiveTheSameCandidates) {
   const fs::path plain = Root() / "mpi_reference";
   ASSERT_EQ(RunNasgrasp(SearchArgs(plain) + " --workers 2").exit_code, 0);
   const fs::path ranks = Root() / "mpi";
-  const CommandOutput mpi = RunShell("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 " +
-                                     std::string(NASGRASP_BINARY_DIR) + "/nasgrasp " + SearchArgs(ranks));
+  const CommandOutput mpi = nasgrasp::testing::RunNasgraspUnderMpirun(2, SearchArgs(ranks));
   ASSERT_EQ(mpi.exit_code, 0) << mpi.text;
   EXPECT_EQ(Outcomes(ReadLog(ranks)), Outcomes(ReadLog(plain)));
   for (const char* file : {"effectiveness.md", "pruned_space.json", "final.md", "accuracy_vs_params.png"}) {

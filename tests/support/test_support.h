@@ -40,6 +40,12 @@ inline CommandOutput RunNasgrasp(const std::string& args) {
   return RunShell(std::string(NASGRASP_BINARY_DIR) + "/nasgrasp " + args);
 }
 
+/// The same under `mpirun -np RANKS` (allowed as root, more ranks than cores allowed).
+inline CommandOutput RunNasgraspUnderMpirun(int ranks, const std::string& args) {
+  return RunShell("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np " +
+                  std::to_string(ranks) + " " + std::string(NASGRASP_BINARY_DIR) + "/nasgrasp " + args);
+}
+
 /// Debian's Python (the examples' interpreter) when it can import torch, numpy and cv2; "" when
 /// not (the tests that need it skip, saying so).
 inline std::string PythonWithTorch() {
