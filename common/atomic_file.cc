@@ -96,7 +96,6 @@ void ForEachCompleteLine(const std::string& path, const std::function<void(const
 }
 
 void ForEachLogRecord(const std::string& dir, const std::string& log_name, const std::function<void(const std::string&)>& f) {
-  namespace fs = std::filesystem;
   auto read = [&](const fs::path& path) {
     ForEachCompleteLine(path.string(), [&](const std::string& line, int number) {
       try {

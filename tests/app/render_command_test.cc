@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -123,8 +122,9 @@ TEST(RenderCommandTest, EachOptionChangesWhatItShould) {
   EXPECT_GT(std::abs(glass.depth.at<float>(240, 320) - 0.65f), 0.02f);
 
   // Look: shadows, the realistic look and a look file change the colour, never the depth.
-  for (const char* flags : {"--shadows", "--look realistic"}) {
-    const Frame looked = RenderBox(root, std::string("look") + std::to_string(std::strlen(flags)), flags);
+  for (const auto& [name, flags] : {std::pair<const char*, const char*>{"shadows", "--shadows"},
+                                     {"realistic", "--look realistic"}}) {
+    const Frame looked = RenderBox(root, name, flags);
     EXPECT_GT(Differing(looked.rgb, plain.rgb), 1000) << flags;
     EXPECT_EQ(Differing(looked.depth, plain.depth), 0) << flags;
   }
