@@ -10,6 +10,7 @@
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 
 #include "app/commands.h"
@@ -103,7 +104,7 @@ struct AgreementFlags {
   std::uint64_t seed = 0;
   bool json = false;
   std::string out;
-  double trial_shift_mm = 0.0;
+  std::optional<double> trial_shift_mm;  ///< set when --trial-shift-mm is given, 0 included
   std::string footprint_filter = PixelGraspConfig{}.footprint_filter;
   double table_band_m = PixelGraspConfig{}.table_band_m;
 };
@@ -111,10 +112,10 @@ struct AgreementFlags {
 // The footprint rule's two options, the same for `generate` and `agreement`.
 void AddFootprintOptions(CLI::App* cmd, std::string* filter, double* band) {
   cmd->add_option("--footprint-filter", *filter,
-                  "How the candidates' finger footprints are read: median (3 x 3) or none (the rule before ec2502b)")
+                  "How the candidates' finger footprints are read: median (3 x 3) or none (the highest return, as sim_v2 was labelled)")
       ->check(CLI::IsMember({"median", "none"}))
       ->capture_default_str();
-  cmd->add_option("--table-band-m", *band, "Footprints at most this high are the table (0: off, as before ec2502b) [m]")
+  cmd->add_option("--table-band-m", *band, "Footprints at most this high are the table (0: off, as sim_v2 was labelled) [m]")
       ->check(CLI::Range(0.0, 0.02))
       ->capture_default_str();
 }
@@ -125,7 +126,9 @@ void Agreement(const AgreementFlags& f) {
   config.out_dir = (std::filesystem::temp_directory_path() / ("nasgrasp-agreement-" + std::to_string(f.seed))).string();
   config.pixel_grasp.footprint_filter = f.footprint_filter;
   config.pixel_grasp.table_band_m = f.table_band_m;
-  const AgreementTable table = MeasureAgreement(config, TrialConfig{}, f.scenes, f.candidates, 1e-3 * f.trial_shift_mm);
+  const AgreementTable table = MeasureAgreement(config, TrialConfig{}, f.scenes, f.candidates,
+                                                 f.trial_shift_mm ? std::optional<double>(1e-3 * *f.trial_shift_mm)
+                                                                  : std::nullopt);
   const std::string text = f.json ? AgreementJson(table) : AgreementText(table);
   std::cout << text;
   if (!f.out.empty()) WriteFileAtomically(f.out, AgreementJson(table));
@@ -186,9 +189,14 @@ void RegisterDatasetCommand(CLI::App* app) {
   AddFootprintOptions(agreement, &agree->footprint_filter, &agree->table_band_m);
   agreement->add_flag("--json", agree->json, "Print JSON");
   agreement->add_option("--out", agree->out, "Also write the JSON to this file");
-  agreement->add_option("--trial-shift-mm", agree->trial_shift_mm,
-                        "Compare the trial with itself, the object moved this far along X, instead of the labeller");
-  agreement->callback([agree] { Agreement(*agree); });
+  auto shift_mm = std::make_shared<double>(0.0);
+  auto* shift = agreement->add_option(
+      "--trial-shift-mm", *shift_mm,
+      "Compare the trial with itself, the object moved this far along X (0: in place), instead of the labeller");
+  agreement->callback([agree, shift, shift_mm] {
+    if (shift->count() > 0) agree->trial_shift_mm = *shift_mm;
+    Agreement(*agree);
+  });
 
   auto stats_dir = std::make_shared<std::string>();
   auto stats_json = std::make_shared<bool>(false);

@@ -12,6 +12,7 @@
 #include "model/flops.h"
 #include "model/grasp_network.h"
 #include "model/model_file.h"
+#include "model/rsc_block.h"
 
 namespace nasgrasp::app {
 namespace {
@@ -34,9 +35,14 @@ void Info(const std::string& arch, const std::string& model, const std::string& 
   j["arch"] = net->spec.arch;
   j["input"] = net->spec.input;
   j["rsc"] = RscVariantName(net->spec.rsc);
+  j["depth_scaling"] = DepthScalingName(net->spec.depth_scaling);
   j["params"] = CountParameters(*net);
-  j["flops"] = CountFlops(*net, 224, 224);
-  j["flops_input"] = "1x" + std::to_string(net->spec.input_channels()) + "x224x224";
+  // What one detection costs: the network runs at the input size it was trained at.
+  const int size = net->spec.input_size;
+  j["input_size"] = size;
+  j["flops"] = CountFlops(*net, size, size);
+  j["flops_input"] = "1x" + std::to_string(net->spec.input_channels()) + "x" + std::to_string(size) + "x" +
+                     std::to_string(size);
   nlohmann::json layers = nlohmann::json::array();
   for (const auto& child : net->named_children()) {
     std::string name = child.key();
@@ -44,7 +50,7 @@ void Info(const std::string& arch, const std::string& model, const std::string& 
     const std::string cell = underscore == std::string::npos ? name : name.substr(underscore + 1);
     layers.push_back({{"name", name},
                       {"params", CountParameters(*child.value())},
-                      {"structure", DescribeCell(cell)}});
+                      {"structure", name.rfind("rsc", 0) == 0 ? DescribeRsc(net->spec.rsc) : DescribeCell(cell)}});
   }
   j["layers"] = layers;
   if (json) {
@@ -52,8 +58,9 @@ void Info(const std::string& arch, const std::string& model, const std::string& 
     return;
   }
   std::cout << "arch " << j["arch"].get<std::string>() << " (input " << j["input"].get<std::string>()
-            << ", RSC " << j["rsc"].get<std::string>() << "): " << j["params"].get<int64_t>()
-            << " parameters, " << j["flops"].get<double>() / 1e9 << " GFLOPs per 224x224 image\n";
+            << ", RSC " << j["rsc"].get<std::string>() << ", depth scaling " << j["depth_scaling"].get<std::string>()
+            << "): " << j["params"].get<int64_t>() << " parameters, " << j["flops"].get<double>() / 1e9
+            << " GFLOPs per " << size << "x" << size << " input\n";
   for (const auto& layer : layers) {
     std::printf("  %-14s %9lld  %s\n", layer["name"].get<std::string>().c_str(),
                 static_cast<long long>(layer["params"].get<int64_t>()),

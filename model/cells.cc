@@ -230,9 +230,8 @@ std::string DescribeCell(const std::string& name) {
       {"TMHSA", "multi-head self-attention on <=28x28 pooled tokens, MLP, up-sampled residual"},
       {"SC2A", "spatial-channel cross attention: each gate computed from the other's output"},
       {"TKSA", "top-k sparse channel attention (k = 1/2, 2/3, 3/4, 4/5 mixed)"},
-      {"rsc", "RSC: dw3x3+pw1x1 residual | window + shifted-window attention, CBAM, 1x1 fuse"},
   };
-  const auto found = descriptions.find(name.rfind("rsc", 0) == 0 ? "rsc" : name);
+  const auto found = descriptions.find(name);
   return found == descriptions.end() ? "" : found->second;
 }
 

@@ -150,6 +150,19 @@ std::string RscVariantName(RscVariant variant) {
   return "?";
 }
 
+std::string DescribeRsc(RscVariant variant) {
+  switch (variant) {
+    case RscVariant::kFull:
+      return "RSC: C/2 dw3x3+pw1x1 residual | C/2 window + shifted-window attention, CBAM, 1x1 fuse, + identity";
+    case RscVariant::kConvOnly:
+      return "RSC conv only: C/2 dw3x3+pw1x1 residual | C/2 passed through, CBAM, 1x1 fuse, + identity";
+    case RscVariant::kSwinOnly:
+      return "RSC Swin only: C/2 passed through | C/2 window + shifted-window attention, CBAM, 1x1 fuse, + identity";
+    case RscVariant::kNone: return "RSC removed: identity";
+  }
+  return "?";
+}
+
 RscBlockImpl::RscBlockImpl(int channels, RscVariant variant, int window, int heads)
     : variant_(variant), channels_(channels) {
   if (variant == RscVariant::kNone) return;

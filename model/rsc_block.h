@@ -16,6 +16,8 @@ enum class RscVariant { kFull, kConvOnly, kSwinOnly, kNone };
 /// "full", "conv", "swin", "none". @throws std::invalid_argument listing them.
 RscVariant ParseRscVariant(const std::string& text);
 std::string RscVariantName(RscVariant variant);
+/// One line on what a block of `variant` holds, for `nasgrasp model info`.
+std::string DescribeRsc(RscVariant variant);
 
 struct RscBlockImpl : torch::nn::Module {
   /// `window` tokens per window side (7 for 56x56 maps); `heads` for the attention.

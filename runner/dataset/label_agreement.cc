@@ -31,7 +31,7 @@ void Tally(const AgreementRow& row, AgreementTable* table) {
 }  // namespace
 
 AgreementTable MeasureAgreement(const DatasetGeneratorConfig& generator, const TrialConfig& trial, int scenes,
-                                int candidates, double trial_shift_m) {
+                                int candidates, std::optional<double> trial_shift_m) {
   if (scenes < 1) throw std::invalid_argument("--scenes must be >= 1");
   if (candidates < 1) throw std::invalid_argument("--candidates must be >= 1");
   DatasetGeneratorConfig config = generator;
@@ -39,7 +39,7 @@ AgreementTable MeasureAgreement(const DatasetGeneratorConfig& generator, const T
   config.draw.pile_fraction = 0.0;  // the UR5 trial has one object
   RendererCache renderers;
   AgreementTable table;
-  if (trial_shift_m > 0.0) table.second = "trial moved " + FormatFixed(1000.0 * trial_shift_m, 2) + " mm";
+  if (trial_shift_m) table.second = "trial moved " + FormatFixed(1000.0 * *trial_shift_m, 2) + " mm";
   const auto t0 = std::chrono::steady_clock::now();
   ProgressLine line(scenes);
   for (int index = 0; index < scenes; ++index) {
@@ -47,7 +47,7 @@ AgreementTable MeasureAgreement(const DatasetGeneratorConfig& generator, const T
     if (scene.problem) continue;
     const LabelledObject object = ResolveSceneObjects(scene.scene, config.out_dir).front();
     ObjectPlacement shifted = object.placement;
-    shifted.x += trial_shift_m;
+    shifted.x += trial_shift_m.value_or(0.0);
     for (const DenseCandidate& c : scene.candidates) {
       if (!c.plan.command) {
         ++table.unplanned;
@@ -57,9 +57,10 @@ AgreementTable MeasureAgreement(const DatasetGeneratorConfig& generator, const T
       row.scene = index;
       row.object = scene.scene.folder;
       row.grasp = c.grasp;
+      row.command = *c.plan.command;
       auto start = std::chrono::steady_clock::now();
       TrialResult labelled;
-      if (trial_shift_m > 0.0) {
+      if (trial_shift_m) {
         TrialScene moved = SetUpTrialScene(trial, object.spec, shifted);
         labelled = GraspInScene(trial, &moved, *c.plan.command);
       } else {
@@ -93,6 +94,7 @@ std::string AgreementJson(const AgreementTable& table) {
   for (const auto& row : table.rows) {
     const nlohmann::json j{{"scene", row.scene}, {"object", row.object},
                            {"grasp", {row.grasp.u, row.grasp.v, row.grasp.angle_rad, row.grasp.opening_px}},
+                           {"tcp_m", {row.command.p_WT.x(), row.command.p_WT.y(), row.command.p_WT.z()}},
                            {"trial", row.trial_reason}, {"labeller", row.labeller_reason},
                            {"trial_detail", row.trial_detail}, {"labeller_detail", row.labeller_detail}};
     rows.push_back(j);

@@ -3,6 +3,7 @@
 // the generator draws and plans them, labelled by the floating gripper (sim/trial/gripper_labeller.h)
 // and executed by the full UR5 trial (sim/trial/single_trial.h, the experiments' settings).
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@ struct AgreementRow {
   int scene = 0;
   std::string object;
   PixelGrasp grasp;
+  GraspCommand command;  ///< what both executed: the TCP's position and yaw in W, the opening
   bool trial_success = false, labeller_success = false;
   std::string trial_reason, labeller_reason;
   std::string trial_detail, labeller_detail;
@@ -39,11 +41,11 @@ struct AgreementTable {
 /// Scenes 0 .. scenes-1 of `generator` drawn without piles (the trial has one object), `candidates`
 /// planned candidates each, both ways, with a progress line on stderr. The procedural objects
 /// are written to generator.out_dir/_objects.
-/// With trial_shift_m > 0 the second label is not the labeller's but a second UR5 trial with the
-/// object placed trial_shift_m further along X: how repeatable the trial itself is.
+/// With trial_shift_m set, the second label is not the labeller's but a second UR5 trial with the
+/// object placed trial_shift_m further along X: how repeatable the trial itself is (0: exactly).
 /// @throws std::invalid_argument when scenes or candidates is below 1.
 AgreementTable MeasureAgreement(const DatasetGeneratorConfig& generator, const TrialConfig& trial, int scenes,
-                                int candidates, double trial_shift_m = 0.0);
+                                int candidates, std::optional<double> trial_shift_m = std::nullopt);
 
 /// The table as JSON: counts, agreement, class balance, attempts/s of both, the disagreements,
 /// and every executed candidate (`rows`) with both outcomes and details.

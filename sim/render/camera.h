@@ -88,11 +88,12 @@ struct PixelGraspConfig {
   int window_px = 2;           ///< half-size of the window the surface depth is read from [px]
   double finger_clearance_m = 0.005;  ///< fingertips and palm stay this far above what is under them [m]
   /// How the surfaces under the fingers, the palm and between the fingers are read: "median":
-  /// each pixel's height is the median of its 3 x 3 neighbourhood before the highest is taken
-  /// (2026-12-17); "none": the plain highest return (2026-12-16 to 2026-12-17, the shipped training data).
+  /// each pixel's height is the median of its 3 x 3 neighbourhood before the highest is taken;
+  /// "none": the plain highest return, the rule the shipped networks' training set (sim_v2) was
+  /// labelled with.
   std::string footprint_filter = "median";
   /// A finger footprint whose highest surface is at most this high is the bare table, and the
-  /// fingertips may go down to the table limit (min_tcp_z_m) there [m]; 0: off (2026-12-16 to 2026-12-17).
+  /// fingertips may go down to the table limit (min_tcp_z_m) there [m]; 0: off (as sim_v2 was labelled).
   /// The default is 5 sigma of the trials' sensor noise at 0.70 m after the 3 x 3 median.
   double table_band_m = 0.004;
   /// The finger footprints are read this much wider on every side [m]. 0 measured best on the

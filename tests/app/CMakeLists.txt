@@ -31,3 +31,7 @@ nasgrasp_add_test(proxy_study_command_test SOURCES proxy_study_command_test.cc
   LIBS nlohmann_json::nlohmann_json ${OpenCV_LIBS} TIMEOUT 600)
 target_include_directories(proxy_study_command_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 add_dependencies(proxy_study_command_test nasgrasp)
+nasgrasp_add_test(train_options_test SOURCES train_options_test.cc LIBS nlohmann_json::nlohmann_json TIMEOUT 600)
+add_dependencies(train_options_test nasgrasp)
+nasgrasp_add_test(dataset_options_test SOURCES dataset_options_test.cc LIBS nlohmann_json::nlohmann_json TIMEOUT 600)
+add_dependencies(dataset_options_test nasgrasp)

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -105,6 +106,65 @@ TEST_F(CommandsTest, ModelBenchTimesEachArchitecture) {
   EXPECT_EQ(rows[0]["ratio_to_first"], 1.0);
   for (const auto& r : rows) EXPECT_GT(r["median_ms"].get<double>(), 0.0);
   EXPECT_EQ(RunNasgrasp("model bench --arch Q,Q,Q,Q,Q,Q,Q,Q").exit_code, 2);
+}
+
+// model info's --input and --rsc change exactly the layers they name, by the parameters counted
+// here from the layers' definitions (model/grasp_network.cc, model/rsc_block.cc); model init
+// writes a file that model info reads back as the same network.
+TEST_F(CommandsTest, ModelInfoAndInitInputAndRsc) {
+  auto info = [](const std::string& flags) {
+    const auto out = RunNasgrasp("model info --json --arch B,H,SE,L,A,H,SE,K " + flags);
+    EXPECT_EQ(out.exit_code, 0) << out.text;
+    return Json(out.text);
+  };
+  // The stem: a bias-free 3x3 convolution to 32 channels, 9 x 32 weights per input channel.
+  const auto rgbd = info("--input rgbd"), rgb = info("--input rgb"), depth = info("--input depth");
+  EXPECT_EQ(rgbd["params"].get<int>() - depth["params"].get<int>(), 3 * 9 * 32);
+  EXPECT_EQ(rgb["params"].get<int>() - depth["params"].get<int>(), 2 * 9 * 32);
+  EXPECT_EQ(depth["flops_input"], "1x1x224x224");
+  EXPECT_EQ(rgb["input"], "rgb");
+
+  // Model II's two reductions double the stem's 32 channels twice: the RSC blocks see c = 128,
+  // each branch c/2 = 64. Conv branch: depthwise 3x3 (9h), pointwise 1x1 (h^2), batch norm (2h).
+  // Swin branch: two layers of two layer norms (4h), qkv (3h^2 + 3h), projection and two MLP
+  // layers (3h^2 + 3h), a 13 x 13 x 2 head position-bias table.
+  const int h = 64;
+  const int conv_branch = 9 * h + h * h + 2 * h;
+  const int swin_branch = 2 * (4 * h + 6 * h * h + 6 * h + 13 * 13 * 2);
+  std::map<std::string, int> rsc_params;
+  for (const char* variant : {"full", "conv", "swin", "none"}) {
+    const auto j = info(std::string("--rsc ") + variant);
+    EXPECT_EQ(j["rsc"], variant);
+    int block = -1;
+    for (const auto& layer : j["layers"]) {
+      if (layer["name"] != "rsc0") continue;
+      block = layer["params"].get<int>();
+      EXPECT_THAT(layer["structure"].get<std::string>(),
+                  HasSubstr(std::string(variant) == "none" ? "identity" : std::string(variant) == "conv" ? "conv only"
+                            : std::string(variant) == "swin" ? "Swin only" : "RSC: C/2 dw3x3"));
+    }
+    rsc_params[variant] = block;
+  }
+  EXPECT_EQ(rsc_params["none"], 0);
+  EXPECT_EQ(rsc_params["full"] - rsc_params["swin"], conv_branch);
+  EXPECT_EQ(rsc_params["full"] - rsc_params["conv"], swin_branch);
+  EXPECT_EQ(rsc_params["full"], info("")["layers"][10]["params"].get<int>());  // rsc0 after stem, bn, 8 cells
+
+  const auto init = RunNasgrasp("model init --seed 2 --input depth --rsc swin --out " + Dir("m.pt"));
+  ASSERT_EQ(init.exit_code, 0) << init.text;
+  const auto read = RunNasgrasp("model info --json --model " + Dir("m.pt"));
+  ASSERT_EQ(read.exit_code, 0) << read.text;
+  const auto file = Json(read.text), flags = info("--input depth --rsc swin");
+  EXPECT_EQ(file["input"], "depth");
+  EXPECT_EQ(file["rsc"], "swin");
+  EXPECT_EQ(file["params"], flags["params"]);
+  EXPECT_EQ(file["layers"], flags["layers"]);
+  for (const char* bad : {"--input rgbx", "--rsc half"}) {
+    const auto refused = RunNasgrasp(std::string("model init ") + bad + " --out " + Dir("bad.pt"));
+    EXPECT_EQ(refused.exit_code, 2) << bad;
+    EXPECT_THAT(refused.text, HasSubstr(std::string(bad).substr(std::string(bad).find(' ') + 1))) << refused.text;
+    EXPECT_FALSE(fs::exists(Dir("bad.pt")));
+  }
 }
 
 // dataset stats, info and show on a generated set, then train and eval on it.
