@@ -35,7 +35,7 @@ void RegisterProxyStudyCommand(CLI::App* app) {
   cmd->add_option("--reference", c.reference, "The budget whose ranking is the truth")->capture_default_str();
   cmd->add_option("--val-limit", c.val_limit, "Validation images (the first of the fold)")->capture_default_str();
   cmd->add_option("--batch", c.batch)->capture_default_str();
-  cmd->add_option("--lr", c.lr)->capture_default_str();
+  cmd->add_option("--lr", c.lr, "Adam learning rate of every training")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--zero-cost-batch", c.zero_cost_batch, "Training images the zero-cost scores see")
       ->capture_default_str();
   cmd->add_option("--seed", c.seed)->capture_default_str();

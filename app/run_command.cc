@@ -195,7 +195,9 @@ void RegisterRunCommand(CLI::App* app) {
                                      "A summary.json to compare with (results/*.json); for a sweep, a baseline sweep folder");
   check->add_option("--compare", *gap, "A,B: is detector A significantly above B in this run (one-sided)")
       ->excludes(base_opt);
-  check->add_option("--alpha", *alpha, "Significance level (per object: Bonferroni)")->capture_default_str();
+  check->add_option("--alpha", *alpha, "Significance level (per object: Bonferroni)")
+      ->check(CLI::Range(1e-12, 0.5))
+      ->capture_default_str();
   auto allow_different = std::make_shared<bool>(false);
   check->add_flag("--allow-different", *allow_different,
                   "Compare with a baseline of another experiment or detector (the differences are printed)")

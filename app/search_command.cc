@@ -32,7 +32,9 @@ void RegisterSearchCommand(CLI::App* app) {
       ->capture_default_str();
   cmd->add_option("--val-limit", c.val_limit, "Validation images per candidate")->capture_default_str();
   cmd->add_option("--batch", c.batch)->capture_default_str();
-  cmd->add_option("--lr", c.lr)->capture_default_str();
+  cmd->add_option("--lr", c.lr, "Adam learning rate of every proxy training")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   cmd->add_option("--seed", c.seed)->capture_default_str();
   cmd->add_option("--workers", c.workers, "Worker processes (one thread each)")->capture_default_str();
   cmd->add_option("--top-k", c.top_k, "Effectiveness among the best K")->capture_default_str();
@@ -40,8 +42,12 @@ void RegisterSearchCommand(CLI::App* app) {
   cmd->add_option("--final-epochs", c.final_epochs)->capture_default_str();
   cmd->add_option("--reference", c.reference, "A genome retrained with the finalists for comparison ('' = none)")
       ->capture_default_str();
-  cmd->add_option("--latency-weight", c.latency_weight, "Score penalty per ms of latency")->capture_default_str();
-  cmd->add_option("--param-weight", c.param_weight, "Score penalty per million parameters")->capture_default_str();
+  cmd->add_option("--latency-weight", c.latency_weight, "Score penalty per ms of latency")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--param-weight", c.param_weight, "Score penalty per million parameters")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--out", c.out_dir, "Search folder")->required();
   cmd->add_flag("--resume", c.resume, "Continue a killed search");
   cmd->callback([f] {

@@ -32,10 +32,11 @@ constexpr int kAttentionPositions[] = {2, 6};
 constexpr int kReductionPositions[] = {3, 7};
 
 nlohmann::json CandidateJson(const Candidate& c) {
-  return {{"stage", c.stage}, {"index", c.index}, {"genome", c.genome}, {"params", c.params},
-          {"latency_ms", c.latency_ms}, {"proxy_accuracy", c.accuracy}, {"proxy_iou", c.iou},
-          {"score", c.score},
-          {"seed", c.seed}, {"seconds", c.seconds}};
+  nlohmann::json j{{"stage", c.stage}, {"index", c.index}, {"genome", c.genome}, {"params", c.params},
+                   {"latency_ms", c.latency_ms}, {"proxy_accuracy", c.accuracy}, {"proxy_iou", c.iou},
+                   {"score", c.score}, {"seed", c.seed}, {"seconds", c.seconds}};
+  if (c.loss >= 0) j["proxy_loss"] = c.loss;
+  return j;
 }
 
 Candidate CandidateFrom(const nlohmann::json& j) {
@@ -47,6 +48,7 @@ Candidate CandidateFrom(const nlohmann::json& j) {
   c.latency_ms = j.at("latency_ms");
   c.accuracy = j.at("proxy_accuracy");
   c.iou = j.value("proxy_iou", 0.0);
+  c.loss = j.value("proxy_loss", -1.0);  // -1 where a log lacks it
   c.score = j.at("score");
   c.seed = j.at("seed");
   c.seconds = j.at("seconds");
@@ -111,6 +113,7 @@ Candidate Evaluate(const SearchConfig& config, int stage, int index, const CellP
   const TrainResult r = Train(train);
   c.accuracy = r.best_val.accuracy;
   c.iou = r.best_val.mean_iou;
+  if (!r.history.empty()) c.loss = r.history.back().loss;
   c.params = CountParameters(*r.network);
   c.latency_ms = LatencyMs(c.genome);
   c.score = c.accuracy - config.latency_weight * c.latency_ms - config.param_weight * c.params / 1e6;

@@ -64,6 +64,7 @@ struct Candidate {
   double latency_ms = 0.0;  ///< 1x4x224x224 forward, one thread (a timing: not reproducible)
   double accuracy = 0.0;    ///< proxy validation accuracy
   double iou = 0.0;         ///< proxy mean IoU of the top prediction: breaks ties in accuracy
+  double loss = -1.0;       ///< the proxy's last training epoch's mean loss; -1: not recorded
   double score = 0.0;       ///< accuracy minus the hardware penalties
   std::uint64_t seed = 0;
   double seconds = 0.0;

@@ -80,6 +80,7 @@ nlohmann::json RecordJson(const StudyRecord& r) {
   } else {
     j["accuracy"] = r.accuracy;
     j["iou"] = r.iou;
+    if (r.loss >= 0) j["loss"] = r.loss;
   }
   return j;
 }
@@ -100,6 +101,7 @@ StudyRecord RecordFrom(const nlohmann::json& j) {
   } else {
     r.accuracy = j.at("accuracy");
     r.iou = j.at("iou");
+    r.loss = j.value("loss", -1.0);  // -1 where a log lacks it
   }
   return r;
 }
@@ -167,6 +169,7 @@ StudyRecord Trained(const ProxyStudyConfig& config, const Job& job) {
   StudyRecord r;
   r.accuracy = result.best_val.accuracy;
   r.iou = result.best_val.mean_iou;
+  if (!result.history.empty()) r.loss = result.history.back().loss;
   r.params = CountParameters(*result.network);
   return r;
 }

@@ -70,6 +70,7 @@ struct StudyRecord {
   std::string genome, budget;
   int replicate = 0;              ///< 0, 1, ...: the seed's number
   double accuracy = 0.0, iou = 0.0;
+  double loss = -1.0;  ///< a trained budget's last epoch's mean training loss; -1: not recorded
   double grad_norm = 0.0, log10_synflow = 0.0, jacob_cov = 0.0;  ///< zero_cost only
   std::int64_t params = 0;
   double flops = 0.0;

@@ -1,7 +1,8 @@
 // The commands no other test runs, each through the command line as a user runs it, each checked
 // on what it prints or writes: info, objects list and make-meshes, model bench, the dataset's
 // stats, info, show and agreement on a generated set, train and eval on it, run --shard with
-// merge (and merge's refusals), and check's refusals and --compare.
+// merge (and merge's refusals), check's refusals and --compare, model info's and init's --input
+// and --rsc, and physics-check --quick.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -165,6 +166,30 @@ TEST_F(CommandsTest, ModelInfoAndInitInputAndRsc) {
     EXPECT_THAT(refused.text, HasSubstr(std::string(bad).substr(std::string(bad).find(' ') + 1))) << refused.text;
     EXPECT_FALSE(fs::exists(Dir("bad.pt")));
   }
+}
+
+// physics-check --quick: the friction law of the three primitives at 20 N per pad (held iff
+// m g < 2 mu F, mu = pad 1.0 x object 0.8) and the nine light-object rows, nothing else; each passes.
+TEST_F(CommandsTest, PhysicsCheckQuickRunsTheFrictionLawAndTheLightObjects) {
+  const auto out = RunNasgrasp("physics-check --quick --json");
+  ASSERT_EQ(out.exit_code, 0) << out.text;
+  const auto rows = Json(out.text);
+  ASSERT_EQ(rows.size(), 12u);
+  int friction = 0, light = 0;
+  for (const auto& row : rows) {
+    const std::string scenario = row["scenario"];
+    EXPECT_TRUE(row["pass"].get<bool>()) << scenario;
+    if (scenario.rfind("friction law: ", 0) == 0) {
+      ++friction;
+      EXPECT_THAT(scenario, HasSubstr(", 20 N per pad, mu 0.80"));
+      EXPECT_NEAR(row["analytic"].get<double>(), 2 * 0.8 * 20.0 / 9.81, 1e-9);
+    } else if (scenario.rfind("light object: ", 0) == 0) {
+      ++light;
+      EXPECT_EQ(row["simulated"], 3.0) << scenario;  // every grip of 3 held
+    }
+  }
+  EXPECT_EQ(friction, 3);
+  EXPECT_EQ(light, 9);
 }
 
 // dataset stats, info and show on a generated set, then train and eval on it.

@@ -93,6 +93,56 @@ TEST(DetectCommandTest, MissingAndCorruptModelFilesAreReported) {
   std::filesystem::remove(bad);
 }
 
+// --cam-layer picks the layer the CAM is taken at (the default is the last RSC block, an unknown
+// one is refused with the valid names); --object-id picks whose share of the CAM is reported: the
+// shares of the ids in the crop (background, table, can; the robot is out of view) add up to 1.
+TEST(DetectCommandTest, CamLayerAndObjectId) {
+  const auto dir = std::filesystem::temp_directory_path() / "nasgrasp_detect_cam_test";
+  std::filesystem::remove_all(dir);
+  const std::string scene = (dir / "scene").string();
+  ASSERT_EQ(RunNasgrasp("render --object can --object-pose 0.5,0,0 --out " + scene).exit_code, 0);
+  std::ifstream labels_file(scene + "/labels.json");
+  const auto labels = nlohmann::json::parse(labels_file);
+  int can_id = -1;
+  for (const auto& [id, name] : labels.items()) {
+    if (name == "can") can_id = std::stoi(id);
+  }
+  ASSERT_GT(can_id, 1);
+  const std::string model = std::string(NASGRASP_SOURCE_ROOT) + "/results/models/model_ii.pt";
+  auto detect = [&](const std::string& flags, const std::string& out) {
+    const Output o = RunNasgrasp("detect --model " + model + " --rgb " + scene + "/rgb.png --depth " + scene +
+                                 "/depth.tiff --camera " + scene + "/camera.json --center object --mask " + scene +
+                                 "/mask.png --json --out " + (dir / out).string() + " " + flags);
+    EXPECT_EQ(o.exit_code, 0) << o.text;
+    return nlohmann::json::parse(o.text.substr(o.text.find('{')));
+  };
+  auto bytes = [&](const std::string& out) {
+    std::ifstream in(dir / out / "cam.png", std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  const auto plain = detect("", "plain");
+  EXPECT_EQ(plain["cam_layer"], "rsc2");
+  const auto early = detect("--cam-layer cell3_L", "early");
+  EXPECT_EQ(early["cam_layer"], "cell3_L");
+  EXPECT_NE(bytes("early"), bytes("plain"));
+  EXPECT_EQ(early["grasps"], plain["grasps"]);  // the CAM explains; it does not change the grasps
+  const Output unknown = RunNasgrasp("detect --model " + model + " --rgb " + scene + "/rgb.png --depth " + scene +
+                                     "/depth.tiff --cam-layer cell9_Q --out " + (dir / "unknown").string());
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_THAT(unknown.text, HasSubstr("unknown layer 'cell9_Q' (valid: "));
+  EXPECT_THAT(unknown.text, HasSubstr("rsc2"));
+
+  const double can = detect("--object-id " + std::to_string(can_id), "can")["cam_object_fraction"].get<double>();
+  EXPECT_DOUBLE_EQ(can, plain["cam_object_fraction"].get<double>());  // the can is the only id > 1 in view
+  const double table = detect("--object-id 1", "table")["cam_object_fraction"].get<double>();
+  const double background = detect("--object-id 0", "background")["cam_object_fraction"].get<double>();
+  EXPECT_GT(can, 0.0);
+  EXPECT_GT(table, 0.0);
+  EXPECT_NEAR(can + table + background, 1.0, 1e-9);
+  EXPECT_EQ(detect("--object-id 99", "none")["cam_object_fraction"], 0.0);
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 
 namespace {

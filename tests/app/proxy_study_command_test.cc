@@ -168,6 +168,39 @@ TEST_F(ProxyStudyCommandTest, RefusesAChangedBudgetAFullFolderAndBadBudgets) {
   EXPECT_FALSE(fs::exists(Root() / "bad" / "study_log.jsonl"));
 }
 
+// --reference-genome is architecture 0 (model II by default); --lr is every training's rate: the
+// same architectures train to other losses, and a study made at one rate refuses to grow at
+// another.
+TEST_F(ProxyStudyCommandTest, ReferenceGenomeAndLr) {
+  const std::string args = "proxy-study --data sim:" + Dataset().string() +
+                           " --split image:3:0 --archs 1 --reference-genome A,A,SE,I,A,A,SE,I"
+                           " --budget reference:fraction=1,epochs=1,size=32 --val-limit 4 --batch 2"
+                           " --zero-cost-batch 3 --seed 3";
+  const fs::path slow = Root() / "lr_default", fast = Root() / "lr_fast";
+  ASSERT_EQ(RunNasgrasp(args + " --out " + slow.string()).exit_code, 0);
+  const CommandOutput run = RunNasgrasp(args + " --lr 0.01 --out " + fast.string());
+  ASSERT_EQ(run.exit_code, 0) << run.text;
+  const auto a = ReadLog(slow), b = ReadLog(fast);
+  ASSERT_EQ(a.size(), 4u) << "2 architectures, trained and scored";
+  EXPECT_EQ(a.at(Key{0, "reference", 0})["genome"], "A,A,SE,I,A,A,SE,I");
+  for (int arch : {0, 1}) {
+    const auto& x = a.at(Key{arch, "reference", 0});
+    const auto& y = b.at(Key{arch, "reference", 0});
+    EXPECT_EQ(x["genome"], y["genome"]);
+    ASSERT_TRUE(x.contains("loss") && y.contains("loss"));
+    EXPECT_NE(x["loss"], y["loss"]) << x["genome"];
+    EXPECT_EQ(WithoutTime(a.at(Key{arch, "zero_cost", 0})), WithoutTime(b.at(Key{arch, "zero_cost", 0})))
+        << "the untrained scores do not train";
+  }
+  const CommandOutput refused = RunNasgrasp(args + " --lr 0.01 --out " + slow.string() + " --resume");
+  EXPECT_NE(refused.exit_code, 0);
+  EXPECT_THAT(refused.text, HasSubstr("another lr (0.001, now 0.01)"));
+  EXPECT_EQ(ReadLog(slow), a);
+  const CommandOutput bad = RunNasgrasp(args + " --reference-genome A,A --out " + (Root() / "bad_ref").string());
+  EXPECT_EQ(bad.exit_code, 2) << bad.text;
+  EXPECT_FALSE(fs::exists(Root() / "bad_ref" / "study_log.jsonl"));
+}
+
 TEST_F(ProxyStudyCommandTest, GivenGenomesComeFirstAndGetTheAblationTable) {
   const fs::path out = Root() / "ablation";
   const std::string args = "proxy-study --data sim:" + Dataset().string() +

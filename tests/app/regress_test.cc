@@ -1,6 +1,7 @@
 // The regression gate (scripts/regress.sh, `make regress`) on a set of its own: it passes against
 // an honest baseline, exits 1 naming the experiment when a baseline of the same run holds more
-// successes than the run gets, and exits 2 when a baseline is missing.
+// successes than the run gets, and exits 2 when a baseline is missing; `check --alpha` sets the
+// level it tests at.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -65,6 +66,34 @@ TEST_F(RegressTest, ADropFails) {
   EXPECT_EQ(out.exit_code, 1) << out.text;
   EXPECT_THAT(out.text, HasSubstr("glass: REGRESSED"));
   EXPECT_THAT(out.text, HasSubstr("regress: a significant drop"));
+}
+
+// check --alpha is the level the drop is tested at. A baseline of 4 of 4 against the run's 0 of 3:
+// Fisher's one-sided p is the chance that all 4 successes of 7 fall on the baseline's 4 trials,
+// 1 / C(7,4) = 1/35 = 0.029, so the drop is significant at 0.05 and not at 0.01.
+TEST_F(RegressTest, CheckAlphaIsTheLevelOfTheTest) {
+  nlohmann::json better = summary_;
+  better["trials"] = better["successes"] = 4;
+  for (auto& [d, det] : better["per_detector"].items()) {
+    det["trials"] = det["successes"] = 4;
+    for (auto& [o, c] : det["per_object"].items()) c["trials"] = c["successes"] = 4;
+  }
+  std::ofstream(dir_ / "four.json") << better.dump();
+  auto check = [&](const std::string& alpha) {
+    return RunNasgrasp("check " + (dir_ / "base").string() + " --baseline " + (dir_ / "four.json").string() +
+                       " --alpha " + alpha);
+  };
+  const auto at_5 = check("0.05"), at_1 = check("0.01"), at_3 = check("0.03"), at_2 = check("0.028");
+  EXPECT_EQ(at_5.exit_code, 1) << at_5.text;
+  EXPECT_EQ(at_1.exit_code, 0) << at_1.text;
+  EXPECT_EQ(at_3.exit_code, 1) << at_3.text;  // either side of 1/35
+  EXPECT_EQ(at_2.exit_code, 0) << at_2.text;
+  EXPECT_THAT(at_5.text, HasSubstr("p = 0.0286"));
+  for (const char* bad : {"1.5", "0", "-0.1"}) {
+    const auto refused = check(bad);
+    EXPECT_EQ(refused.exit_code, 2) << bad;
+    EXPECT_THAT(refused.text, HasSubstr("--alpha")) << refused.text;
+  }
 }
 
 TEST_F(RegressTest, AMissingBaselineIsBadInput) {

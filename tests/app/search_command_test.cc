@@ -72,7 +72,7 @@ std::vector<std::string> Outcomes(const std::vector<nlohmann::json>& log) {
   for (const auto& c : log) {
     std::ostringstream s;
     s << c["stage"] << " " << c["index"] << " " << c["genome"] << " " << c["params"] << " "
-      << c["proxy_accuracy"] << " " << c["proxy_iou"] << " " << c["seed"];
+      << c["proxy_accuracy"] << " " << c["proxy_iou"] << " " << c["proxy_loss"] << " " << c["seed"];
     out.push_back(s.str());
   }
   return out;
@@ -302,6 +302,44 @@ TEST_F(SearchCommandTest, KilledMidStageThenResumedGivesTheSameLog) {
   ASSERT_EQ(resumed.exit_code, 0) << resumed.text;
   EXPECT_EQ(Outcomes(ReadLog(killed)), Outcomes(ReadLog(plain)));
   EXPECT_TRUE(fs::exists(killed / "final.md"));
+}
+
+// --latency-weight and --param-weight: each candidate's score is its accuracy less the penalties,
+// recomputed here from what its log line holds; --lr moves every proxy's training (the same
+// genomes, other losses after the first of two steps). All three are read back from search_config.json; a negative weight
+// and a zero rate are refused.
+TEST_F(SearchCommandTest, LrAndTheHardwarePenalties) {
+  const std::string args = "search --data sim:" + Dataset().string() +
+                           " --split image:3:0 --iterations 3 --second-iterations 0 --proxy-epochs 1 --proxy-size 64"
+                           " --proxy-fraction 1 --val-limit 4 --batch 2 --top-k 2 --final-top 0 --reference '' --seed 11";
+  const fs::path plain = Root() / "unweighted", weighted = Root() / "weighted";
+  ASSERT_EQ(RunNasgrasp(args + " --out " + plain.string()).exit_code, 0);
+  const auto run = RunNasgrasp(args + " --lr 0.01 --latency-weight 0.01 --param-weight 0.5 --out " + weighted.string());
+  ASSERT_EQ(run.exit_code, 0) << run.text;
+  std::ifstream config_file(weighted / "search_config.json");
+  const auto config = nlohmann::json::parse(config_file);
+  EXPECT_EQ(config["lr"], 0.01);
+  EXPECT_EQ(config["latency_weight"], 0.01);
+  EXPECT_EQ(config["param_weight"], 0.5);
+  const auto a = ReadLog(plain), b = ReadLog(weighted);
+  ASSERT_EQ(a.size(), 3u);
+  ASSERT_EQ(b.size(), 3u);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i]["genome"], b[i]["genome"]);
+    EXPECT_EQ(a[i]["score"], a[i]["proxy_accuracy"]);
+    const double expected = b[i]["proxy_accuracy"].get<double>() - 0.01 * b[i]["latency_ms"].get<double>() -
+                            0.5 * b[i]["params"].get<double>() / 1e6;
+    EXPECT_NEAR(b[i]["score"].get<double>(), expected, 1e-12) << b[i].dump();
+    EXPECT_LT(b[i]["score"].get<double>(), 0.0);
+    ASSERT_TRUE(a[i].contains("proxy_loss") && b[i].contains("proxy_loss"));
+    EXPECT_NE(a[i]["proxy_loss"], b[i]["proxy_loss"]) << a[i]["genome"];
+  }
+  for (const char* bad : {"--param-weight -1", "--latency-weight -0.5", "--lr 0"}) {
+    const auto refused = RunNasgrasp(args + " " + bad + " --out " + (Root() / "refused").string());
+    EXPECT_EQ(refused.exit_code, 2) << bad;
+    EXPECT_THAT(refused.text, HasSubstr(std::string(bad).substr(0, std::string(bad).find(' ')))) << refused.text;
+    EXPECT_FALSE(fs::exists(Root() / "refused" / "search_log.jsonl"));
+  }
 }
 
 TEST_F(SearchCommandTest, MpiRanksGiveTheSameCandidates) {
