@@ -2,7 +2,7 @@
 // on what it prints or writes: info, objects list and make-meshes, model bench, the dataset's
 // stats, info, show and agreement on a generated set, train and eval on it, run --shard with
 // merge (and merge's refusals), check's refusals and --compare, model info's and init's --input
-// and --rsc, and physics-check --quick.
+// and --rsc, physics-check --quick, and results-table --check and --update.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -190,6 +190,35 @@ TEST_F(CommandsTest, PhysicsCheckQuickRunsTheFrictionLawAndTheLightObjects) {
   }
   EXPECT_EQ(friction, 3);
   EXPECT_EQ(light, 9);
+}
+
+// results-table --check fails on a document whose table was edited and names the command that
+// mends it; --update rewrites only the table, after which --check passes.
+TEST_F(CommandsTest, ResultsTableCheckAndUpdate) {
+  const std::string results = std::string(NASGRASP_SOURCE_ROOT) + "/results";
+  std::ifstream readme_file(std::string(NASGRASP_SOURCE_ROOT) + "/README.md");
+  const std::string readme((std::istreambuf_iterator<char>(readme_file)), std::istreambuf_iterator<char>());
+  const std::string marker = "<!-- results-table";
+  const auto table_at = readme.find(marker);
+  ASSERT_NE(table_at, std::string::npos);
+  // One count in the table edited ("96/100" read as "961/100"): a table no baseline gives.
+  std::string edited = readme;
+  const auto cell = edited.find("/100", table_at);
+  ASSERT_NE(cell, std::string::npos);
+  edited.insert(cell, "1");
+  std::ofstream(Dir("doc.md")) << edited;
+  const auto differs = RunNasgrasp("results-table --results " + results + " --check " + Dir("doc.md"));
+  EXPECT_EQ(differs.exit_code, 1) << differs.text;
+  EXPECT_THAT(differs.text, HasSubstr("results-table --update " + Dir("doc.md")));
+  const auto update = RunNasgrasp("results-table --results " + results + " --update " + Dir("doc.md"));
+  ASSERT_EQ(update.exit_code, 0) << update.text;
+  std::ifstream mended_file(Dir("doc.md"));
+  const std::string mended((std::istreambuf_iterator<char>(mended_file)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(mended, readme);
+  EXPECT_EQ(RunNasgrasp("results-table --results " + results + " --check " + Dir("doc.md")).exit_code, 0);
+  const auto table = RunNasgrasp("results-table --results " + results);
+  ASSERT_EQ(table.exit_code, 0);
+  EXPECT_NE(readme.find(table.text), std::string::npos) << "the printed table is the README's";
 }
 
 // dataset stats, info and show on a generated set, then train and eval on it.

@@ -96,7 +96,8 @@ TEST(DetectCommandTest, MissingAndCorruptModelFilesAreReported) {
 // --cam-layer picks the layer the CAM is taken at (the default is the last RSC block, an unknown
 // one is refused with the valid names); --object-id picks whose share of the CAM is reported: the
 // shares of the ids in the crop (background, table, can; the robot is out of view) add up to 1.
-TEST(DetectCommandTest, CamLayerAndObjectId) {
+// --top keeps that many grasps.
+TEST(DetectCommandTest, CamLayerObjectIdAndTop) {
   const auto dir = std::filesystem::temp_directory_path() / "nasgrasp_detect_cam_test";
   std::filesystem::remove_all(dir);
   const std::string scene = (dir / "scene").string();
@@ -131,6 +132,16 @@ TEST(DetectCommandTest, CamLayerAndObjectId) {
   EXPECT_EQ(unknown.exit_code, 2);
   EXPECT_THAT(unknown.text, HasSubstr("unknown layer 'cell9_Q' (valid: "));
   EXPECT_THAT(unknown.text, HasSubstr("rsc2"));
+
+  // --top: the best grasps, best first; fewer asked for gives the same first ones.
+  const auto three = detect("--top 3", "top3");
+  const auto one = detect("--top 1", "top1");
+  ASSERT_EQ(three["grasps"].size(), 3u);
+  ASSERT_EQ(one["grasps"].size(), 1u);
+  EXPECT_EQ(one["grasps"][0], three["grasps"][0]);
+  for (int i = 1; i < 3; ++i) {
+    EXPECT_GE(three["grasps"][i - 1]["quality"].get<double>(), three["grasps"][i]["quality"].get<double>());
+  }
 
   const double can = detect("--object-id " + std::to_string(can_id), "can")["cam_object_fraction"].get<double>();
   EXPECT_DOUBLE_EQ(can, plain["cam_object_fraction"].get<double>());  // the can is the only id > 1 in view
