@@ -5,7 +5,7 @@
 // 12 epochs at 224 px): freed activation buffers were kept but not reused. Letting jemalloc
 // return them on a timer (1 s or 30 s decay) bounded the memory but made steps 5-6x slower.
 // The trainer returns them every 16 steps and after each validation, at the price of one step's
-// page faults each time. Once an epoch (until 2026-12-23) was not enough on a 5,000-scene set:
+// page faults each time. Once an epoch is not enough on a 5,000-scene set:
 // ~0.24 GB kept per step, 246 steps an epoch, and the run was killed for memory at step 73 on
 // the 24 GB machine (its data alone takes 7 GB).
 

@@ -271,7 +271,7 @@ void RecordOrCheckSettings(const DatasetGeneratorConfig& config) {
     const fs::path done = fs::path(config.out_dir) / "_done";
     if (fs::exists(done) && !fs::is_empty(done)) {
       throw std::runtime_error(config.out_dir + " has scenes but no _dataset.yaml, so the settings they were made with "
-                               "are unknown (a folder made before 2026-12-17): add the file as docs/dataset.md says");
+                               "are unknown: add the file as docs/dataset.md says");
     }
     fs::create_directories(config.out_dir);
     WriteText(path, EmitYaml(WriteFields(wanted)));

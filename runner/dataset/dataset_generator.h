@@ -102,10 +102,10 @@ struct DatasetSettings {
   double table_band_m = 0.0;
   bool textures = false;  ///< SceneDrawConfig's
   /// kLookVersion for a textured folder, 0 for a plain one; a textured folder whose file has no
-  /// such line was drawn by the 2026-12-17 run's renderer (1) and reads as 0, so a resume is refused.
+  /// such line was drawn by look version 1 and reads as 0, so a resume is refused.
   int look_version = 0;
-  /// kPhysicsVersion; a folder whose file has no such line was labelled before 2026-12-21 and
-  /// reads as 0, so a resume is refused.
+  /// kPhysicsVersion; a folder whose file has no such line was labelled under physics version 0
+  /// and reads as 0, so a resume is refused.
   int physics_version = 0;
 
   template <typename Archive>
@@ -125,7 +125,7 @@ DatasetSettings SettingsOf(const DatasetGeneratorConfig& config);
 
 /// Writes <out>/_dataset.yaml for a new folder, or checks a resumed folder's against `config`.
 /// @throws std::runtime_error naming the file and each differing field, or when the folder has
-/// scenes but no _dataset.yaml (made before 2026-12-17: docs/dataset.md says how to add one).
+/// scenes but no _dataset.yaml (docs/dataset.md says how to add one).
 void RecordOrCheckSettings(const DatasetGeneratorConfig& config);
 
 /// All scenes with `jobs` worker processes (scene i goes to worker i % jobs), resuming whatever is

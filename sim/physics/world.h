@@ -23,15 +23,14 @@ class btDeformableMultiBodyDynamicsWorld;
 namespace nasgrasp {
 
 /// The version of the simulation's defaults as far as they decide what the dataset labeller's
-/// grasps do. Bumped when a change moves its labels: 1 is 2026-12-21 (no rolling rows between
-/// the pads and an object, WorldConfig::robot_rolling_friction); 2 is 2026-12-21 (the solver
-/// capped at 400 iterations, the labeller's too, WorldConfig::solver_iterations); 3 is 2026-12-23
-/// (the labeller's angular rows judged as contact speeds, WorldConfig::angular_residual_lever_m);
-/// 4 is 2026-12-23 (a hull on the table takes the top face's normal,
-/// WorldConfig::table_contact_known_normal: 19 of 20 scenes' labels identical, one pile settled
-/// differently); 5 is 2026-12-23 too (the labeller's close ends after 8 slow steps, not 12,
-/// LabellerConfig); 6 is 2026-12-23 (the labeller closes at 0.25 m/s, ends the close on the
-/// fingers' mean speed over 12 steps and holds 0.1 s, LabellerConfig).
+/// grasps do. Bumped when a change moves its labels (docs/CHANGELOG.md has when): 1, no rolling
+/// rows between the pads and an object (WorldConfig::robot_rolling_friction); 2, the solver
+/// capped at 400 iterations, the labeller's too (WorldConfig::solver_iterations); 3, the
+/// labeller's angular rows judged as contact speeds (WorldConfig::angular_residual_lever_m);
+/// 4, a hull on the table takes the top face's normal (WorldConfig::table_contact_known_normal:
+/// 19 of 20 scenes' labels identical, one pile settled differently); 5, the labeller's close ends
+/// after 8 slow steps, not 12 (LabellerConfig); 6, the labeller closes at 0.25 m/s, ends the
+/// close on the fingers' mean speed over 12 steps and holds 0.1 s (LabellerConfig).
 /// A dataset records it (DatasetSettings), so a resume never mixes labels made under two physics.
 /// Trial-only changes (setting 12's sleeping objects, TrialConfig::sleep_below_mps) leave it alone.
 constexpr int kPhysicsVersion = 6;

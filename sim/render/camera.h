@@ -105,9 +105,9 @@ struct PixelGraspConfig {
   /// "pixel": the TCP above the surface point the grasp's centre pixel sees; "view_middle": that
   /// point moved, along the camera's horizontal viewing direction, to the middle of the object
   /// seen there (an oblique camera sees an object's front face, whose points lie off the object's
-  /// middle; looking straight down nothing moves); "closing_middle" (2026-12-17): moved along the
-  /// jaws' closing line to the middle of the object points seen on it, so that the open fingers
-  /// clear the object on both sides (2026-12-13 to 2026-12-17: "pixel"). docs/experiments.md, "Grasp centre".
+  /// middle; looking straight down nothing moves); "closing_middle": moved along the jaws' closing
+  /// line to the middle of the object points seen on it, so that the open fingers clear the
+  /// object on both sides. docs/experiments.md, "Grasp centre".
   std::string grasp_centre = "closing_middle";
   double centre_reach_m = 0.10;  ///< "view_middle", "closing_middle": object points this far along count [m]
 };

@@ -39,10 +39,10 @@ struct Material {
 
 /// Which renderer drew a look's pixels, bumped whenever they change for the same look and seed,
 /// so that a textured dataset never mixes scenes from two (runner/dataset/dataset_generator.h).
-/// 1: 2026-12-17; 2: 2026-12-17 (4 shadow taps instead of 9, the ambient occlusion's
-/// neighbourhood divided at a quarter of the resolution, sRGB encoded as the pixels are stored);
-/// 3: 2026-12-17 (one shadow tap, the occlusion's neighbourhood from 4 x 4 block sums, the colour
-/// sensor's noise from a quantile table).
+/// 1: the first; 2: 4 shadow taps instead of 9, the ambient occlusion's neighbourhood divided at
+/// a quarter of the resolution, sRGB encoded as the pixels are stored; 3: one shadow tap, the
+/// occlusion's neighbourhood from 4 x 4 block sums, the colour sensor's noise from a quantile
+/// table.
 constexpr int kLookVersion = 3;
 
 /// The look of every frame of an experiment (`camera.look`, fixed per experiment) or of a

@@ -11,9 +11,9 @@ LabellerConfig::LabellerConfig() {
   // Shorter than a trial where the agreement with the full trial allows it (docs/dataset.md):
   // from 5 cm above the grasp (not 25 cm), lift 6 cm at 0.6 m/s, hold 0.1 s shaking, close at
   // 0.25 m/s. The trials' 0.1 s pause before closing stays: without it the agreement fell from
-  // 0.905 to 0.891 on the same 560 candidates. The physics is the trials' (until 2026-12-21 the
-  // solver stopped at 80 iterations: light objects squeezed hard slipped out, docs/physics.md),
-  // except when the solver stops: a gripped light object's spinning and rolling rows count as
+  // 0.905 to 0.891 on the same 560 candidates. The physics is the trials' (a solver stopped at
+  // 80 iterations let light objects squeezed hard slip out, docs/physics.md), except when the
+  // solver stops: a gripped light object's spinning and rolling rows count as
   // contact speeds (setting 14; 1.2x faster, agreement 0.9175 -> 0.925).
   sequence.approach_height_m = 0.05;
   sequence.lift_height_m = 0.06;
@@ -28,7 +28,7 @@ LabellerConfig::LabellerConfig() {
   // trials want every one of the 12 below it. While the squeeze builds, the fingers' speed
   // flickers around that threshold and each flicker restarted the trials' count at the most
   // expensive steps of the attempt (labeller_bench's closes: 462 restarts, 5,003 steps).
-  // 2026-12-23, with the hold and closing speed above: labeller_bench 77.4 / 78.0 -> 103
+  // With the hold and closing speed above: labeller_bench 77.4 / 78.0 -> 103
   // attempts/s (8.3x -> 11.2x the trial), agreement 0.925 -> 0.92625 (docs/dataset_speed.md).
   robot.gripper.stall_on_mean_speed = true;
   world.angular_residual_lever_m = 0.01;

@@ -102,7 +102,7 @@ TEST(DatasetGeneratorTest, AKilledRunResumesWithEverySceneExactlyOnce) {
 }
 
 // A folder records the settings its labels depend on; a resume with others (another seed, the
-// 2026-12-16 to 2026-12-17 footprint rule) is refused naming the field, before anything is written.
+// footprint rule sim_v2 was labelled with) is refused naming the field, before anything is written.
 TEST(DatasetGeneratorTest, AResumeWithOtherSettingsIsRefusedNamingTheField) {
   const fs::path dir = fs::temp_directory_path() / "nasgrasp_gen_settings";
   fs::remove_all(dir);
@@ -125,7 +125,7 @@ TEST(DatasetGeneratorTest, AResumeWithOtherSettingsIsRefusedNamingTheField) {
   }
   EXPECT_FALSE(fs::exists(dir / "_done"));
   EXPECT_EQ(ReadAll(dir / "_dataset.yaml"), recorded);
-  // Scenes without the file (a folder from before 2026-12-17): the settings are unknown.
+  // Scenes without the file: the settings are unknown.
   fs::remove(dir / "_dataset.yaml");
   fs::create_directories(dir / "_done");
   { std::ofstream(dir / "_done" / "0") << "ok"; }
@@ -203,7 +203,7 @@ TEST(DatasetGeneratorTest, TexturesChangeTheColoursOnly) {
   EXPECT_NE(recorded.find("textures: true"), std::string::npos) << recorded;
   EXPECT_NE(recorded.find("look_version: " + std::to_string(kLookVersion)), std::string::npos) << recorded;
   EXPECT_NE(ReadAll(plain_dir / "_dataset.yaml").find("look_version: 0"), std::string::npos);
-  // A textured folder from 2026-12-17 has no look_version line: its shadows and ambient
+  // A textured folder of look version 1 has no look_version line: its shadows and ambient
   // occlusion came from another renderer, and a resume is refused.
   { std::ofstream(textured_dir / "_dataset.yaml") << WithoutLine(recorded, "look_version"); }
   EXPECT_THROW(RecordOrCheckSettings(textured), std::runtime_error);
