@@ -30,6 +30,7 @@ struct GenerateFlags {
   std::uint64_t seed = 0;
   int jobs = 1;
   int candidates = CandidateConfig{}.planned;
+  double hull_fraction = CandidateConfig{}.hull_fraction;
   int objects = SceneDrawConfig{}.procedural_objects;
   bool include_experiment_objects = false;
   std::string footprint_filter = PixelGraspConfig{}.footprint_filter;
@@ -43,6 +44,7 @@ void Generate(const GenerateFlags& f) {
   config.scenes = f.scenes;
   config.seed = f.seed;
   config.candidates.planned = f.candidates;
+  config.candidates.hull_fraction = f.hull_fraction;
   config.draw.procedural_objects = f.objects;
   config.draw.include_experiment_objects = f.include_experiment_objects;
   config.pixel_grasp.footprint_filter = f.footprint_filter;
@@ -172,6 +174,10 @@ void RegisterDatasetCommand(CLI::App* app) {
   gen->add_option("--seed", flags->seed, "Seed; scene i draws from (seed, i)")->capture_default_str();
   gen->add_option("--jobs", flags->jobs, "Worker processes")->capture_default_str();
   gen->add_option("--candidates", flags->candidates, "Physics-tested candidates per scene")->capture_default_str();
+  gen->add_option("--hull-fraction", flags->hull_fraction,
+                  "Share of the random candidates centred inside an object's outline but off it (a ring's hole)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   gen->add_option("--objects", flags->objects, "Procedural objects scenes draw from")->capture_default_str();
   gen->add_flag("--include-experiment-objects", flags->include_experiment_objects,
                 "Also train on the catalogue objects the experiments use (held out by default)");

@@ -1,6 +1,7 @@
 #pragma once
 // Dense grasp candidates for a dataset scene, as Jacquard draws them: antipodal pairs found on the
-// noise-free depth first, then random grasps over the objects' pixels x closing angles x openings,
+// noise-free depth first, then random grasps over the objects' pixels x closing angles x openings
+// (and, with hull_fraction, over the pixels inside an object's outline that are not on it),
 // each planned into a top-down command with the trials' grasp depth and finger check
 // (runner/trials/pixel_grasp_command.h), until enough of them plan to a command.
 
@@ -20,7 +21,16 @@ struct CandidateConfig {
   std::vector<double> opening_fractions{0.5, 0.7, 0.9};
   /// A centre on no object is assigned to the nearest object pixel within this distance [px].
   int target_search_px = 8;
+  /// Of the random candidates, this share is centred inside an object's convex outline but off
+  /// the object (a ring's hole, the gap of a mug's handle), aimed at that object. Object-pixel
+  /// centres never draw a grasp across a hole wider than 2 x target_search_px: in sim_v10's 344
+  /// single-ring scenes none of 104,033 candidates did (docs/retraining.md). 0: off, as sim_v10.
+  double hull_fraction = 0.0;
 };
+
+/// Pixels (v * width + u) inside the convex outline of the pixels whose mask is `id` and on no
+/// object of `ids` (the hole of a ring, a handle's gap, a C's inside).
+std::vector<int> OutlinePixelsOffObjects(const RgbdFrame& frame, BodyId id, const std::vector<BodyId>& ids);
 
 struct DenseCandidate {
   PixelGrasp grasp;

@@ -254,6 +254,7 @@ DatasetSettings SettingsOf(const DatasetGeneratorConfig& config) {
   DatasetSettings s;
   s.seed = config.seed;
   s.candidates = config.candidates.planned;
+  s.hull_fraction = config.candidates.hull_fraction;
   s.procedural_objects = config.draw.procedural_objects;
   s.include_experiment_objects = config.draw.include_experiment_objects;
   s.footprint_filter = config.pixel_grasp.footprint_filter;

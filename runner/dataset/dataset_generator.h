@@ -96,6 +96,7 @@ bool SceneDone(const DatasetGeneratorConfig& config, int index);
 struct DatasetSettings {
   std::uint64_t seed = 0;
   int candidates = 0;
+  double hull_fraction = 0.0;  ///< CandidateConfig's; a file without the line reads as 0 (off)
   int procedural_objects = 0;
   bool include_experiment_objects = false;
   std::string footprint_filter;  ///< PixelGraspConfig's, how the candidates are planned
@@ -112,6 +113,7 @@ struct DatasetSettings {
   void Serialize(Archive* a) {
     a->Visit("seed", &seed);
     a->Visit("candidates", &candidates, AtLeast{1.0});
+    a->Visit("hull_fraction", &hull_fraction, InRange{0.0, 1.0});
     a->Visit("procedural_objects", &procedural_objects, AtLeast{1.0});
     a->Visit("include_experiment_objects", &include_experiment_objects);
     a->Visit("footprint_filter", &footprint_filter, OneOfText{{"median", "none"}});

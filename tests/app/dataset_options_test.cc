@@ -82,7 +82,8 @@ TEST_F(DatasetOptionsTest, GenerateOptions) {
            {"textures", "--textures"},
            {"old_rule", "--footprint-filter none --table-band-m 0"},
            {"two_objects", "--objects 2"},
-           {"catalogue", "--include-experiment-objects"}}) {
+           {"catalogue", "--include-experiment-objects"},
+           {"hull", "--hull-fraction 0.3"}}) {
     const auto out = Generate(name, flags);
     ASSERT_EQ(out.exit_code, 0) << name << ": " << out.text;
   }
@@ -119,6 +120,14 @@ TEST_F(DatasetOptionsTest, GenerateOptions) {
   EXPECT_LE(CountFiles(Dir("two_objects") / "_objects", ".yaml"), 2);
   EXPECT_GT(CountFiles(Dir("plain") / "_objects", ".yaml"), 2);
   EXPECT_EQ(Stats("two_objects")["objects"].get<int>(), CountFiles(Dir("two_objects") / "_objects", ".yaml"));
+
+  // --hull-fraction: other candidates (some centred off the objects, inside their outlines), so
+  // other labels on the same scenes; recorded, 0 in a folder made without it.
+  EXPECT_EQ(SceneFiles(Dir("hull"), "_perfect_depth.tiff"), plain_depth);
+  EXPECT_NE(SceneFiles(Dir("hull"), "_grasps.txt"), plain_grasps);
+  EXPECT_THAT(ReadFile(Dir("hull") / "_dataset.yaml"), HasSubstr("hull_fraction: 0.3"));
+  EXPECT_THAT(ReadFile(Dir("plain") / "_dataset.yaml"), HasSubstr("hull_fraction: 0\n"));
+  EXPECT_NE(Generate("refused_hull", "--hull-fraction 1.5").exit_code, 0);
 
   // --include-experiment-objects: the catalogue's targets and distractors join the draw.
   EXPECT_EQ(Stats("plain")["experiment_objects"], 0);

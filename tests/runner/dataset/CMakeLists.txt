@@ -1,3 +1,4 @@
 nasgrasp_add_test(dataset_generator_test SOURCES dataset_generator_test.cc LIBS nasgrasp_runner TIMEOUT 300)
 nasgrasp_add_test(dataset_stats_test SOURCES dataset_stats_test.cc LIBS nasgrasp_runner TIMEOUT 300)
 nasgrasp_add_test(label_agreement_test SOURCES label_agreement_test.cc LIBS nasgrasp_runner TIMEOUT 300)
+nasgrasp_add_test(dataset_candidates_test SOURCES dataset_candidates_test.cc LIBS nasgrasp_runner)
