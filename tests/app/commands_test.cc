@@ -26,21 +26,12 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using nasgrasp::testing::RunNasgrasp;
-
-nlohmann::json Json(const std::string& text) {
-  const auto start = text.find_first_of("[{");
-  return nlohmann::json::parse(text.substr(start == std::string::npos ? 0 : start));
-}
+using nasgrasp::testing::JsonIn;
 
 // A folder of its own for each test (ctest runs them as parallel processes).
 class CommandsTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("nasgrasp_commands_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
+  void SetUp() override { root_ = nasgrasp::testing::FreshTestFolder("nasgrasp_commands_"); }
   void TearDown() override { fs::remove_all(root_); }
   std::string Dir(const std::string& name) const { return (root_ / name).string(); }
   // A 3-scene generated dataset (about 9 s on 2 cores); the generator's exit code.
@@ -101,7 +92,7 @@ TEST_F(CommandsTest, MakeMeshesRebuildsTheShippedMeshes) {
 TEST_F(CommandsTest, ModelBenchTimesEachArchitecture) {
   const auto out = RunNasgrasp("model bench --arch ggcnn --arch B,H,SE,L,A,H,SE,K --repeats 2 --threads 1 --json");
   ASSERT_EQ(out.exit_code, 0) << out.text;
-  const auto rows = Json(out.text);
+  const auto rows = JsonIn(out.text);
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows[0]["params"], 62420);  // GG-CNN (Morrison et al. 2018): 62,420 parameters
   EXPECT_EQ(rows[0]["ratio_to_first"], 1.0);
@@ -116,7 +107,7 @@ TEST_F(CommandsTest, ModelInfoAndInitInputAndRsc) {
   auto info = [](const std::string& flags) {
     const auto out = RunNasgrasp("model info --json --arch B,H,SE,L,A,H,SE,K " + flags);
     EXPECT_EQ(out.exit_code, 0) << out.text;
-    return Json(out.text);
+    return JsonIn(out.text);
   };
   // The stem: a bias-free 3x3 convolution to 32 channels, 9 x 32 weights per input channel.
   const auto rgbd = info("--input rgbd"), rgb = info("--input rgb"), depth = info("--input depth");
@@ -155,7 +146,7 @@ TEST_F(CommandsTest, ModelInfoAndInitInputAndRsc) {
   ASSERT_EQ(init.exit_code, 0) << init.text;
   const auto read = RunNasgrasp("model info --json --model " + Dir("m.pt"));
   ASSERT_EQ(read.exit_code, 0) << read.text;
-  const auto file = Json(read.text), flags = info("--input depth --rsc swin");
+  const auto file = JsonIn(read.text), flags = info("--input depth --rsc swin");
   EXPECT_EQ(file["input"], "depth");
   EXPECT_EQ(file["rsc"], "swin");
   EXPECT_EQ(file["params"], flags["params"]);
@@ -173,7 +164,7 @@ TEST_F(CommandsTest, ModelInfoAndInitInputAndRsc) {
 TEST_F(CommandsTest, PhysicsCheckQuickRunsTheFrictionLawAndTheLightObjects) {
   const auto out = RunNasgrasp("physics-check --quick --json");
   ASSERT_EQ(out.exit_code, 0) << out.text;
-  const auto rows = Json(out.text);
+  const auto rows = JsonIn(out.text);
   ASSERT_EQ(rows.size(), 12u);
   int friction = 0, light = 0;
   for (const auto& row : rows) {
@@ -196,8 +187,7 @@ TEST_F(CommandsTest, PhysicsCheckQuickRunsTheFrictionLawAndTheLightObjects) {
 // mends it; --update rewrites only the table, after which --check passes.
 TEST_F(CommandsTest, ResultsTableCheckAndUpdate) {
   const std::string results = std::string(NASGRASP_SOURCE_ROOT) + "/results";
-  std::ifstream readme_file(std::string(NASGRASP_SOURCE_ROOT) + "/README.md");
-  const std::string readme((std::istreambuf_iterator<char>(readme_file)), std::istreambuf_iterator<char>());
+  const std::string readme = nasgrasp::testing::ReadText(std::string(NASGRASP_SOURCE_ROOT) + "/README.md");
   const std::string marker = "<!-- results-table";
   const auto table_at = readme.find(marker);
   ASSERT_NE(table_at, std::string::npos);
@@ -212,9 +202,7 @@ TEST_F(CommandsTest, ResultsTableCheckAndUpdate) {
   EXPECT_THAT(differs.text, HasSubstr("results-table --update " + Dir("doc.md")));
   const auto update = RunNasgrasp("results-table --results " + results + " --update " + Dir("doc.md"));
   ASSERT_EQ(update.exit_code, 0) << update.text;
-  std::ifstream mended_file(Dir("doc.md"));
-  const std::string mended((std::istreambuf_iterator<char>(mended_file)), std::istreambuf_iterator<char>());
-  EXPECT_EQ(mended, readme);
+  EXPECT_EQ(nasgrasp::testing::ReadText(Dir("doc.md")), readme);
   EXPECT_EQ(RunNasgrasp("results-table --results " + results + " --check " + Dir("doc.md")).exit_code, 0);
   const auto table = RunNasgrasp("results-table --results " + results);
   ASSERT_EQ(table.exit_code, 0);
@@ -226,14 +214,14 @@ TEST_F(CommandsTest, DatasetCommandsAndTrainAndEvalOnAGeneratedSet) {
   ASSERT_EQ(Generate(), 0);
   const auto stats = RunNasgrasp("dataset stats " + Dir("ds") + " --json");
   ASSERT_EQ(stats.exit_code, 0) << stats.text;
-  const auto s = Json(stats.text);
+  const auto s = JsonIn(stats.text);
   EXPECT_EQ(s["scenes"], 3);
   EXPECT_EQ(s["failed_scenes"], 0);
   EXPECT_EQ(s["experiment_objects"], 0);
   EXPECT_TRUE(fs::exists(Dir("ds") + "/_stats/contact_sheet.png"));
   const auto info = RunNasgrasp("dataset info sim:" + Dir("ds") + " --json");
   ASSERT_EQ(info.exit_code, 0) << info.text;
-  const auto i = Json(info.text);
+  const auto i = JsonIn(info.text);
   EXPECT_EQ(i["samples"], 3);
   EXPECT_EQ(i["positive_grasps"], s["positives"]);  // two readers of the same labels
   const auto show = RunNasgrasp("dataset show sim:" + Dir("ds") + " --out " + Dir("show") + " --count 2");
@@ -251,7 +239,7 @@ TEST_F(CommandsTest, DatasetCommandsAndTrainAndEvalOnAGeneratedSet) {
   }
   const auto eval = RunNasgrasp("eval --model " + Dir("train") + "/model.pt --data sim:" + Dir("ds") + " --json");
   ASSERT_EQ(eval.exit_code, 0) << eval.text;
-  const auto e = Json(eval.text);
+  const auto e = JsonIn(eval.text);
   ASSERT_EQ(e["models"].size(), 1u);
   EXPECT_EQ(e["models"][0]["n"], 3);
   EXPECT_EQ(e["models"][0]["params"], 62420);
@@ -261,7 +249,7 @@ TEST_F(CommandsTest, DatasetCommandsAndTrainAndEvalOnAGeneratedSet) {
 TEST_F(CommandsTest, AgreementComparesTheLabellerWithTheTrial) {
   const auto out = RunNasgrasp("--quiet dataset agreement --scenes 1 --candidates 3 --seed 2 --json");
   ASSERT_EQ(out.exit_code, 0) << out.text;
-  const auto a = Json(out.text);
+  const auto a = JsonIn(out.text);
   EXPECT_EQ(a["candidates"], 3);
   EXPECT_GE(a["agreement"].get<double>(), 0.0);
   EXPECT_LE(a["agreement"].get<double>(), 1.0);

@@ -8,7 +8,6 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "tests/support/test_support.h"
 
@@ -18,19 +17,9 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using nasgrasp::testing::CommandOutput;
+using nasgrasp::testing::JsonIn;
+using nasgrasp::testing::ReadText;
 using nasgrasp::testing::RunNasgrasp;
-
-nlohmann::json Json(const std::string& text) {
-  const auto start = text.find_first_of("[{");
-  return nlohmann::json::parse(text.substr(start == std::string::npos ? 0 : start));
-}
-
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Every file of a dataset folder's scenes whose name ends in `suffix`: scene file name -> bytes.
 std::map<std::string, std::string> SceneFiles(const fs::path& dataset, const std::string& suffix) {
@@ -40,7 +29,7 @@ std::map<std::string, std::string> SceneFiles(const fs::path& dataset, const std
     for (const auto& f : fs::directory_iterator(scene.path())) {
       const std::string name = f.path().filename().string();
       if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
-        files[name] = ReadFile(f.path());
+        files[name] = ReadText(f.path());
       }
     }
   }
@@ -55,12 +44,7 @@ int CountFiles(const fs::path& dir, const std::string& extension) {
 
 class DatasetOptionsTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("nasgrasp_dataset_options_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
+  void SetUp() override { root_ = nasgrasp::testing::FreshTestFolder("nasgrasp_dataset_options_"); }
   void TearDown() override { fs::remove_all(root_); }
   fs::path Dir(const std::string& name) const { return root_ / name; }
   // Four scenes of seed 5 (one single object, then piles and single objects) with `flags`.
@@ -71,7 +55,7 @@ class DatasetOptionsTest : public ::testing::Test {
   nlohmann::json Stats(const std::string& name) const {
     const auto out = RunNasgrasp("dataset stats --json " + Dir(name).string());
     EXPECT_EQ(out.exit_code, 0) << out.text;
-    return Json(out.text);
+    return JsonIn(out.text);
   }
   fs::path root_;
 };
@@ -98,13 +82,13 @@ TEST_F(DatasetOptionsTest, GenerateOptions) {
   for (const auto& [name, bytes] : plain_rgb) EXPECT_NE(textured_rgb.at(name), bytes) << name;
   EXPECT_EQ(SceneFiles(Dir("textures"), "_perfect_depth.tiff"), plain_depth);
   EXPECT_EQ(SceneFiles(Dir("textures"), "_grasps.txt"), plain_grasps);
-  EXPECT_THAT(ReadFile(Dir("textures") / "_dataset.yaml"), HasSubstr("textures: true"));
+  EXPECT_THAT(ReadText(Dir("textures") / "_dataset.yaml"), HasSubstr("textures: true"));
 
   // The footprint rule moves the labels, not the scenes; the folder records it, and resuming it
   // under the other rule is refused, naming both fields, before any scene is added.
   EXPECT_EQ(SceneFiles(Dir("old_rule"), "_perfect_depth.tiff"), plain_depth);
   EXPECT_NE(SceneFiles(Dir("old_rule"), "_grasps.txt"), plain_grasps);
-  const std::string settings = ReadFile(Dir("old_rule") / "_dataset.yaml");
+  const std::string settings = ReadText(Dir("old_rule") / "_dataset.yaml");
   EXPECT_THAT(settings, HasSubstr("footprint_filter: none"));
   EXPECT_THAT(settings, HasSubstr("table_band_m: 0\n"));
   const auto resumed = RunNasgrasp("--quiet dataset generate --scenes 5 --seed 5 --candidates 12 --out " +
@@ -125,21 +109,21 @@ TEST_F(DatasetOptionsTest, GenerateOptions) {
   // other labels on the same scenes; recorded, 0 in a folder made without it.
   EXPECT_EQ(SceneFiles(Dir("hull"), "_perfect_depth.tiff"), plain_depth);
   EXPECT_NE(SceneFiles(Dir("hull"), "_grasps.txt"), plain_grasps);
-  EXPECT_THAT(ReadFile(Dir("hull") / "_dataset.yaml"), HasSubstr("hull_fraction: 0.3"));
-  EXPECT_THAT(ReadFile(Dir("plain") / "_dataset.yaml"), HasSubstr("hull_fraction: 0\n"));
+  EXPECT_THAT(ReadText(Dir("hull") / "_dataset.yaml"), HasSubstr("hull_fraction: 0.3"));
+  EXPECT_THAT(ReadText(Dir("plain") / "_dataset.yaml"), HasSubstr("hull_fraction: 0\n"));
   EXPECT_NE(Generate("refused_hull", "--hull-fraction 1.5").exit_code, 0);
 
   // --include-experiment-objects: the catalogue's targets and distractors join the draw.
   EXPECT_EQ(Stats("plain")["experiment_objects"], 0);
   EXPECT_GE(Stats("catalogue")["experiment_objects"].get<int>(), 1);
-  EXPECT_THAT(ReadFile(Dir("catalogue") / "_dataset.yaml"), HasSubstr("include_experiment_objects: true"));
+  EXPECT_THAT(ReadText(Dir("catalogue") / "_dataset.yaml"), HasSubstr("include_experiment_objects: true"));
 }
 
 TEST_F(DatasetOptionsTest, AgreementOptions) {
   auto agreement = [&](const std::string& flags) {
     const auto out = RunNasgrasp("--quiet dataset agreement --seed 2 --json " + flags);
     EXPECT_EQ(out.exit_code, 0) << out.text;
-    return Json(out.text);
+    return JsonIn(out.text);
   };
   // The trial against itself in place: the same physics, the same outcome, candidate by candidate.
   const auto self = agreement("--scenes 2 --candidates 6 --trial-shift-mm 0");

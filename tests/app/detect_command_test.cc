@@ -115,12 +115,9 @@ TEST(DetectCommandTest, CamLayerObjectIdAndTop) {
                                  "/depth.tiff --camera " + scene + "/camera.json --center object --mask " + scene +
                                  "/mask.png --json --out " + (dir / out).string() + " " + flags);
     EXPECT_EQ(o.exit_code, 0) << o.text;
-    return nlohmann::json::parse(o.text.substr(o.text.find('{')));
+    return nasgrasp::testing::JsonIn(o.text);
   };
-  auto bytes = [&](const std::string& out) {
-    std::ifstream in(dir / out / "cam.png", std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  };
+  auto bytes = [&](const std::string& out) { return nasgrasp::testing::ReadText(dir / out / "cam.png"); };
   const auto plain = detect("", "plain");
   EXPECT_EQ(plain["cam_layer"], "rsc2");
   const auto early = detect("--cam-layer cell3_L", "early");

@@ -25,11 +25,7 @@ using nasgrasp::testing::RunShell;
 class RegressTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    // One folder per test: ctest -j runs them side by side.
-    dir_ = fs::temp_directory_path() /
-           ("nasgrasp_regress_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = nasgrasp::testing::FreshTestFolder("nasgrasp_regress_");
     std::ofstream(dir_ / "glass.yaml") << "name: glass\nseed: 3\ndetector: {baseline: antipodal}\n"
                                        << "objects:\n  - {name: glass, poses: random, count: 3}\n"
                                        << "outputs: {strips: none}\n";

@@ -186,8 +186,7 @@ TEST_F(SearchCommandTest, WritesLogTablesPrunedSpaceFinalistAndPlot) {
     const double want = expected.count(key) ? expected.at(key) : 0.0;
     EXPECT_NEAR(share, want, 1e-4) << key.first << " " << key.second;
   }
-  std::ifstream md_file(out / "effectiveness.md");
-  const std::string md((std::istreambuf_iterator<char>(md_file)), std::istreambuf_iterator<char>());
+  const std::string md = nasgrasp::testing::ReadText(out / "effectiveness.md");
   EXPECT_THAT(md, HasSubstr("among the top 3 candidates"));
   EXPECT_THAT(md, HasSubstr("among all 4"));
   EXPECT_THAT(md, HasSubstr("Holm: adjusted over all 60 tests"));
@@ -243,8 +242,7 @@ TEST_F(SearchCommandTest, WritesLogTablesPrunedSpaceFinalistAndPlot) {
   std::string run_name = best;
   std::replace(run_name.begin(), run_name.end(), ',', '_');
   EXPECT_TRUE(fs::exists(out / "final" / run_name / "model.pt"));
-  std::ifstream final_md_file(out / "final.md");
-  const std::string final_md((std::istreambuf_iterator<char>(final_md_file)), std::istreambuf_iterator<char>());
+  const std::string final_md = nasgrasp::testing::ReadText(out / "final.md");
   EXPECT_THAT(final_md, HasSubstr("| " + best + " |"));
   EXPECT_THAT(run.text, HasSubstr("best after full training: " + best));
 

@@ -27,14 +27,10 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using nasgrasp::testing::CommandOutput;
 using nasgrasp::testing::GenerateTinyDataset;
+using nasgrasp::testing::JsonIn;
 using nasgrasp::testing::RunNasgrasp;
 
 const std::string kShippedGgcnn = std::string(NASGRASP_SOURCE_ROOT) + "/results/models/ggcnn.pt";
-
-nlohmann::json Json(const std::string& text) {
-  const auto start = text.find_first_of("[{");
-  return nlohmann::json::parse(text.substr(start == std::string::npos ? 0 : start));
-}
 
 nlohmann::json ReadJson(const fs::path& path) {
   std::ifstream in(path);
@@ -80,10 +76,7 @@ std::map<std::string, std::string> PerSampleRows(const fs::path& csv, const std:
 class TrainOptionsTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("nasgrasp_train_options_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(root_);
-    fs::create_directories(root_);
+    root_ = nasgrasp::testing::FreshTestFolder("nasgrasp_train_options_");
     const std::string failure = GenerateTinyDataset(Dir("ds"));
     ASSERT_EQ(failure, "") << failure;
   }
@@ -121,8 +114,8 @@ TEST_F(TrainOptionsTest, InitLrAndSplitSeed) {
     EXPECT_EQ(trained_rows, PerSampleRows(csv, kShippedGgcnn));
     for (const auto& [id, row] : trained_rows) folds[seed].insert(id);
     const auto state = ReadJson(Dir(run) + "/state.json");
-    EXPECT_DOUBLE_EQ(state["best_accuracy"].get<double>(), Json(eval.text)["models"][0]["accuracy"].get<double>());
-    EXPECT_NEAR(state["history"][0]["val_iou"].get<double>(), Json(eval.text)["models"][0]["mean_iou"].get<double>(),
+    EXPECT_DOUBLE_EQ(state["best_accuracy"].get<double>(), JsonIn(eval.text)["models"][0]["accuracy"].get<double>());
+    EXPECT_NEAR(state["history"][0]["val_iou"].get<double>(), JsonIn(eval.text)["models"][0]["mean_iou"].get<double>(),
                 1e-9);
   }
   EXPECT_EQ(folds[0].size(), 2u);
@@ -186,7 +179,7 @@ TEST_F(TrainOptionsTest, CropNetworkSizeAndEvalCrop) {
     const auto out = RunNasgrasp("eval --json --model " + kShippedGgcnn + " --data sim:" + Dir("ds") +
                                  " --split image:3:0 " + flags);
     EXPECT_EQ(out.exit_code, 0) << out.text;
-    return Json(out.text)["models"][0]["mean_iou"].get<double>();
+    return JsonIn(out.text)["models"][0]["mean_iou"].get<double>();
   };
   const double iou_160 = eval_iou("--crop-size 160");
   EXPECT_NEAR(ReadJson(Dir("crop160") + "/state.json")["history"][0]["val_iou"].get<double>(), iou_160, 1e-9);
@@ -195,8 +188,8 @@ TEST_F(TrainOptionsTest, CropNetworkSizeAndEvalCrop) {
   ASSERT_EQ(Train("small", "--epochs 1 --max-steps 1 --network-size 112").exit_code, 0);
   const auto info = RunNasgrasp("model info --json --model " + Dir("small") + "/model.pt");
   ASSERT_EQ(info.exit_code, 0) << info.text;
-  EXPECT_EQ(Json(info.text)["input_size"], 112);
-  EXPECT_EQ(Json(info.text)["flops_input"], "1x1x112x112");
+  EXPECT_EQ(JsonIn(info.text)["input_size"], 112);
+  EXPECT_EQ(JsonIn(info.text)["flops_input"], "1x1x112x112");
   const auto refused = TrainFrozen("refused", "--network-size 112");
   EXPECT_EQ(refused.exit_code, 2);
   EXPECT_THAT(refused.text, HasSubstr("size=112")) << refused.text;
@@ -217,7 +210,7 @@ TEST_F(TrainOptionsTest, InputAndRscReachTheModelFile) {
   const auto from_file = RunNasgrasp("model info --json --model " + Dir("rgb") + "/model.pt");
   const auto from_flags = RunNasgrasp("model info --json --arch B,H,SE,L,A,H,SE,K --input rgb --rsc conv");
   ASSERT_EQ(from_file.exit_code, 0) << from_file.text;
-  const auto file = Json(from_file.text), flags = Json(from_flags.text);
+  const auto file = JsonIn(from_file.text), flags = JsonIn(from_flags.text);
   EXPECT_EQ(file["input"], "rgb");
   EXPECT_EQ(file["rsc"], "conv");
   EXPECT_EQ(file["params"], flags["params"]);
@@ -240,7 +233,7 @@ TEST_F(TrainOptionsTest, EvalAgainstAndPerSample) {
   const auto out = RunNasgrasp("eval --json --model " + trained + " --against " + fresh + " --data sim:" + Dir("ds") +
                                " --per-sample " + csv);
   ASSERT_EQ(out.exit_code, 0) << out.text;
-  const auto j = Json(out.text);
+  const auto j = JsonIn(out.text);
   ASSERT_EQ(j["models"].size(), 3u);
   ASSERT_EQ(j["against"].size(), 3u);
   std::vector<double> d;
@@ -285,7 +278,7 @@ TEST_F(TrainOptionsTest, EvalAgainstAndPerSample) {
   const auto unpaired = RunNasgrasp("eval --json --model " + trained + " --against " + Dir("fresh0.pt") + " --data sim:" +
                                     Dir("ds"));
   ASSERT_EQ(unpaired.exit_code, 0) << unpaired.text;
-  EXPECT_FALSE(Json(unpaired.text).contains("paired_t"));
+  EXPECT_FALSE(JsonIn(unpaired.text).contains("paired_t"));
 }
 
 }  // namespace

@@ -1,13 +1,41 @@
 #pragma once
 // Helpers shared by the tests.
 
+#include <gtest/gtest.h>
+
 #include <array>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
+#include <fstream>
 #include <functional>
+#include <iterator>
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace nasgrasp::testing {
+
+/// A new, empty folder for the running test, TMP/<prefix><test name>: ctest runs the tests as
+/// parallel processes, so each needs its own.
+inline std::filesystem::path FreshTestFolder(const std::string& prefix) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   (prefix + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+/// A file's whole content, byte for byte ("" when it cannot be read).
+inline std::string ReadText(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+/// The JSON a command printed: from its first '[' or '{' on (progress or notes may come first).
+inline nlohmann::json JsonIn(const std::string& text) {
+  const auto start = text.find_first_of("[{");
+  return nlohmann::json::parse(text.substr(start == std::string::npos ? 0 : start));
+}
 
 /// The message of the exception `f` throws; "" when it throws none.
 inline std::string ErrorOf(const std::function<void()>& f) {
