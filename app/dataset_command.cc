@@ -106,7 +106,7 @@ struct AgreementFlags {
   std::uint64_t seed = 0;
   bool json = false;
   std::string out;
-  std::optional<double> trial_shift_mm;  ///< set when --trial-shift-mm is given, 0 included
+  std::optional<double> trial_shift_m;  ///< set when --trial-shift-mm is given, 0 included [m]
   std::string footprint_filter = PixelGraspConfig{}.footprint_filter;
   double table_band_m = PixelGraspConfig{}.table_band_m;
 };
@@ -128,9 +128,7 @@ void Agreement(const AgreementFlags& f) {
   config.out_dir = (std::filesystem::temp_directory_path() / ("nasgrasp-agreement-" + std::to_string(f.seed))).string();
   config.pixel_grasp.footprint_filter = f.footprint_filter;
   config.pixel_grasp.table_band_m = f.table_band_m;
-  const AgreementTable table = MeasureAgreement(config, TrialConfig{}, f.scenes, f.candidates,
-                                                 f.trial_shift_mm ? std::optional<double>(1e-3 * *f.trial_shift_mm)
-                                                                  : std::nullopt);
+  const AgreementTable table = MeasureAgreement(config, TrialConfig{}, f.scenes, f.candidates, f.trial_shift_m);
   const std::string text = f.json ? AgreementJson(table) : AgreementText(table);
   std::cout << text;
   if (!f.out.empty()) WriteFileAtomically(f.out, AgreementJson(table));
@@ -195,14 +193,10 @@ void RegisterDatasetCommand(CLI::App* app) {
   AddFootprintOptions(agreement, &agree->footprint_filter, &agree->table_band_m);
   agreement->add_flag("--json", agree->json, "Print JSON");
   agreement->add_option("--out", agree->out, "Also write the JSON to this file");
-  auto shift_mm = std::make_shared<double>(0.0);
-  auto* shift = agreement->add_option(
-      "--trial-shift-mm", *shift_mm,
+  agreement->add_option_function<double>(
+      "--trial-shift-mm", [agree](double mm) { agree->trial_shift_m = 1e-3 * mm; },
       "Compare the trial with itself, the object moved this far along X (0: in place), instead of the labeller");
-  agreement->callback([agree, shift, shift_mm] {
-    if (shift->count() > 0) agree->trial_shift_mm = *shift_mm;
-    Agreement(*agree);
-  });
+  agreement->callback([agree] { Agreement(*agree); });
 
   auto stats_dir = std::make_shared<std::string>();
   auto stats_json = std::make_shared<bool>(false);
