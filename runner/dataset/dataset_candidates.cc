@@ -4,8 +4,7 @@
 #include <cmath>
 #include <random>
 #include <tuple>
-
-#include <opencv2/imgproc.hpp>
+#include <utility>
 
 #include "model/antipodal_detector.h"
 
@@ -35,22 +34,54 @@ bool IsObject(const std::vector<BodyId>& ids, std::uint16_t value) {
   return std::find(ids.begin(), ids.end(), BodyId{value}) != ids.end();
 }
 
+// z of (b - a) x (c - a): > 0 when c lies left of a -> b (image axes: u right, v down).
+long Cross(const std::pair<int, int>& a, const std::pair<int, int>& b, const std::pair<int, int>& c) {
+  return static_cast<long>(b.first - a.first) * (c.second - a.second) -
+         static_cast<long>(b.second - a.second) * (c.first - a.first);
+}
+
+// The convex hull of `points` (u, v), counter-clockwise in (u, v), by Andrew's monotone chain.
+std::vector<std::pair<int, int>> ConvexHull(std::vector<std::pair<int, int>> points) {
+  std::sort(points.begin(), points.end());
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  if (points.size() < 3) return points;
+  std::vector<std::pair<int, int>> hull(2 * points.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    while (k >= 2 && Cross(hull[k - 2], hull[k - 1], points[i]) <= 0) --k;
+    hull[k++] = points[i];
+  }
+  for (std::size_t i = points.size() - 1, lower = k + 1; i-- > 0;) {
+    while (k >= lower && Cross(hull[k - 2], hull[k - 1], points[i]) <= 0) --k;
+    hull[k++] = points[i];
+  }
+  hull.resize(k - 1);
+  return hull;
+}
+
 }  // namespace
 
 std::vector<int> OutlinePixelsOffObjects(const RgbdFrame& frame, BodyId id, const std::vector<BodyId>& ids) {
-  std::vector<cv::Point> points, hull;
+  std::vector<std::pair<int, int>> points;
   for (int v = 0; v < frame.height; ++v) {
     for (int u = 0; u < frame.width; ++u) {
       if (BodyId{frame.id_at(u, v)} == id) points.push_back({u, v});
     }
   }
+  const auto hull = ConvexHull(points);
   std::vector<int> inside;
-  if (points.size() < 3) return inside;
-  cv::convexHull(points, hull);
-  cv::Mat outline = cv::Mat::zeros(frame.height, frame.width, CV_8UC1);
-  cv::fillConvexPoly(outline, hull, cv::Scalar(255));
-  for (int i = 0; i < frame.width * frame.height; ++i) {
-    if (outline.data[i] != 0 && !IsObject(ids, frame.mask[i])) inside.push_back(i);
+  if (hull.size() < 3) return inside;
+  int u0 = frame.width, u1 = 0, v0 = frame.height, v1 = 0;
+  for (const auto& [u, v] : hull) {
+    u0 = std::min(u0, u), u1 = std::max(u1, u), v0 = std::min(v0, v), v1 = std::max(v1, v);
+  }
+  for (int v = v0; v <= v1; ++v) {
+    for (int u = u0; u <= u1; ++u) {
+      if (IsObject(ids, frame.id_at(u, v))) continue;
+      bool in = true;
+      for (std::size_t i = 0; i < hull.size() && in; ++i) in = Cross(hull[i], hull[(i + 1) % hull.size()], {u, v}) >= 0;
+      if (in) inside.push_back(v * frame.width + u);
+    }
   }
   return inside;
 }
