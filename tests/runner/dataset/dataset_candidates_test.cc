@@ -53,6 +53,19 @@ TEST(DatasetCandidatesTest, OutlinePixelsAreTheHole) {
   }
 }
 
+// A disc is convex: nothing inside its outline is off it, not even a rim pixel (a polygon fill
+// that covers its boundary line would add one all round).
+TEST(DatasetCandidatesTest, AConvexObjectHasNoOutlinePixelsOffIt) {
+  const CameraConfig camera;
+  RgbdFrame frame = RingFrame(camera);
+  for (int v = 0; v < frame.height; ++v) {
+    for (int u = 0; u < frame.width; ++u) {
+      if (std::hypot(u - frame.width / 2.0, v - frame.height / 2.0) < kInnerPx) frame.mask[v * frame.width + u] = kRing;
+    }
+  }
+  EXPECT_TRUE(OutlinePixelsOffObjects(frame, BodyId{kRing}, {BodyId{kRing}}).empty());
+}
+
 TEST(DatasetCandidatesTest, HullFractionDrawsGraspsAcrossTheHole) {
   const CameraConfig camera;
   const RgbdFrame frame = RingFrame(camera);
